@@ -1,0 +1,83 @@
+cmake_minimum_required(VERSION 3.25)
+project(pfsph VERSION 0.1.0 LANGUAGES CXX)
+
+# pfsph: pairwise-force SPH (Kordilla, Geyer, Tartakovsky) for droplet and film flow on fractures.
+# Layout: model/ (the physics, once) -> core/ (state, backend interface, time loop) -> io/ (scenes,
+# files) ; reference/ and optimized/ implement the backend interface ; app/ is the `pfsph` program.
+# See docs/architecture.md.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PFSPH_WERROR "Treat warnings as errors (CI)" OFF)
+option(PFSPH_COVERAGE "Instrument for gcov/gcovr" OFF)
+option(PFSPH_SANITIZE "AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(PFSPH_TESTS "Build the tests" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
+find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
+find_path(TOML11_INCLUDE_DIR toml.hpp REQUIRED)
+find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+
+add_library(pfsph_warnings INTERFACE)
+target_compile_options(pfsph_warnings INTERFACE -Wall -Wextra $<$<BOOL:${PFSPH_WERROR}>:-Werror>)
+if(PFSPH_COVERAGE)
+  target_compile_options(pfsph_warnings INTERFACE --coverage -O0 -fno-inline)
+  target_link_options(pfsph_warnings INTERFACE --coverage)
+endif()
+if(PFSPH_SANITIZE)
+  target_compile_options(pfsph_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(pfsph_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Build provenance (git describe), refreshed at every build.
+set(PFSPH_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/pfsph_version.hpp)
+add_custom_target(pfsph_version_header
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${PFSPH_VERSION_HEADER}
+          -DBUILD_TYPE=${CMAKE_BUILD_TYPE}$<$<BOOL:${PFSPH_COVERAGE}>:+coverage>$<$<BOOL:${PFSPH_SANITIZE}>:+sanitize>
+          "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+          -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${PFSPH_VERSION_HEADER}
+  COMMENT "pfsph version header")
+
+# model/: kernels, EOS, pair terms, noise, effects, box. Depends on nothing else of the project.
+add_library(pfsph_model STATIC model/interaction.cpp model/eos.cpp model/effects.cpp)
+target_include_directories(pfsph_model PUBLIC ${CMAKE_SOURCE_DIR} ${RANDOM123_INCLUDE_DIR})
+target_link_libraries(pfsph_model PUBLIC Eigen3::Eigen GSL::gsl PRIVATE pfsph_warnings)
+
+# core/: particles, backend interface, time loop, guards, observables.
+add_library(pfsph_core STATIC core/particles.cpp core/backend.cpp core/run_config.cpp core/timestep.cpp
+                              core/observables.cpp core/simulation.cpp)
+target_link_libraries(pfsph_core PUBLIC pfsph_model PRIVATE pfsph_warnings)
+
+# reference/: the all-pairs serial backend.
+add_library(pfsph_reference STATIC reference/reference_backend.cpp)
+target_link_libraries(pfsph_reference PUBLIC pfsph_core PRIVATE pfsph_warnings)
+
+# io/: scene files, generators, VTU/PVD, CSV, checkpoints, run outputs.
+add_library(pfsph_io STATIC io/scene.cpp io/scene_keys.cpp io/csv.cpp io/vtu.cpp io/atomic_file.cpp io/checkpoint.cpp
+                            io/run_output.cpp)
+add_dependencies(pfsph_io pfsph_version_header)
+target_include_directories(pfsph_io PUBLIC ${TOML11_INCLUDE_DIR} PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(pfsph_io PUBLIC pfsph_core PRIVATE pfsph_warnings)
+
+# app/: backend factory and the program.
+add_library(pfsph_app STATIC app/backend_factory.cpp)
+target_link_libraries(pfsph_app PUBLIC pfsph_reference pfsph_io PRIVATE pfsph_warnings)
+
+add_executable(pfsph app/main.cpp)
+target_include_directories(pfsph PRIVATE ${CLI11_INCLUDE_DIR})
+target_link_libraries(pfsph PRIVATE pfsph_app pfsph_warnings)
+
+if(PFSPH_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

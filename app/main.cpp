@@ -1,0 +1,191 @@
+// pfsph: the command-line program. Subcommands: run, check, keys. Library code throws; only this
+// file turns exceptions into messages and exit codes, and only this file installs signal handlers
+// (the one piece of process-wide state: a flag that SIGINT/SIGTERM set and the time loop polls).
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <ctime>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "app/backend_factory.hpp"
+#include "core/simulation.hpp"
+#include "io/checkpoint.hpp"
+#include "io/run_output.hpp"
+#include "io/scene.hpp"
+
+namespace {
+
+std::atomic<bool> g_stop{false};  // set by the signal handler only
+extern "C" void on_signal(int) { g_stop.store(true); }
+
+/// Progress line on stderr at most every `interval` seconds: step, time, steps/s, ETA.
+class Progress final : public pfsph::Observer {
+ public:
+  explicit Progress(bool quiet) : quiet_(quiet) {}
+  void on_start(const pfsph::Simulation& s) override {
+    t0_ = last_ = clock::now();
+    step0_ = s.step_index();
+  }
+  void on_step(const pfsph::Simulation& s) override {
+    const auto now = clock::now();
+    if (quiet_ || std::chrono::duration<double>(now - last_).count() < 2.0) return;
+    last_ = now;
+    print(s, now, false);
+  }
+  void on_finish(const pfsph::Simulation& s) override {
+    if (!quiet_) print(s, clock::now(), true);
+  }
+
+ private:
+  using clock = std::chrono::steady_clock;
+  void print(const pfsph::Simulation& s, clock::time_point now, bool final) const {
+    const double el = std::chrono::duration<double>(now - t0_).count();
+    const double rate = el > 0 ? static_cast<double>(s.step_index() - step0_) / el : 0.0;
+    std::ostringstream m;
+    m << std::fixed << std::setprecision(1) << (final ? "done: " : "") << "step " << s.step_index();
+    if (s.total_steps()) m << "/" << s.total_steps();
+    m << "  t = " << std::setprecision(3) << s.time() << "  " << std::setprecision(1) << rate << " steps/s";
+    if (!final && s.total_steps() && rate > 0)
+      m << "  ETA " << static_cast<double>(s.total_steps() - s.step_index()) / rate << " s";
+    if (final) m << "  wall " << el << " s";
+    if (s.settling()) m << "  (settling)";
+    std::cerr << m.str() << std::endl;
+  }
+  bool quiet_;
+  clock::time_point t0_, last_;
+  std::uint64_t step0_ = 0;
+};
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  std::ostringstream s;
+  s << std::put_time(&tm, "%Y-%m-%dT%H:%M:%SZ");
+  return s.str();
+}
+
+int threads_from(int cli) {
+  if (cli > 0) return cli;
+  if (const char* e = std::getenv("OMP_NUM_THREADS")) {
+    const int n = std::atoi(e);
+    if (n > 0) return n;
+  }
+  return 1;
+}
+
+void print_check(const pfsph::io::Scene& scene, pfsph::Simulation& sim) {
+  const auto& p = sim.particles();
+  const auto& rc = scene.run;
+  std::cout << "scene: " << scene.file.string() << " (" << scene.name << ")\n"
+            << "particles: " << p.size() << " (fluid " << p.count(pfsph::Kind::fluid) << ", solid "
+            << p.count(pfsph::Kind::solid) << ")\n"
+            << "effects: " << rc.effects.to_string() << "\n"
+            << "rho0 = " << sim.eos().params().rho0 << ", sound speed c = " << sim.sound_speed() << "\n";
+  const pfsph::DtBounds b = sim.dt_bounds();
+  std::cout << "dt = " << sim.dt() << (rc.integrator.adaptive ? " (adaptive)" : "") << "; bounds: " << b.describe()
+            << "\n  limiting: " << b.limiting() << "\n";
+  const auto o = sim.observe();
+  std::cout << "initial density: min " << o.rho_min << ", max " << o.rho_max << "\n"
+            << "steps: " << (rc.end_time ? "until t = " + std::to_string(*rc.end_time) + " after settling"
+                                         : std::to_string(sim.total_steps()) + " (settle " + std::to_string(rc.settle.steps) + ")")
+            << "\n";
+  for (const auto& w : scene.warnings) std::cout << "warning: " << w << "\n";
+  std::cout << "\n" << pfsph::io::resolved_toml(scene);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"pfsph: pairwise-force SPH for droplet and film flow on fracture surfaces"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", pfsph::io::build_version() + " (" + pfsph::io::build_description() + ")");
+
+  std::string scene_file, backend = "reference", output, restart;
+  std::vector<std::string> sets;
+  int threads = 0;
+  bool quiet = false;
+
+  auto* run = app.add_subcommand("run", "Run a scene: writes VTU/PVD frames, series.csv, checkpoints into the output folder");
+  run->add_option("scene", scene_file, "Scene file (TOML)")->required();
+  run->add_option("--set", sets, "Override a scene key: section.key=value (repeatable)");
+  run->add_option("--backend", backend, "reference or optimized")->check(CLI::IsMember({"reference", "optimized"}));
+  run->add_option("--threads", threads, "Threads (overrides OMP_NUM_THREADS)")->check(CLI::PositiveNumber);
+  run->add_option("--output", output, "Output folder (default: output/<scene name>)");
+  run->add_option("--restart", restart, "Continue from a checkpoint written by a run of this scene");
+  run->add_flag("--quiet", quiet, "No progress line");
+
+  auto* check = app.add_subcommand("check", "Validate a scene and print it resolved, with particle counts, effects and dt bounds");
+  check->add_option("scene", scene_file, "Scene file (TOML)")->required();
+  check->add_option("--set", sets, "Override a scene key: section.key=value (repeatable)");
+
+  auto* keys = app.add_subcommand("keys", "Print the reference of every scene key (Markdown, docs/scene-keys.md)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+
+  try {
+    if (keys->parsed()) {
+      std::cout << pfsph::io::scene_keys_markdown();
+      return 0;
+    }
+    pfsph::io::Scene scene = pfsph::io::load_scene(scene_file, sets);
+    pfsph::ParticleSet particles = pfsph::io::build_particles(scene);
+    const int nthreads = threads_from(threads);
+    auto log = [&](const std::string& m) { std::cerr << m << std::endl; };
+    pfsph::Simulation sim(scene.run, std::move(particles),
+                          pfsph::make_backend(pfsph::parse_backend(backend), nthreads), log);
+
+    if (check->parsed()) {
+      sim.initialize();
+      print_check(scene, sim);
+      return 0;
+    }
+
+    for (const auto& w : scene.warnings) log("warning: " + w);
+    const std::filesystem::path outdir = output.empty() ? std::filesystem::path("output") / scene.name : std::filesystem::path(output);
+    pfsph::io::Provenance prov;
+    prov.version = pfsph::io::build_version();
+    prov.build_type = pfsph::io::build_description();
+    prov.backend = backend;
+    prov.threads = nthreads;
+    prov.scene_file = scene_file;
+    prov.seed = scene.run.seed;
+    prov.started = utc_now();
+    for (int i = 0; i < argc; ++i) prov.command += (i ? " " : "") + std::string(argv[i]);
+    if (!restart.empty()) {
+      auto c = pfsph::io::read_checkpoint(restart);
+      if (c.seed != scene.run.seed)
+        throw std::invalid_argument("checkpoint " + restart + " was written with seed " + std::to_string(c.seed) +
+                                    ", the scene has seed " + std::to_string(scene.run.seed));
+      sim.restore(std::move(c.state));
+      log("restarted from " + restart + " at step " + std::to_string(sim.step_index()));
+    }
+    pfsph::io::RunOutput out(outdir, scene, prov, !restart.empty());
+    Progress progress(quiet);
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    const auto outcome = sim.run({&out, &progress}, &g_stop);
+    if (outcome == pfsph::Simulation::Outcome::interrupted) {
+      std::cerr << "interrupted at step " << sim.step_index() << ": checkpoint written to " << out.checkpoint_path().string()
+                << " (continue with --restart " << out.checkpoint_path().string() << ")" << std::endl;
+      return 130;
+    }
+    std::cerr << "output written to " << outdir.string() << std::endl;
+    return 0;
+  } catch (const pfsph::InvariantViolation& e) {
+    std::cerr << "error: invariant violated: " << e.what()
+              << "\nthe last good state was written (last_good.pfc, last_good.vtu, last_good.csv in the output folder)" << std::endl;
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << std::endl;
+    return 2;
+  }
+}

@@ -1,0 +1,58 @@
+// The one seam between "what the physics is" (model/) and "how pairs are found" (the backends).
+//
+// A backend takes the particle state (positions, the velocities the viscous and noise terms see,
+// ids, kinds), the box, the step's pair context (model/pair.hpp) and the set of enabled effects, and
+// returns per particle: density (eq. 4), pressure (eq. 5), acceleration (eq. 1), the virial sums
+// sum_j r_ij (x) f_ij (diagonal; model.md §10: the virial pressure and the slab stress) and the
+// interaction-potential energy. Solids get zero acceleration (they move only by prescription).
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/particles.hpp"
+#include "model/box.hpp"
+#include "model/effects.hpp"
+#include "model/eos.hpp"
+#include "model/pair.hpp"
+
+namespace pfsph {
+
+struct ForceInput {
+  std::span<const std::uint32_t> id;
+  std::span<const Kind> kind;
+  std::span<const Vec3> x;
+  std::span<const Vec3> v;  ///< predicted fluid velocities (model.md §9) and wall velocities for solids
+  const model::Box& box;
+  const model::Eos& eos;
+  const model::PairContext& pair;
+  model::EffectSet effects;
+  Vec3 gravity = Vec3::Zero();  ///< added to fluid accelerations when effects has gravity
+};
+
+struct ForceOutput {
+  std::vector<double> rho, P;
+  std::vector<Vec3> a;
+  std::vector<Vec3> virial;      ///< per fluid particle: sum_j (r_ij)_k (f_ij)_k, k = x, y, z (f = m dv/dt)
+  std::vector<double> epot;      ///< per fluid particle: its share of the pair potential energy
+  std::uint64_t pairs = 0;       ///< interacting (r < h) ordered pairs evaluated in the force pass
+
+  void resize(std::size_t n);
+};
+
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  virtual std::string name() const = 0;
+  /// Density, EOS and force pass for the given state. Throws on an invalid state (for example two
+  /// particles at the same position), naming the particles.
+  virtual void compute(const ForceInput& in, ForceOutput& out) = 0;
+};
+
+enum class BackendKind { reference, optimized };
+BackendKind parse_backend(const std::string& s);
+const char* to_string(BackendKind k);
+
+}  // namespace pfsph

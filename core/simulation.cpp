@@ -1,0 +1,293 @@
+#include "core/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace pfsph {
+
+namespace {
+
+model::Eos make_eos(const RunConfig& c) {
+  model::EosParams e = c.params.eos;
+  if (!c.params.rho0_explicit) e.rho0 = model::default_rho0(c.params, c.effects);
+  return model::Eos(e);
+}
+
+bool finite(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+
+}  // namespace
+
+Simulation::Simulation(RunConfig cfg, ParticleSet particles, std::unique_ptr<Backend> backend, Logger log)
+    : cfg_(std::move(cfg)), backend_(std::move(backend)), log_(std::move(log)), eos_(make_eos(cfg_)),
+      kernel_(cfg_.params.kernel_constant, cfg_.params.h) {
+  cfg_.box.validate(cfg_.params.h);
+  if (cfg_.effects.noise() && !cfg_.effects.viscosity())
+    throw std::invalid_argument("effects: 'noise' needs 'viscosity' (the random force balances the viscous friction, model.md §7)");
+  if (!(cfg_.params.mu >= 0.0)) throw std::invalid_argument("viscosity must be >= 0");
+  state_.particles = std::move(particles);
+  state_.particles.resize_fields();
+  state_.dt = cfg_.integrator.dt;
+  if (cfg_.settle.steps == 0) state_.settle_end_time = 0.0;
+  sound_speed_ = std::sqrt(eos_.sound_speed_sq(eos_.params().rho0 * (1.0 + 1e-12)));
+  if (!(sound_speed_ > 0.0)) sound_speed_ = std::sqrt(eos_.params().c0_sq);
+}
+
+double Simulation::alpha_deg() const {
+  return scheduled_value(cfg_.schedules, ScheduledParam::alpha, cfg_.params.alpha_deg, state_.step, state_.time);
+}
+double Simulation::g() const {
+  return scheduled_value(cfg_.schedules, ScheduledParam::g, cfg_.params.g, state_.step, state_.time);
+}
+double Simulation::s_sf() const {
+  return scheduled_value(cfg_.schedules, ScheduledParam::s_sf, cfg_.params.s_sf, state_.step, state_.time);
+}
+double Simulation::kT() const {
+  return scheduled_value(cfg_.schedules, ScheduledParam::kT, cfg_.params.kT, state_.step, state_.time);
+}
+Vec3 Simulation::gravity() const { return model::gravity_vector(g(), alpha_deg()); }
+
+model::PairContext Simulation::pair_context(std::uint64_t step, double dt) const {
+  model::PairContext c;
+  c.kernel = kernel_;
+  c.shape = cfg_.params.shape;
+  c.mass = cfg_.params.mass;
+  c.s_ff = cfg_.params.s_ff;
+  c.s_sf = s_sf();
+  c.mu = cfg_.params.mu;
+  c.kT = kT();
+  c.noise = cfg_.params.noise;
+  c.inv_sqrt_dt = dt > 0.0 ? 1.0 / std::sqrt(dt) : 0.0;
+  c.random = model::PairRandom(cfg_.seed, step);
+  return c;
+}
+
+void Simulation::compute_forces(std::uint64_t step, double dt, const std::vector<Vec3>& v) {
+  auto& p = state_.particles;
+  const model::PairContext ctx = pair_context(step, dt);
+  const ForceInput in{p.id, p.kind, p.x, v, cfg_.box, eos_, ctx, cfg_.effects, gravity()};
+  backend_->compute(in, forces_);
+  p.a = forces_.a;
+  p.rho = forces_.rho;
+  p.P = forces_.P;
+}
+
+void Simulation::check_initial_state() const {
+  const auto& p = state_.particles;
+  // Identical positions: sort slots lexicographically by position; equal neighbours are duplicates.
+  std::vector<std::size_t> order(p.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto less = [&](std::size_t a, std::size_t b) {
+    return std::lexicographical_compare(p.x[a].data(), p.x[a].data() + 3, p.x[b].data(), p.x[b].data() + 3);
+  };
+  std::sort(order.begin(), order.end(), less);
+  for (std::size_t k = 1; k < order.size(); ++k) {
+    const auto a = order[k - 1], b = order[k];
+    if (p.x[a] == p.x[b]) {
+      std::ostringstream m;
+      m << "particles " << p.id[a] << " and " << p.id[b] << " start at the same position (" << p.x[a].transpose()
+        << "); close pairs are allowed, identical positions are not (a pair at r = 0 has no direction)";
+      throw std::invalid_argument(m.str());
+    }
+  }
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!finite(p.x[i]) || !finite(p.v[i])) {
+      std::ostringstream m;
+      m << "particle " << p.id[i] << " has a non-finite initial position or velocity";
+      throw std::invalid_argument(m.str());
+    }
+  }
+}
+
+DtBounds Simulation::dt_bounds() const {
+  const auto& p = state_.particles;
+  double rho_min = std::numeric_limits<double>::infinity(), rho_max = 0.0, a_max = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!p.is_fluid(i)) continue;
+    rho_min = std::min(rho_min, p.rho[i]);
+    rho_max = std::max(rho_max, p.rho[i]);
+    a_max = std::max(a_max, p.a[i].norm());
+  }
+  if (!std::isfinite(rho_min)) rho_min = rho_max = eos_.params().rho0;
+  const double c_sq = cfg_.effects.pressure() ? eos_.max_sound_speed_sq(std::min(rho_min, eos_.params().rho0),
+                                                                         std::max(rho_max, eos_.params().rho0))
+                                              : 0.0;
+  return compute_dt_bounds(cfg_.params.h, c_sq, rho_min, cfg_.effects.viscosity() ? cfg_.params.mu : 0.0, a_max);
+}
+
+double Simulation::next_dt() const {
+  if (!cfg_.integrator.adaptive) return cfg_.integrator.dt;
+  return std::min(cfg_.integrator.dt, cfg_.integrator.safety * dt_bounds().min());
+}
+
+void Simulation::initialize() {
+  check_initial_state();
+  auto& p = state_.particles;
+  // Refuse an EOS that has no liquid state where the fluid starts (model.md §4), before any force.
+  {
+    ForceOutput dens;
+    const model::PairContext ctx = pair_context(0, state_.dt);
+    const ForceInput in{p.id, p.kind, p.x, p.v, cfg_.box, eos_, ctx, model::EffectSet{}, Vec3::Zero()};
+    backend_->compute(in, dens);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.is_fluid(i) && !eos_.valid(dens.rho[i])) {
+        std::ostringstream m;
+        m << "equation of state '" << model::to_string(eos_.params().kind) << "' has no liquid state at the initial density "
+          << dens.rho[i] << " of particle " << p.id[i] << " (valid: " << eos_.valid_range()
+          << "); the paper's literal van der Waals parameters (b rho/m >= 1) cannot describe this fluid, see docs/paper-departures.md";
+        throw std::invalid_argument(m.str());
+      }
+    }
+  }
+  v_pred_ = p.v;
+  compute_forces(0, state_.dt, v_pred_);
+  state_.dt = next_dt();
+  const DtBounds b = dt_bounds();
+  if (!cfg_.integrator.adaptive && state_.dt > b.min()) {
+    std::ostringstream m;
+    m << "integrator.dt = " << state_.dt << " exceeds the " << b.limiting()
+      << "; lower dt, use integrator.adaptive = true, or set integrator.force = true to run anyway";
+    if (!cfg_.integrator.force) throw std::invalid_argument(m.str());
+    if (log_) log_("warning: " + m.str() + " (forced)");
+  }
+  check_invariants();
+  initialized_ = true;
+}
+
+void Simulation::restore(RunState s) {
+  if (s.particles.size() != state_.particles.size())
+    throw std::invalid_argument("checkpoint holds " + std::to_string(s.particles.size()) + " particles, the scene " +
+                                std::to_string(state_.particles.size()));
+  state_ = std::move(s);
+  // Densities, pressures and accelerations come with the checkpoint; the per-pair outputs (virial,
+  // potential) are diagnostics only and are refreshed by the next step.
+  forces_.resize(state_.particles.size());
+  forces_.rho = state_.particles.rho;
+  forces_.P = state_.particles.P;
+  forces_.a = state_.particles.a;
+  initialized_ = true;
+}
+
+void Simulation::step() {
+  auto& p = state_.particles;
+  const double dt = state_.dt;
+  const double lambda = cfg_.integrator.lambda;
+  const std::size_t n = p.size();
+  v_pred_.resize(n);
+  // Kick, drift (model.md §9): v_half = v + dt/2 a; x += dt v_half; v~ = v + lambda dt a.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.is_fluid(i)) {
+      const Vec3 v_half = p.v[i] + 0.5 * dt * p.a[i];
+      v_pred_[i] = p.v[i] + lambda * dt * p.a[i];
+      p.v[i] = v_half;
+    } else {
+      v_pred_[i] = p.v[i];  // walls move rigidly with their prescribed velocity
+    }
+    p.x[i] += dt * p.v[i];
+    cfg_.box.wrap(p.x[i], p.image[i]);
+  }
+  const std::uint64_t next = state_.step + 1;
+  compute_forces(next, dt, v_pred_);
+  // Kick: v = v_half + dt/2 a(x, v~).
+  const bool damp = state_.step < cfg_.settle.steps && cfg_.settle.damping > 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!p.is_fluid(i)) continue;
+    p.v[i] += 0.5 * dt * p.a[i];
+    if (damp) p.v[i] *= (1.0 - cfg_.settle.damping);
+  }
+  state_.step = next;
+  state_.time += dt;
+  if (cfg_.settle.steps > 0 && state_.step == cfg_.settle.steps) {
+    state_.settle_end_time = state_.time;
+    if (log_) log_("settling ended at step " + std::to_string(state_.step) + ", t = " + std::to_string(state_.time));
+  }
+  check_invariants();
+  state_.dt = next_dt();
+}
+
+void Simulation::check_invariants() {
+  const auto& p = state_.particles;
+  const auto fail = [&](std::size_t i, const std::string& what) {
+    std::ostringstream m;
+    m << "step " << state_.step << " (t = " << state_.time << "): particle " << p.id[i] << " " << what;
+    throw InvariantViolation(m.str(), state_.step, p.id[i]);
+  };
+  double vmax = 0.0;
+  std::size_t imax = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!p.is_fluid(i)) continue;
+    if (!finite(p.x[i])) fail(i, "has a non-finite position");
+    if (!finite(p.v[i])) fail(i, "has a non-finite velocity");
+    if (!finite(p.a[i])) fail(i, "has a non-finite acceleration");
+    if (!std::isfinite(p.rho[i]) || !(p.rho[i] > 0.0)) fail(i, "has density " + std::to_string(p.rho[i]) + " (must be > 0)");
+    if (!eos_.valid(p.rho[i]))
+      fail(i, "has density " + std::to_string(p.rho[i]) + " outside the equation of state's range " + eos_.valid_range());
+    for (const auto& w : cfg_.walls) {
+      const double z0 = w.z_lo + w.velocity[2] * state_.time, z1 = w.z_hi + w.velocity[2] * state_.time;
+      const Vec3& xi = p.x[i];
+      if (xi[2] > z0 && xi[2] < z1 && xi[0] >= w.x_lo && xi[0] < w.x_hi && xi[1] >= w.y_lo && xi[1] < w.y_hi) {
+        std::ostringstream m;
+        m << "entered wall '" << w.name << "' (z = " << p.x[i][2] << ", the solid spans " << z0 << " .. " << z1 << ")";
+        fail(i, m.str());
+      }
+    }
+    const double s = p.v[i].norm();
+    if (s > vmax) { vmax = s; imax = i; }
+  }
+  const double mach = sound_speed_ > 0.0 ? vmax / sound_speed_ : 0.0;
+  if (mach > cfg_.mach_warning && mach > 1.25 * mach_warned_) {
+    mach_warned_ = mach;
+    if (log_) {
+      std::ostringstream m;
+      m << "warning: step " << state_.step << ": Mach number max|v|/c = " << mach << " (particle " << p.id[imax]
+        << ") exceeds " << cfg_.mach_warning << "; weak compressibility no longer holds";
+      log_(m.str());
+    }
+  }
+}
+
+bool Simulation::done() const {
+  if (cfg_.end_time) return state_.step >= cfg_.settle.steps && state_.settle_end_time >= 0.0 &&
+                            state_.time >= state_.settle_end_time + *cfg_.end_time - 1e-12 * state_.dt;
+  return state_.step >= total_steps();
+}
+
+std::uint64_t Simulation::total_steps() const { return cfg_.end_time ? 0 : cfg_.settle.steps + cfg_.steps; }
+
+Observables Simulation::observe() const {
+  return measure(state_.particles, forces_, cfg_.box, eos_, cfg_.params.mass, gravity(), cfg_.effects.gravity(),
+                 sound_speed_);
+}
+
+Simulation::Outcome Simulation::run(const std::vector<Observer*>& observers, const std::atomic<bool>* stop) {
+  if (!initialized_) initialize();
+  for (auto* o : observers) o->on_start(*this);
+  RunState last_good;
+  while (!done()) {
+    if (stop && stop->load()) {
+      for (auto* o : observers) o->on_abort(*this, "interrupted by a signal");
+      return Outcome::interrupted;
+    }
+    last_good.step = state_.step;
+    last_good.time = state_.time;
+    last_good.dt = state_.dt;
+    last_good.settle_end_time = state_.settle_end_time;
+    last_good.particles = state_.particles;  // O(N) copy; the step itself costs O(N * neighbours)
+    try {
+      step();
+    } catch (const InvariantViolation& e) {
+      state_ = std::move(last_good);  // the last good state, exactly as it was (restartable)
+      forces_.rho = state_.particles.rho;
+      forces_.P = state_.particles.P;
+      forces_.a = state_.particles.a;
+      for (auto* o : observers) o->on_abort(*this, e.what());
+      throw;
+    }
+    for (auto* o : observers) o->on_step(*this);
+  }
+  for (auto* o : observers) o->on_finish(*this);
+  return Outcome::finished;
+}
+
+}  // namespace pfsph

@@ -1,0 +1,123 @@
+// The time loop: density -> EOS -> forces (one backend call), kick-drift-kick integration, guards,
+// observers. It reads like the algorithm of model.md §9.
+#pragma once
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/backend.hpp"
+#include "core/observables.hpp"
+#include "core/particles.hpp"
+#include "core/run_config.hpp"
+#include "core/timestep.hpp"
+#include "model/eos.hpp"
+
+namespace pfsph {
+
+/// A run stopped because the state broke an invariant (NaN, a density outside the EOS's range, a
+/// fluid particle inside a wall). The message names the step, the particle and the quantity.
+class InvariantViolation : public std::runtime_error {
+ public:
+  InvariantViolation(const std::string& what, std::uint64_t step, std::uint32_t id)
+      : std::runtime_error(what), step_(step), id_(id) {}
+  std::uint64_t step() const { return step_; }
+  std::uint32_t particle() const { return id_; }
+
+ private:
+  std::uint64_t step_;
+  std::uint32_t id_;
+};
+
+/// Everything needed to continue a run bit for bit (model.md §9; style.md 13).
+struct RunState {
+  std::uint64_t step = 0;
+  double time = 0.0;
+  double dt = 0.0;
+  double settle_end_time = -1.0;  ///< time at which settling ended (-1: not yet / none)
+  ParticleSet particles;
+};
+
+class Simulation;
+
+/// Outputs hook in here; the core knows nothing about files.
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  virtual void on_start(const Simulation&) {}
+  virtual void on_step(const Simulation&) {}
+  virtual void on_finish(const Simulation&) {}
+  /// The run is stopping early: `reason` says why; the simulation holds the last good state.
+  virtual void on_abort(const Simulation&, const std::string& /*reason*/) {}
+};
+
+class Simulation {
+ public:
+  using Logger = std::function<void(const std::string&)>;
+
+  Simulation(RunConfig cfg, ParticleSet particles, std::unique_ptr<Backend> backend, Logger log = {});
+
+  /// Validates the state (identical positions, the EOS's range), computes the first forces and checks
+  /// dt against the stability bounds. Called by run(); public for tests and `pfsph check`.
+  void initialize();
+  /// Continues from a checkpointed state instead of initialising (no force recomputation).
+  void restore(RunState s);
+
+  /// One step of model.md §9. Throws InvariantViolation (state is then the broken one).
+  void step();
+
+  enum class Outcome { finished, interrupted };
+  /// Runs to the end (settling, then the measured steps). `stop` (may be null) is polled every step;
+  /// when it becomes true, observers get on_abort("interrupted") and the run returns `interrupted`.
+  /// On an invariant violation the state is rolled back to the last good step, observers get
+  /// on_abort(message), and the InvariantViolation is rethrown.
+  Outcome run(const std::vector<Observer*>& observers, const std::atomic<bool>* stop = nullptr);
+
+  bool done() const;
+  std::uint64_t total_steps() const;  ///< settle + measured steps (0 when the run ends by time)
+
+  const RunConfig& config() const { return cfg_; }
+  const ParticleSet& particles() const { return state_.particles; }
+  const RunState& state() const { return state_; }
+  const ForceOutput& forces() const { return forces_; }
+  const model::Eos& eos() const { return eos_; }
+  const Backend& backend() const { return *backend_; }
+  std::uint64_t step_index() const { return state_.step; }
+  double time() const { return state_.time; }
+  double dt() const { return state_.dt; }
+  bool settling() const { return state_.step < cfg_.settle.steps; }
+  double settle_end_time() const { return state_.settle_end_time; }
+  /// Current values of the scheduled parameters.
+  double alpha_deg() const;
+  double g() const;
+  double s_sf() const;
+  double kT() const;
+  Vec3 gravity() const;
+  double sound_speed() const { return sound_speed_; }
+  DtBounds dt_bounds() const;
+  Observables observe() const;
+
+ private:
+  model::PairContext pair_context(std::uint64_t step, double dt) const;
+  void compute_forces(std::uint64_t step, double dt, const std::vector<Vec3>& v_pred);
+  void check_invariants();
+  void check_initial_state() const;
+  double next_dt() const;
+
+  RunConfig cfg_;
+  RunState state_;
+  std::unique_ptr<Backend> backend_;
+  Logger log_;
+  model::Eos eos_;
+  model::QuinticKernel kernel_;
+  ForceOutput forces_;
+  std::vector<Vec3> v_pred_;
+  double sound_speed_ = 0.0;
+  double mach_warned_ = 0.0;
+  bool initialized_ = false;
+};
+
+}  // namespace pfsph

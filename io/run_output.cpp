@@ -1,0 +1,167 @@
+#include "io/run_output.hpp"
+
+#include <cstdio>
+#include <iomanip>
+#include <regex>
+#include <sstream>
+
+#include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
+#include "io/csv.hpp"
+#include "pfsph_version.hpp"
+
+namespace pfsph::io {
+
+namespace fs = std::filesystem;
+
+std::string build_version() { return PFSPH_GIT_DESCRIBE; }
+std::string build_description() { return std::string(PFSPH_BUILD_TYPE) + ", " + PFSPH_COMPILER; }
+
+std::string Provenance::text() const {
+  std::ostringstream s;
+  s << "pfsph version: " << version << "\nbuild: " << build_type << "\nbackend: " << backend << "\nthreads: " << threads
+    << "\nscene: " << scene_file << "\nseed: " << seed << "\ncommand: " << command << "\nstarted (UTC): " << started << "\n";
+  return s.str();
+}
+
+namespace {
+
+std::string frame_name(std::uint64_t step) {
+  char b[32];
+  std::snprintf(b, sizeof b, "frame_%09llu", static_cast<unsigned long long>(step));
+  return b;
+}
+
+const char* kSeriesHeader =
+    "step,time,dt,phase,E_kin,E_int,E_pair,E_grav,E_total,px,py,pz,com_x,com_y,com_z,front,rho_min,rho_max,"
+    "max_speed,mach,alpha,g,s_sf,kT";
+
+}  // namespace
+
+RunOutput::RunOutput(fs::path dir, const Scene& scene, Provenance prov, bool restarted)
+    : dir_(std::move(dir)), scene_(scene), prov_(std::move(prov)), restarted_(restarted) {}
+
+std::string RunOutput::header() const { return prov_.text(); }
+
+void RunOutput::on_start(const Simulation& sim) {
+  fs::create_directories(dir_ / "frames");
+  if (scene_.output.csv_particles) fs::create_directories(dir_ / "csv");
+  const auto& p = sim.particles();
+  moving_.clear();
+  static_solids_.clear();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!p.is_fluid(i) && p.v[i].isZero(0.0)) static_solids_.push_back(i);
+    else moving_.push_back(i);
+  }
+  write_atomically(dir_ / "run.toml", [&](std::ostream& o) {
+    std::istringstream h(header());
+    for (std::string l; std::getline(h, l);) o << "# " << l << "\n";
+    for (const auto& w : scene_.warnings) o << "# warning: " << w << "\n";
+    o << resolved_toml(scene_);
+  });
+  if (scene_.output.vtu && !static_solids_.empty() && !fs::exists(dir_ / "frames" / "walls.vtu"))
+    write_vtu(dir_ / "frames" / "walls.vtu", p, static_solids_, header() + "static walls");
+
+  // Series: a restart keeps the rows up to the checkpoint's step and continues after them.
+  const fs::path series = dir_ / "series.csv";
+  if (restarted_ && fs::exists(series)) {
+    std::ifstream in(series);
+    std::ostringstream kept;
+    for (std::string l; std::getline(in, l);) {
+      if (l.empty() || l[0] == '#' || l.rfind("step,", 0) == 0) { kept << l << "\n"; continue; }
+      if (std::stoull(l.substr(0, l.find(','))) <= sim.step_index()) kept << l << "\n";
+    }
+    write_atomically(series, [&](std::ostream& o) { o << kept.str(); });
+    series_.open(series, std::ios::app);
+    // PVD: keep the frames up to the checkpoint's step.
+    std::ifstream pv(dir_ / "particles.pvd");
+    const std::regex re("timestep=\"([^\"]+)\" group=\"\" part=\"([0-9]+)\" file=\"([^\"]+)\"");
+    for (std::string l; std::getline(pv, l);) {
+      std::smatch m;
+      if (!std::regex_search(l, m, re)) continue;
+      const std::string f = m[3];
+      const auto pos = f.find("frame_");
+      if (pos != std::string::npos && std::stoull(f.substr(pos + 6, 9)) > sim.step_index()) continue;
+      pvd_.push_back({std::stod(m[1]), std::stoi(m[2]), f});
+    }
+  } else {
+    series_.open(series, std::ios::trunc);
+    std::istringstream h(header());
+    for (std::string l; std::getline(h, l);) series_ << "# " << l << "\n";
+    series_ << kSeriesHeader << "\n";
+    write_series_row(sim);
+    write_frame(sim);
+  }
+  if (!series_) throw std::runtime_error("cannot write " + series.string());
+}
+
+void RunOutput::write_series_row(const Simulation& sim) {
+  const Observables o = sim.observe();
+  series_ << std::setprecision(12) << sim.step_index() << ',' << sim.time() << ',' << sim.dt() << ','
+          << (sim.settling() ? "settle" : "run") << ',' << o.kinetic << ',' << o.internal << ',' << o.interaction << ','
+          << o.gravitational << ',' << o.total << ',' << o.momentum[0] << ',' << o.momentum[1] << ',' << o.momentum[2] << ','
+          << o.com[0] << ',' << o.com[1] << ',' << o.com[2] << ',' << o.front << ',' << o.rho_min << ',' << o.rho_max << ','
+          << o.max_speed << ',' << o.mach << ',' << sim.alpha_deg() << ',' << sim.g() << ',' << sim.s_sf() << ',' << sim.kT()
+          << '\n';
+  series_.flush();
+}
+
+void RunOutput::write_frame(const Simulation& sim) {
+  if (last_frame_step_ == sim.step_index()) return;
+  last_frame_step_ = sim.step_index();
+  const std::string name = frame_name(sim.step_index());
+  const std::string comment = header() + "step: " + std::to_string(sim.step_index()) + "\ntime: " + std::to_string(sim.time());
+  if (scene_.output.vtu) {
+    write_vtu(dir_ / "frames" / (name + ".vtu"), sim.particles(), moving_, comment);
+    pvd_.push_back({sim.time(), 0, "frames/" + name + ".vtu"});
+    std::vector<PvdEntry> all;
+    for (const auto& e : pvd_) {
+      all.push_back(e);
+      if (!static_solids_.empty()) all.push_back({e.time, 1, "frames/walls.vtu"});
+    }
+    write_pvd(dir_ / "particles.pvd", all);
+  }
+  if (scene_.output.csv_particles)
+    write_atomically(dir_ / "csv" / (name + ".csv"),
+                     [&](std::ostream& o) { write_particles_csv(o, sim.particles(), comment); });
+}
+
+void RunOutput::write_checkpoint_now(const Simulation& sim, const fs::path& path) const {
+  Checkpoint c;
+  c.state = sim.state();
+  c.seed = sim.config().seed;
+  c.scene = header() + resolved_toml(scene_);
+  write_checkpoint(path, c);
+}
+
+void RunOutput::on_step(const Simulation& sim) {
+  const auto s = sim.step_index();
+  if (s % scene_.output.series_every == 0) write_series_row(sim);
+  if (scene_.output.every > 0 && s % scene_.output.every == 0) write_frame(sim);
+  if (scene_.output.checkpoint_every > 0 && s % scene_.output.checkpoint_every == 0)
+    write_checkpoint_now(sim, checkpoint_path());
+}
+
+void RunOutput::on_finish(const Simulation& sim) {
+  if (sim.step_index() % scene_.output.series_every != 0) write_series_row(sim);
+  write_frame(sim);
+  write_checkpoint_now(sim, checkpoint_path());
+  series_.flush();
+}
+
+void RunOutput::on_abort(const Simulation& sim, const std::string& reason) {
+  series_.flush();
+  if (reason == "interrupted by a signal") {
+    write_checkpoint_now(sim, checkpoint_path());
+    return;
+  }
+  write_checkpoint_now(sim, dir_ / "last_good.pfc");
+  write_vtu(dir_ / "last_good.vtu", sim.particles(), moving_, header() + "last good state before: " + reason);
+  write_atomically(dir_ / "last_good.csv", [&](std::ostream& o) { write_particles_csv(o, sim.particles(), header()); });
+  write_atomically(dir_ / "failure.txt", [&](std::ostream& o) {
+    o << reason << "\nThe last good state (step " << sim.step_index() << ") is in last_good.pfc (restartable with --restart), "
+      << "last_good.vtu and last_good.csv.\n";
+  });
+}
+
+}  // namespace pfsph::io

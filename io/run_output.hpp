@@ -1,0 +1,66 @@
+// The files of a run, as an Observer of the time loop. In the output folder:
+//   run.toml          the resolved scene, preceded by the provenance as comments
+//   series.csv        one row of observables every output.series_every steps
+//   particles.pvd     time index of the frames (ParaView opens this)
+//   frames/walls.vtu  static solid particles, written once and listed beside every frame
+//   frames/frame_NNNNNNNNN.vtu   fluid (and moving solid) particles every output.every steps
+//   csv/frame_NNNNNNNNN.csv      the same as CSV when output.csv_particles
+//   checkpoint.pfc    the latest checkpoint (cadence output.checkpoint_every, the end, a signal)
+//   last_good.{pfc,vtu,csv} and failure.txt when an invariant broke
+// Every file is written atomically; series.csv is appended and flushed row by row.
+#pragma once
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "core/simulation.hpp"
+#include "io/scene.hpp"
+#include "io/vtu.hpp"
+
+namespace pfsph::io {
+
+struct Provenance {
+  std::string version;     ///< git describe of the source
+  std::string build_type;  ///< CMake build type and compiler
+  std::string backend;
+  int threads = 1;
+  std::string scene_file;
+  std::string command;     ///< the command line
+  std::string started;     ///< UTC time
+  std::uint64_t seed = 0;
+  std::string text() const;  ///< "key: value" lines
+};
+
+/// Version string of this build (git describe at build time) and build description.
+std::string build_version();
+std::string build_description();
+
+class RunOutput final : public Observer {
+ public:
+  RunOutput(std::filesystem::path dir, const Scene& scene, Provenance prov, bool restarted);
+  void on_start(const Simulation& sim) override;
+  void on_step(const Simulation& sim) override;
+  void on_finish(const Simulation& sim) override;
+  void on_abort(const Simulation& sim, const std::string& reason) override;
+
+  const std::filesystem::path& dir() const { return dir_; }
+  std::filesystem::path checkpoint_path() const { return dir_ / "checkpoint.pfc"; }
+  void write_checkpoint_now(const Simulation& sim, const std::filesystem::path& path) const;
+
+ private:
+  void write_frame(const Simulation& sim);
+  void write_series_row(const Simulation& sim);
+  std::string header() const;
+
+  std::filesystem::path dir_;
+  const Scene& scene_;
+  Provenance prov_;
+  bool restarted_;
+  std::ofstream series_;
+  std::vector<PvdEntry> pvd_;
+  std::vector<std::size_t> moving_, static_solids_;
+  std::uint64_t last_frame_step_ = static_cast<std::uint64_t>(-1);
+};
+
+}  // namespace pfsph::io

@@ -1,0 +1,86 @@
+// Scene files (TOML). A scene describes the domain, the particles (generators), the physics
+// parameters and effects, the integrator, schedules, settling, run length, outputs and the seed.
+// Every key is listed with its type, unit, default and model.md section in scene_keys(); that table
+// is also what validates a file (an unknown key is an error naming it) and what
+// `pfsph keys` prints as docs/scene-keys.md.
+#pragma once
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/particles.hpp"
+#include "core/run_config.hpp"
+
+namespace pfsph::io {
+
+/// A scene that cannot be used; the message names the file, the key and what was expected.
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class Lattice { fcc, sc };
+
+/// One particle generator of a scene ([[particles]] table).
+struct GeneratorSpec {
+  std::string type;  ///< block, drop, plate, film, csv
+  Kind kind = Kind::fluid;
+  Lattice lattice = Lattice::fcc;
+  double spacing = 0.0;  ///< lattice constant (fcc cube side or sc spacing); 0 = from n0/mass
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  ///< block/film/plate extent (plate, film: x-y only)
+  bool has_extent = false;
+  Vec3 centre = Vec3::Zero();
+  double radius = 0.0;
+  double surface = 0.0;     ///< plate: height of the wall surface; film: the surface it lies on
+  std::string side = "below";  ///< plate: solid below or above the surface
+  int layers = 0;           ///< plate: solid layers (0 = enough for >= 4 layers and >= h)
+  double thickness = 0.0;   ///< film
+  Vec3 velocity = Vec3::Zero();
+  std::string file;         ///< csv
+};
+
+struct OutputSpec {
+  std::uint64_t every = 0;         ///< VTU frame every N steps (0: first and last only)
+  std::uint64_t series_every = 1;  ///< time-series row every N steps
+  bool vtu = true;
+  bool csv_particles = false;
+  std::uint64_t checkpoint_every = 0;  ///< 0: only at the end and on a signal
+};
+
+struct Scene {
+  std::filesystem::path file;
+  std::string name, description;
+  RunConfig run;
+  std::vector<GeneratorSpec> generators;
+  OutputSpec output;
+  std::optional<double> s_sf_ratio;  ///< s_sf given as a ratio to s_ff
+  std::vector<std::string> warnings;  ///< things worth knowing that do not stop a run
+};
+
+/// A documented scene key: section ("physics", "particles.drop", ...), key, type, unit, default,
+/// where the value comes from (model.md section) and what it means.
+struct KeyDoc {
+  std::string section, key, type, unit, default_value, source, meaning;
+};
+const std::vector<KeyDoc>& scene_keys();
+/// docs/scene-keys.md, generated from scene_keys().
+std::string scene_keys_markdown();
+
+/// Parses and validates a scene file; `overrides` are "dotted.key=value" strings (--set).
+Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+/// The same from text (tests); `name` stands for the file name in messages.
+Scene parse_scene(const std::string& text, const std::string& name, const std::vector<std::string>& overrides = {},
+                  const std::filesystem::path& base_dir = ".");
+
+/// The resolved scene as TOML (every parameter with the value used), for provenance and `pfsph check`.
+std::string resolved_toml(const Scene& s);
+
+/// Builds the particles; adds one WallRegion per plate to s.run.walls. Throws SceneError.
+ParticleSet build_particles(Scene& s);
+
+/// Lattice constant from density: fcc cube side (4 m/n0)^(1/3), sc spacing (m/n0)^(1/3).
+double default_spacing(Lattice l, double n0, double mass);
+
+}  // namespace pfsph::io

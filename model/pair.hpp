@@ -1,0 +1,97 @@
+// What one pair (i, j) contributes to dv_i/dt: the pair terms of eq. (1), written once and called by
+// every backend (reference/ and optimized/ differ only in how they find pairs).
+//
+//   pressure   - sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2) W'(r) e_ij                         eq. (1)
+//   viscosity  + sum_j m_j (mu_i + mu_j)/(rho_i rho_j) W'(r)/r v_ij                         eq. (2), Morris
+//   cohesion/  + (1/m_i) sum_j s_ij phi(r) e_ij   (s_ff fluid-fluid, s_sf fluid-solid)      eq. (3)
+//   adhesion
+//   noise      + (1/m_i) sum_j f^R_ij                                                       eq. (15)-(16)
+//       consistent: f^R_ij = sqrt(-4 kT mu m_i m_j W'/(rho_i rho_j r)) xi_ij / sqrt(dt)
+//       paper:      f^R_ij = sqrt(-8 kT mu W'/(rho_i rho_j r)) dW_ij e_ij / sqrt(dt)
+//                   (dW: traceless symmetric part of a 3x3 standard-normal matrix)
+//
+// Walls (model.md §8): for a solid j the solid mirrors i: rho_j := rho_i, P_j := P_i, mu_j := mu, and
+// v_j is the wall's velocity. Solid-solid pairs are never evaluated.
+// Every term is antisymmetric bit for bit: swapping i and j negates r_ij, e_ij, v_ij and xi_ij exactly
+// and every scalar factor is a symmetric expression (a + b, a * b), so force(i,j) == -force(j,i).
+#pragma once
+#include <cmath>
+#include <cstdint>
+
+#include "model/interaction.hpp"
+#include "model/kernel.hpp"
+#include "model/noise.hpp"
+#include "model/params.hpp"
+#include "model/vec.hpp"
+
+namespace pfsph::model {
+
+/// Step-constant inputs shared by all pairs.
+struct PairContext {
+  QuinticKernel kernel;
+  InteractionShape shape;
+  double mass = 1.0;
+  double s_ff = 0.18, s_sf = 0.0;
+  double mu = 0.1;
+  double kT = 0.0;
+  NoiseVariant noise = NoiseVariant::consistent;
+  double inv_sqrt_dt = 0.0;  ///< 1/sqrt(dt) of the step the noise is drawn for
+  PairRandom random{0, 0};   ///< keyed by (seed, step)
+};
+
+/// One side of a pair as the pair function sees it.
+struct PairSide {
+  const Vec3& v;  ///< velocity (predicted velocity for fluid, wall velocity for solid)
+  double rho, P;
+  std::uint32_t id;
+};
+
+/// dv_i/dt due to j, for 0 < r < h (callers guarantee r < h; r = 0 is refused at start).
+/// E is EffectSet (run-time) or StaticEffects<mask> (compile-time): the same body serves both.
+template <class E>
+inline Vec3 pair_acceleration(const E& eff, const PairContext& c, const Vec3& rij, double r, const PairSide& i,
+                              const PairSide& j, bool j_solid) {
+  const double rho_j = j_solid ? i.rho : j.rho;  // wall mirror, §8
+  const double P_j = j_solid ? i.P : j.P;
+  const double m = c.mass;
+  const Vec3 e = rij / r;
+  const double dW = c.kernel.dW(r);
+  Vec3 a = Vec3::Zero();
+
+  if (eff.pressure()) a -= m * (i.P / (i.rho * i.rho) + P_j / (rho_j * rho_j)) * dW * e;
+
+  if (eff.viscosity()) a += m * (2.0 * c.mu) / (i.rho * rho_j) * (dW / r) * (i.v - j.v);
+
+  if (j_solid ? eff.adhesion() : eff.cohesion()) a += ((j_solid ? c.s_sf : c.s_ff) * phi(r, c.shape) / m) * e;
+
+  if (eff.noise()) {
+    // Pair orientation: xi is drawn for (min id, max id) and used with + on the smaller id's side.
+    const double sign = i.id < j.id ? 1.0 : -1.0;
+    const double friction = -dW / (i.rho * rho_j * r);  // >= 0
+    if (c.noise == NoiseVariant::consistent) {
+      const auto n = c.random.normals4(i.id, j.id);
+      const double amp = std::sqrt(4.0 * c.kT * c.mu * m * m * friction) * c.inv_sqrt_dt;
+      a += (sign * amp / m) * Vec3(n[0], n[1], n[2]);
+    } else {
+      const auto n0 = c.random.normals4(i.id, j.id, 0);
+      const auto n1 = c.random.normals4(i.id, j.id, 1);
+      const auto n2 = c.random.normals4(i.id, j.id, 2);
+      Eigen::Matrix3d w;
+      w << n0[0], n0[1], n0[2], n0[3], n1[0], n1[1], n1[2], n1[3], n2[0];
+      Eigen::Matrix3d s = 0.5 * (w + w.transpose());
+      s -= (s.trace() / 3.0) * Eigen::Matrix3d::Identity();
+      const double amp = std::sqrt(8.0 * c.kT * c.mu * friction) * c.inv_sqrt_dt;
+      a += (amp / m) * (s * e);  // e_ji = -e_ij makes this antisymmetric without a sign
+    }
+  }
+  return a;
+}
+
+/// Potential energy of the pair's interaction force (s Phi(r)), for energy bookkeeping.
+template <class E>
+inline double pair_potential(const E& eff, const PairContext& c, double r, bool j_solid) {
+  if (j_solid ? !eff.adhesion() : !eff.cohesion()) return 0.0;
+  return (j_solid ? c.s_sf : c.s_ff) * phi_potential(r, c.shape);
+}
+
+}  // namespace pfsph::model

@@ -1,0 +1,57 @@
+// The resolved physical parameters of a run (model.md §13 gives the defaults). Units are model units:
+// length h, mass m (particle mass 1), time from c0 = 1 (see docs/units.md).
+#pragma once
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "model/effects.hpp"
+#include "model/eos.hpp"
+#include "model/interaction.hpp"
+#include "model/kernel.hpp"
+#include "model/vec.hpp"
+
+namespace pfsph::model {
+
+enum class NoiseVariant { consistent, paper };
+
+inline NoiseVariant parse_noise_variant(const std::string& s) {
+  if (s == "consistent") return NoiseVariant::consistent;
+  if (s == "paper") return NoiseVariant::paper;
+  throw std::invalid_argument("unknown noise variant '" + s + "' (expected 'consistent' or 'paper')");
+}
+inline const char* to_string(NoiseVariant v) { return v == NoiseVariant::consistent ? "consistent" : "paper"; }
+
+struct ModelParams {
+  double h = 1.0;      ///< kernel support (fixed at 1 in this model, §1)
+  double mass = 1.0;   ///< particle mass (1; operator tests scale it as n0 dx^3)
+  double n0 = 39.2;    ///< reference density, mass/h^3 (number density n0/mass)
+  KernelConstant kernel_constant = KernelConstant::exact;
+  EosParams eos;           ///< eos.rho0 is resolved by resolve_rho0() unless rho0_explicit
+  bool rho0_explicit = false;
+  double s_ff = 0.18;      ///< fluid-fluid interaction strength (eq. 3)
+  double s_sf = 0.0;       ///< fluid-solid interaction strength (eq. 3)
+  double mu = 0.1;         ///< dynamic viscosity (eq. 2), mass/(h time)
+  double g = 0.0;          ///< gravity magnitude, h/time^2
+  double alpha_deg = 0.0;  ///< plate inclination against the horizontal, degrees (§8)
+  NoiseVariant noise = NoiseVariant::consistent;
+  double kT = 0.0;         ///< thermal energy kT* of the noise (eq. 16), mass h^2/time^2
+  InteractionShape shape;  ///< A, h1, B, h2 of eq. (3)
+};
+
+/// g = |g| (sin a, 0, -cos a): the plate stays in the x-y plane and gravity turns (+x is downhill).
+inline Vec3 gravity_vector(double g, double alpha_deg) {
+  const double a = alpha_deg * std::numbers::pi / 180.0;
+  return Vec3(g * std::sin(a), 0.0, -g * std::cos(a));
+}
+
+/// rho0 of model.md §4: with cohesion, the liquid settles with its cohesive (negative) pair pressure
+/// balanced by the EOS: rho0 = n0 + P_pair(n0/m) s_ff / c0^2 (P_pair ~ -8.05 at n = 39.2).
+inline double default_rho0(const ModelParams& p, const EffectSet& e) {
+  if (!e.cohesion()) return p.n0;
+  // The van der Waals option uses the same rho0 as the linear law (its rho_s is derived from rho0).
+  return p.n0 + pair_pressure_coefficient(p.n0 / p.mass, p.shape) * p.s_ff / p.eos.c0_sq;
+}
+
+}  // namespace pfsph::model
