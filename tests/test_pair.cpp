@@ -1,0 +1,189 @@
+// Pair terms (eq. 1-3, 15-16): antisymmetry of every term bit for bit, the wall mirror, disabled
+// effects contribute exactly nothing, momentum conservation in a closed periodic box, the minimum
+// image and the r < h convention.
+#define BOOST_TEST_MODULE pair
+#include <boost/test/unit_test.hpp>
+
+#include "model/pair.hpp"
+#include "reference/reference_backend.hpp"
+#include "tests/helpers.hpp"
+
+using namespace pfsph;
+using namespace pfsph::model;
+
+namespace {
+
+PairContext context(double kT = 1e-4) {
+  PairContext c;
+  c.s_ff = 0.18;
+  c.s_sf = 0.09;
+  c.mu = 0.1;
+  c.kT = kT;
+  c.inv_sqrt_dt = 1.0 / std::sqrt(0.04);
+  c.random = PairRandom(12345, 77);
+  return c;
+}
+
+const EffectSet all = EffectSet(0b111111);
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(every_term_is_antisymmetric_bit_for_bit) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-0.55, 0.55);
+  for (auto variant : {NoiseVariant::consistent, NoiseVariant::paper}) {
+    PairContext c = context();
+    c.noise = variant;
+    for (int trial = 0; trial < 200; ++trial) {
+      const Vec3 xi(u(rng), u(rng), u(rng)), xj(u(rng), u(rng), u(rng));
+      const Vec3 vi(u(rng), u(rng), u(rng)), vj(u(rng), u(rng), u(rng));
+      Box box;
+      box.hi = Vec3::Constant(5.0);
+      const Vec3 rij = box.displacement(xi, xj), rji = box.displacement(xj, xi);
+      const double r = rij.norm();
+      if (r >= 1.0) continue;
+      const PairSide si{vi, 38.0 + u(rng), 0.5 + u(rng), 4}, sj{vj, 39.0 + u(rng), 0.7 + u(rng), 9};
+      for (std::uint8_t mask = 0; mask < 64; ++mask) {
+        const EffectSet e(mask);
+        const Vec3 aij = pair_acceleration(e, c, rij, r, si, sj, false);
+        const Vec3 aji = pair_acceleration(e, c, rji, rji.norm(), sj, si, false);
+        BOOST_TEST_REQUIRE((aij == -aji), "mask " << int(mask) << ": " << aij.transpose() << " vs " << aji.transpose());
+      }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(disabled_effects_contribute_exactly_zero) {
+  const PairContext c = context();
+  const Vec3 rij(0.3, -0.2, 0.1), vi(0.1, 0, 0), vj(0, 0.2, 0);
+  const PairSide si{vi, 38.0, 0.5, 1}, sj{vj, 39.0, 0.7, 2};
+  BOOST_TEST(pair_acceleration(EffectSet{}, c, rij, rij.norm(), si, sj, false).isZero(0.0));
+  // Each effect alone adds its own term; the sum of the singles equals all together (linearity),
+  // and the gravity bit adds nothing to a pair.
+  Vec3 sum = Vec3::Zero();
+  for (Effect e : all_effects) sum += pair_acceleration(EffectSet{}.with(e), c, rij, rij.norm(), si, sj, false);
+  const Vec3 together = pair_acceleration(all, c, rij, rij.norm(), si, sj, false);
+  BOOST_TEST((sum - together).norm() < 1e-15 * together.norm() + 1e-18);
+  BOOST_TEST(pair_acceleration(EffectSet{}.with(Effect::gravity), c, rij, rij.norm(), si, sj, false).isZero(0.0));
+  // adhesion acts on fluid-solid pairs only, cohesion on fluid-fluid only
+  BOOST_TEST(pair_acceleration(EffectSet{}.with(Effect::adhesion), c, rij, rij.norm(), si, sj, false).isZero(0.0));
+  BOOST_TEST(pair_acceleration(EffectSet{}.with(Effect::cohesion), c, rij, rij.norm(), si, sj, true).isZero(0.0));
+}
+
+BOOST_AUTO_TEST_CASE(terms_match_their_equations) {
+  const PairContext c = context(0.0);
+  const QuinticKernel k;
+  const Vec3 rij(0.3, -0.2, 0.1), vi(0.1, 0, 0), vj(0, 0.2, 0);
+  const double r = rij.norm();
+  const Vec3 e = rij / r;
+  const PairSide si{vi, 38.0, 0.5, 1}, sj{vj, 39.0, 0.7, 2};
+  const Vec3 pres = pair_acceleration(EffectSet{}.with(Effect::pressure), c, rij, r, si, sj, false);
+  BOOST_TEST((pres - (-(0.5 / (38.0 * 38.0) + 0.7 / (39.0 * 39.0)) * k.dW(r) * e)).norm() < 1e-15);
+  const Vec3 visc = pair_acceleration(EffectSet{}.with(Effect::viscosity), c, rij, r, si, sj, false);
+  BOOST_TEST((visc - (0.2 / (38.0 * 39.0) * k.dW(r) / r * (vi - vj))).norm() < 1e-15);
+  const Vec3 coh = pair_acceleration(EffectSet{}.with(Effect::cohesion), c, rij, r, si, sj, false);
+  BOOST_TEST((coh - 0.18 * phi(r) * e).norm() < 1e-15);
+  const Vec3 adh = pair_acceleration(EffectSet{}.with(Effect::adhesion), c, rij, r, si, sj, true);
+  BOOST_TEST((adh - 0.09 * phi(r) * e).norm() < 1e-15);
+  // wall mirror: a solid j takes rho_i and P_i
+  const Vec3 wall = pair_acceleration(EffectSet{}.with(Effect::pressure), c, rij, r, si, sj, true);
+  BOOST_TEST((wall - (-2.0 * 0.5 / (38.0 * 38.0)) * k.dW(r) * e).norm() < 1e-15);
+}
+
+BOOST_AUTO_TEST_CASE(minimum_image_and_cutoff_convention) {
+  Box box;
+  box.hi = Vec3(2.0, 3.0, 4.0);
+  box.periodic = {true, false, true};
+  const Vec3 d = box.displacement(Vec3(0.1, 0.1, 3.9), Vec3(1.9, 2.9, 0.1));
+  BOOST_TEST(std::abs(d[0] - 0.2) < 1e-15);
+  BOOST_TEST(std::abs(d[1] - (-2.8)) < 1e-15);  // open axis: no image
+  BOOST_TEST(std::abs(d[2] - (-0.2)) < 1e-15);
+  // A pair at exactly r = h contributes nothing: W, W', phi vanish and the backends skip r >= h.
+  const QuinticKernel k;
+  BOOST_TEST(k.W(1.0) == 0.0);
+  BOOST_TEST(phi(1.0) == 0.0);
+  model::Box big;
+  big.hi = Vec3::Constant(10.0);
+  ParticleSet p;
+  p.add(Kind::fluid, Vec3(1.0, 1.0, 1.0));
+  p.add(Kind::fluid, Vec3(2.0, 1.0, 1.0));  // exactly h apart
+  RunConfig cfg = test::config(big, test::effects({Effect::pressure, Effect::cohesion}));
+  Simulation sim(cfg, p, std::make_unique<ReferenceBackend>());
+  sim.initialize();
+  BOOST_TEST(sim.forces().pairs == 0u);
+  BOOST_TEST(sim.particles().a[0].isZero(0.0));
+  // A periodic axis shorter than 2h is refused.
+  box.hi[0] = 1.9;
+  BOOST_CHECK_THROW(box.validate(1.0), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(wrap_keeps_image_counts) {
+  Box box;
+  box.hi = Vec3::Constant(3.0);
+  box.periodic = {true, true, false};
+  Vec3 x(7.5, -0.5, -4.0);
+  std::array<int, 3> im{0, 0, 0};
+  box.wrap(x, im);
+  BOOST_TEST(std::abs(x[0] - 1.5) < 1e-15);
+  BOOST_TEST(std::abs(x[1] - 2.5) < 1e-15);
+  BOOST_TEST(x[2] == -4.0);  // open axis: never clipped
+  BOOST_TEST(im[0] == 2);
+  BOOST_TEST(im[1] == -1);
+  BOOST_TEST((box.unwrapped(x, im) - Vec3(7.5, -0.5, -4.0)).norm() < 1e-14);
+  Vec3 bad(std::numeric_limits<double>::infinity(), 0, 0);
+  box.wrap(bad, im);  // returns; the guard reports the non-finite value
+  BOOST_TEST(std::isinf(bad[0]));
+}
+
+BOOST_AUTO_TEST_CASE(momentum_is_conserved_to_round_off) {
+  // Closed periodic box, every pair effect on (gravity off): total momentum stays at its initial
+  // value up to summation round-off. Bound: a particle's sum of n_j terms is off by at most
+  // n_j eps sum_j |m a_ij| (worst case of recursive summation), so over S steps
+  // |dP| <= S dt n_max eps sum_ij |m a_ij|, with sum_ij |m a_ij| measured on the initial state.
+  model::Box box;
+  ParticleSet p = test::periodic_fluid(5, 0.15, 11, box);
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> n(0.0, 0.01);
+  Vec3 mean = Vec3::Zero();
+  for (auto& v : p.v) { v = Vec3(n(rng), n(rng), n(rng)); mean += v; }
+  mean /= static_cast<double>(p.size());
+  for (auto& v : p.v) v -= mean;
+  RunConfig cfg = test::config(box, test::effects({Effect::pressure, Effect::viscosity, Effect::cohesion, Effect::noise}));
+  cfg.params.kT = 1e-5;
+  cfg.integrator.dt = 0.02;
+  Simulation sim(cfg, p, std::make_unique<ReferenceBackend>());
+  sim.initialize();
+  // sum of the magnitudes of all pair terms, and the largest neighbour count
+  const auto& q = sim.particles();
+  PairContext c;
+  c.kT = 1e-5;
+  c.inv_sqrt_dt = 1.0 / std::sqrt(0.02);
+  double magnitude = 0.0;
+  std::size_t n_max = 0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    std::size_t nj = 0;
+    for (std::size_t j = 0; j < q.size(); ++j) {
+      const Vec3 rij = box.displacement(q.x[i], q.x[j]);
+      const double r = rij.norm();
+      if (j == i || r >= 1.0) continue;
+      ++nj;
+      magnitude += pair_acceleration(cfg.effects, c, rij, r, PairSide{q.v[i], q.rho[i], q.P[i], q.id[i]},
+                                     PairSide{q.v[j], q.rho[j], q.P[j], q.id[j]}, false).norm();
+    }
+    n_max = std::max(n_max, nj);
+  }
+  const Vec3 p0 = sim.observe().momentum;
+  const int steps = 40;
+  for (int s = 0; s < steps; ++s) sim.step();
+  const Vec3 p1 = sim.observe().momentum;
+  const double bound = steps * 0.02 * static_cast<double>(n_max) * 2.2e-16 * magnitude;
+  BOOST_TEST_MESSAGE("momentum change " << (p1 - p0).norm() << ", worst-case round-off bound " << bound);
+  BOOST_TEST((p1 - p0).norm() < bound);
+  BOOST_TEST(magnitude > 1.0);  // the pair terms were not trivially zero
+  // ... and the check can fail: one unbalanced kick shows up far above the bound.
+  ParticleSet broken = sim.particles();
+  broken.v[0][0] += 1e-9;
+  Vec3 pb = Vec3::Zero();
+  for (const auto& v : broken.v) pb += v;
+  BOOST_TEST((pb - p0).norm() > bound);
+}
