@@ -70,6 +70,7 @@ struct RunConfig {
   std::optional<double> end_time;    ///< alternatively run until this time (after settling)
   std::uint64_t seed = 1;
   double mach_warning = 0.1;
+  double mach_limit = 1.0;  ///< stop: beyond this the weakly compressible model is meaningless
 };
 
 }  // namespace pfsph

@@ -236,6 +236,13 @@ void Simulation::check_invariants() {
     if (s > vmax) { vmax = s; imax = i; }
   }
   const double mach = sound_speed_ > 0.0 ? vmax / sound_speed_ : 0.0;
+  if (mach > cfg_.mach_limit) {
+    std::ostringstream m;
+    m << "moves at Mach " << mach << " (speed " << vmax << ", sound speed " << sound_speed_ << "), beyond run.mach_limit = "
+      << cfg_.mach_limit << ": the weakly compressible model no longer holds; the usual cause is a time step beyond the "
+      << "stability bound (" << dt_bounds().limiting() << ", dt = " << state_.dt << ")";
+    fail(imax, m.str());
+  }
   if (mach > cfg_.mach_warning && mach > 1.25 * mach_warned_) {
     mach_warned_ = mach;
     if (log_) {

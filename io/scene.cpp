@@ -472,6 +472,9 @@ Scene parse_root(Value& root, const std::string& file, const std::filesystem::pa
     rc.end_time = t.opt_number("end_time");
     if (rc.end_time && !(*rc.end_time > 0.0)) t.error("end_time", "must be > 0");
     rc.mach_warning = t.number("mach_warning", 0.1);
+    rc.mach_limit = t.number("mach_limit", 1.0);
+    if (!(rc.mach_warning > 0.0)) t.error("mach_warning", "must be > 0");
+    if (!(rc.mach_limit > rc.mach_warning)) t.error("mach_limit", "must exceed mach_warning");
   }
 
   if (const Value* v = section(root, "settle", file)) {
@@ -696,7 +699,7 @@ std::string resolved_toml(const Scene& s) {
     << rc.integrator.safety << "\nlambda = " << rc.integrator.lambda << "\nforce = " << b(rc.integrator.force) << "\n\n[run]\n";
   if (rc.end_time) o << "end_time = " << *rc.end_time << "\n";
   else o << "steps = " << rc.steps << "\n";
-  o << "mach_warning = " << rc.mach_warning << "\n\n[settle]\nsteps = " << rc.settle.steps << "\ndamping = " << rc.settle.damping
+  o << "mach_warning = " << rc.mach_warning << "\nmach_limit = " << rc.mach_limit << "\n\n[settle]\nsteps = " << rc.settle.steps << "\ndamping = " << rc.settle.damping
     << "\n\n[output]\nevery = " << s.output.every << "\nseries_every = " << s.output.series_every << "\nvtu = " << b(s.output.vtu)
     << "\ncsv_particles = " << b(s.output.csv_particles) << "\ncheckpoint_every = " << s.output.checkpoint_every << "\n";
   for (const auto& sc : rc.schedules) {

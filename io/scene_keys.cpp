@@ -52,6 +52,7 @@ const std::vector<KeyDoc>& scene_keys() {
       {"run", "steps", "integer", "-", "required unless end_time", "-", "Measured steps (after settling)."},
       {"run", "end_time", "number", "t", "unset", "-", "Run this long after settling instead of a step count."},
       {"run", "mach_warning", "number", "-", "0.1", "model.md §10", "Warn when max|v|/c exceeds this."},
+      {"run", "mach_limit", "number", "-", "1", "model.md §10", "Stop (invariant violation) when max|v|/c exceeds this."},
 
       {"settle", "steps", "integer", "-", "0", "model.md §9", "Damped settling steps before the measured run."},
       {"settle", "damping", "number", "-", "0.02", "model.md §9", "During settling v <- (1 - damping) v after each step."},

@@ -32,13 +32,20 @@ struct Box {
     }
   }
 
-  /// r_i - r_j with the minimum-image convention on periodic axes.
+  /// r_i - r_j with the minimum-image convention on periodic axes. Positions are kept wrapped, so
+  /// one shift of L almost always suffices; the rounding fallback covers any input. Negating the
+  /// arguments negates the result exactly (antisymmetry of every pair term relies on it).
   Vec3 displacement(const Vec3& ri, const Vec3& rj) const {
     Vec3 d = ri - rj;
     for (int k = 0; k < 3; ++k) {
-      if (periodic[k]) {
-        const double L = hi[k] - lo[k];
-        d[k] -= L * std::nearbyint(d[k] / L);
+      if (!periodic[k]) continue;
+      const double L = hi[k] - lo[k], half = 0.5 * L;
+      if (d[k] > half) {
+        d[k] -= L;
+        if (d[k] > half) d[k] -= L * std::round(d[k] / L);
+      } else if (d[k] < -half) {
+        d[k] += L;
+        if (d[k] < -half) d[k] -= L * std::round(d[k] / L);
       }
     }
     return d;
