@@ -467,9 +467,9 @@ Scene parse_root(Value& root, const std::string& file, const std::filesystem::pa
   {
     const Table t(*run, file, "run");
     t.check_keys({"run"});
-    if (t.has("steps") == t.has("end_time")) fail(file, "run", "give exactly one of steps and end_time", run);
     rc.steps = t.count("steps", 0);
     rc.end_time = t.opt_number("end_time");
+    if (t.has("steps") == t.has("end_time")) fail(file, "run", "give exactly one of steps and end_time", run);
     if (rc.end_time && !(*rc.end_time > 0.0)) t.error("end_time", "must be > 0");
     rc.mach_warning = t.number("mach_warning", 0.1);
     rc.mach_limit = t.number("mach_limit", 1.0);

@@ -12,7 +12,7 @@
 namespace pfsph::test {
 
 /// fcc sites filling [lo, lo + cells * a) on each axis (first layer a/4 inside the face).
-inline std::vector<Vec3> fcc_block(const Vec3& lo, const Eigen::Vector3i& cells, double a = 0.4672953871697985) {
+inline std::vector<Vec3> fcc_block(const Vec3& lo, const Eigen::Vector3i& cells, double a = 0.4672951871697985) {
   std::vector<Vec3> out;
   const Vec3 basis[4] = {{0, 0, 0}, {.5, .5, 0}, {.5, 0, .5}, {0, .5, .5}};
   for (int i = 0; i < cells[0]; ++i)
@@ -24,7 +24,7 @@ inline std::vector<Vec3> fcc_block(const Vec3& lo, const Eigen::Vector3i& cells,
 
 /// A fully periodic box of `cells` fcc cells per axis filled with fluid, positions jittered by up
 /// to `jitter` lattice constants (uniform, seeded).
-inline ParticleSet periodic_fluid(int cells, double jitter, unsigned seed, model::Box& box, double a = 0.4672953871697985) {
+inline ParticleSet periodic_fluid(int cells, double jitter, unsigned seed, model::Box& box, double a = 0.4672951871697985) {
   box.lo = Vec3::Zero();
   box.hi = Vec3::Constant(cells * a);
   box.periodic = {true, true, true};
