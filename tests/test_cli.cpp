@@ -1,0 +1,189 @@
+// The pfsph program end to end: check on every shipped scene, a run's files, exact restart through
+// the checkpoint file, SIGTERM writes a checkpoint, a diverging run leaves the last good state,
+// bad input leaves existing output alone.
+#define BOOST_TEST_MODULE cli
+#include <boost/test/unit_test.hpp>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "io/checkpoint.hpp"
+#include "tests/helpers.hpp"
+
+using namespace pfsph;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string bin = PFSPH_BINARY;
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("pfsph_cli_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int run(const std::string& args, std::string* out = nullptr) { return test::run_command(bin + " " + args, out); }
+
+std::string data(const std::string& f) { return test::source_path("tests/data/" + f); }
+
+bool same_particles(const ParticleSet& a, const ParticleSet& b) {
+  return a.x == b.x && a.v == b.v && a.a == b.a && a.rho == b.rho && a.P == b.P && a.image == b.image;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(check_passes_on_every_shipped_scene) {
+  std::size_t n = 0;
+  for (const auto& e : fs::directory_iterator(test::source_path("scenes"))) {
+    if (e.path().extension() != ".toml") continue;
+    ++n;
+    std::string out;
+    BOOST_TEST_CONTEXT(e.path().filename().string() << "\n" << out) {
+      BOOST_TEST(run("check " + e.path().string(), &out) == 0);
+      BOOST_TEST(out.find("warning:") == std::string::npos, out);
+    }
+  }
+  BOOST_TEST(n >= 2u);
+}
+
+BOOST_AUTO_TEST_CASE(a_run_writes_its_files_with_provenance) {
+  const fs::path d = fresh("files");
+  std::string out;
+  BOOST_TEST_REQUIRE(run("run " + data("tiny.toml") + " --quiet --output " + d.string(), &out) == 0, out);
+  for (const char* f : {"run.toml", "series.csv", "particles.pvd", "checkpoint.pfc", "frames/frame_000000000.vtu",
+                        "frames/frame_000000010.vtu", "frames/frame_000000020.vtu", "csv/frame_000000020.csv"})
+    BOOST_TEST(fs::exists(d / f), f);
+  const std::string series = slurp(d / "series.csv");
+  BOOST_TEST(series.find("# pfsph version: ") != std::string::npos);
+  BOOST_TEST(series.find("# seed: 5") != std::string::npos);
+  BOOST_TEST(series.find("step,time,dt,phase,E_kin") != std::string::npos);
+  std::size_t rows = 0;
+  std::istringstream s(series);
+  for (std::string l; std::getline(s, l);)
+    if (!l.empty() && std::isdigit(static_cast<unsigned char>(l[0]))) ++rows;
+  BOOST_TEST(rows == 5u);  // steps 0, 5, 10, 15, 20
+  const std::string toml = slurp(d / "run.toml");
+  BOOST_TEST(toml.find("# backend: reference") != std::string::npos);
+  BOOST_TEST(toml.find("rho0 = 37.7") != std::string::npos);  // resolved, not the default text
+  BOOST_TEST(slurp(d / "particles.pvd").find("frame_000000020.vtu") != std::string::npos);
+  // the CSV state reads back as a scene's particles
+  const fs::path d2 = fresh("csvback");
+  fs::create_directories(d2);
+  std::ofstream(d2 / "s.toml") << "[domain]\nlo=[0,0,0]\nhi=[2.3364759,2.3364759,2.3364759]\nperiodic=[true,true,true]\n"
+                                  "[physics]\neffects=[\"pressure\"]\n[run]\nsteps=1\n[[particles]]\ntype=\"csv\"\nfile=\""
+                               << (d / "csv/frame_000000020.csv").string() << "\"\n";
+  BOOST_TEST(run("check " + (d2 / "s.toml").string(), &out) == 0, out);
+  BOOST_TEST(out.find("particles: 500 (fluid 500") != std::string::npos, out);
+  fs::remove_all(d);
+  fs::remove_all(d2);
+}
+
+BOOST_AUTO_TEST_CASE(static_walls_are_written_once) {
+  const fs::path d = fresh("walls");
+  std::string out;
+  BOOST_TEST_REQUIRE(run("run " + data("wall-drop.toml") + " --quiet --output " + d.string(), &out) == 0, out);
+  BOOST_TEST(fs::exists(d / "frames/walls.vtu"));
+  const std::string pvd = slurp(d / "particles.pvd");
+  BOOST_TEST(pvd.find("part=\"1\" file=\"frames/walls.vtu\"") != std::string::npos);
+  // frames hold the fluid only: much smaller than the walls file
+  BOOST_TEST(fs::file_size(d / "frames/frame_000000003.vtu") < fs::file_size(d / "frames/walls.vtu"));
+  fs::remove_all(d);
+}
+
+BOOST_AUTO_TEST_CASE(restart_through_the_checkpoint_file_is_exact) {
+  const fs::path full = fresh("full"), half = fresh("half");
+  std::string out;
+  BOOST_TEST_REQUIRE(run("run " + data("tiny.toml") + " --quiet --output " + full.string(), &out) == 0, out);
+  BOOST_TEST_REQUIRE(run("run " + data("tiny.toml") + " --quiet --set run.steps=10 --output " + half.string(), &out) == 0, out);
+  BOOST_TEST_REQUIRE(run("run " + data("tiny.toml") + " --quiet --restart " + (half / "checkpoint.pfc").string() +
+                             " --output " + half.string(), &out) == 0, out);
+  const auto a = io::read_checkpoint(full / "checkpoint.pfc"), b = io::read_checkpoint(half / "checkpoint.pfc");
+  BOOST_TEST(a.state.step == 20u);
+  BOOST_TEST(b.state.step == 20u);
+  BOOST_TEST(a.state.time == b.state.time);
+  BOOST_TEST(same_particles(a.state.particles, b.state.particles));
+  // the restarted series continues without duplicate rows
+  const std::string series = slurp(half / "series.csv");
+  BOOST_TEST(series.find("\n10,") != std::string::npos);
+  BOOST_TEST(series.find("\n10,") == series.rfind("\n10,"));
+  BOOST_TEST(series.find("\n20,") != std::string::npos);
+  // a checkpoint of another seed is refused
+  BOOST_TEST(run("run " + data("tiny.toml") + " --quiet --set scene.seed=6 --restart " + (half / "checkpoint.pfc").string() +
+                     " --output " + fresh("seed").string(), &out) == 2);
+  BOOST_TEST(out.find("seed") != std::string::npos);
+  fs::remove_all(full);
+  fs::remove_all(half);
+}
+
+BOOST_AUTO_TEST_CASE(sigterm_writes_a_checkpoint) {
+  const fs::path d = fresh("term");
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const std::string scene = data("tiny.toml"), out = d.string();
+    execl(bin.c_str(), bin.c_str(), "run", scene.c_str(), "--quiet", "--set", "run.steps=1000000", "--output", out.c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // wait until the run has started writing (series rows), then ask it to stop as a scheduler would
+  for (int k = 0; k < 600 && !(fs::exists(d / "series.csv") && fs::file_size(d / "series.csv") > 2000); ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  BOOST_TEST(WIFEXITED(status));
+  BOOST_TEST(WEXITSTATUS(status) == 130);
+  BOOST_TEST_REQUIRE(fs::exists(d / "checkpoint.pfc"));
+  const auto c = io::read_checkpoint(d / "checkpoint.pfc");
+  BOOST_TEST(c.state.step > 0u);
+  fs::remove_all(d);
+}
+
+BOOST_AUTO_TEST_CASE(divergence_leaves_the_last_good_state) {
+  const fs::path d = fresh("diverge");
+  std::string out;
+  const int rc = run("run " + data("tiny.toml") + " --quiet --set integrator.dt=3.0 --set integrator.force=true --output " +
+                         d.string(), &out);
+  BOOST_TEST(rc == 3, out);
+  BOOST_TEST(out.find("invariant violated: step ") != std::string::npos, out);
+  BOOST_TEST(out.find("particle ") != std::string::npos);
+  for (const char* f : {"last_good.pfc", "last_good.vtu", "last_good.csv", "failure.txt", "series.csv"}) BOOST_TEST(fs::exists(d / f), f);
+  const auto c = io::read_checkpoint(d / "last_good.pfc");
+  for (const auto& x : c.state.particles.x) BOOST_TEST_REQUIRE(x.allFinite());
+  fs::remove_all(d);
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_is_refused_and_existing_output_kept) {
+  const fs::path d = fresh("keep");
+  std::string out;
+  BOOST_TEST_REQUIRE(run("run " + data("tiny.toml") + " --quiet --set run.steps=5 --output " + d.string(), &out) == 0, out);
+  const std::string before = slurp(d / "series.csv");
+  BOOST_TEST(run("run " + data("tiny.toml") + " --quiet --set physics.viscosity=-1 --output " + d.string(), &out) == 2);
+  BOOST_TEST(out.find("physics.viscosity") != std::string::npos, out);
+  BOOST_TEST(slurp(d / "series.csv") == before);
+  BOOST_TEST(run("run " + data("tiny.toml") + " --set integrator.dt=0.2 --output " + d.string(), &out) == 2);
+  BOOST_TEST(out.find("exceeds the sound-speed bound") != std::string::npos, out);
+  BOOST_TEST(slurp(d / "series.csv") == before);
+  BOOST_TEST(run("run /nonexistent.toml", &out) == 2);
+  BOOST_TEST(out.find("cannot open") != std::string::npos);
+  BOOST_TEST(run("run " + data("tiny.toml") + " --backend gpu", &out) != 0);
+  BOOST_TEST(run("frobnicate", &out) != 0);
+  BOOST_TEST(run("--help", &out) == 0);
+  BOOST_TEST(out.find("run") != std::string::npos);
+  BOOST_TEST(out.find("check") != std::string::npos);
+  fs::remove_all(d);
+}
