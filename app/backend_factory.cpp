@@ -8,7 +8,8 @@ namespace pfsph {
 
 std::unique_ptr<Backend> make_backend(BackendKind kind, int /*threads*/) {
   switch (kind) {
-    case BackendKind::reference: return std::make_unique<ReferenceBackend>();
+    case BackendKind::reference:
+      return std::make_unique<ReferenceBackend>();
     case BackendKind::optimized:
       throw std::invalid_argument(
           "the optimised backend (cell lists + OpenMP) is not built yet; it is the next milestone "

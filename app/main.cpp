@@ -91,8 +91,9 @@ void print_check(const pfsph::io::Scene& scene, pfsph::Simulation& sim) {
             << "\n  limiting: " << b.limiting() << "\n";
   const auto o = sim.observe();
   std::cout << "initial density: min " << o.rho_min << ", max " << o.rho_max << "\n"
-            << "steps: " << (rc.end_time ? "until t = " + std::to_string(*rc.end_time) + " after settling"
-                                         : std::to_string(sim.total_steps()) + " (settle " + std::to_string(rc.settle.steps) + ")")
+            << "steps: "
+            << (rc.end_time ? "until t = " + std::to_string(*rc.end_time) + " after settling"
+                            : std::to_string(sim.total_steps()) + " (settle " + std::to_string(rc.settle.steps) + ")")
             << "\n";
   for (const auto& w : scene.warnings) std::cout << "warning: " << w << "\n";
   std::cout << "\n" << pfsph::io::resolved_toml(scene);
@@ -110,7 +111,8 @@ int main(int argc, char** argv) {
   int threads = 0;
   bool quiet = false;
 
-  auto* run = app.add_subcommand("run", "Run a scene: writes VTU/PVD frames, series.csv, checkpoints into the output folder");
+  auto* run =
+      app.add_subcommand("run", "Run a scene: writes VTU/PVD frames, series.csv, checkpoints into the output folder");
   run->add_option("scene", scene_file, "Scene file (TOML)")->required();
   run->add_option("--set", sets, "Override a scene key: section.key=value (repeatable)");
   run->add_option("--backend", backend, "reference or optimized")->check(CLI::IsMember({"reference", "optimized"}));
@@ -119,7 +121,8 @@ int main(int argc, char** argv) {
   run->add_option("--restart", restart, "Continue from a checkpoint written by a run of this scene");
   run->add_flag("--quiet", quiet, "No progress line");
 
-  auto* check = app.add_subcommand("check", "Validate a scene and print it resolved, with particle counts, effects and dt bounds");
+  auto* check = app.add_subcommand(
+      "check", "Validate a scene and print it resolved, with particle counts, effects and dt bounds");
   check->add_option("scene", scene_file, "Scene file (TOML)")->required();
   check->add_option("--set", sets, "Override a scene key: section.key=value (repeatable)");
 
@@ -140,8 +143,8 @@ int main(int argc, char** argv) {
     pfsph::ParticleSet particles = pfsph::io::build_particles(scene);
     const int nthreads = threads_from(threads);
     auto log = [&](const std::string& m) { std::cerr << m << std::endl; };
-    pfsph::Simulation sim(scene.run, std::move(particles),
-                          pfsph::make_backend(pfsph::parse_backend(backend), nthreads), log);
+    pfsph::Simulation sim(scene.run, std::move(particles), pfsph::make_backend(pfsph::parse_backend(backend), nthreads),
+                          log);
 
     if (check->parsed()) {
       sim.initialize();
@@ -150,7 +153,8 @@ int main(int argc, char** argv) {
     }
 
     for (const auto& w : scene.warnings) log("warning: " + w);
-    const std::filesystem::path outdir = output.empty() ? std::filesystem::path("output") / scene.name : std::filesystem::path(output);
+    const std::filesystem::path outdir =
+        output.empty() ? std::filesystem::path("output") / scene.name : std::filesystem::path(output);
     pfsph::io::Provenance prov;
     prov.version = pfsph::io::build_version();
     prov.build_type = pfsph::io::build_description();
@@ -174,15 +178,17 @@ int main(int argc, char** argv) {
     std::signal(SIGTERM, on_signal);
     const auto outcome = sim.run({&out, &progress}, &g_stop);
     if (outcome == pfsph::Simulation::Outcome::interrupted) {
-      std::cerr << "interrupted at step " << sim.step_index() << ": checkpoint written to " << out.checkpoint_path().string()
-                << " (continue with --restart " << out.checkpoint_path().string() << ")" << std::endl;
+      std::cerr << "interrupted at step " << sim.step_index() << ": checkpoint written to "
+                << out.checkpoint_path().string() << " (continue with --restart " << out.checkpoint_path().string()
+                << ")" << std::endl;
       return 130;
     }
     std::cerr << "output written to " << outdir.string() << std::endl;
     return 0;
   } catch (const pfsph::InvariantViolation& e) {
     std::cerr << "error: invariant violated: " << e.what()
-              << "\nthe last good state was written (last_good.pfc, last_good.vtu, last_good.csv in the output folder)" << std::endl;
+              << "\nthe last good state was written (last_good.pfc, last_good.vtu, last_good.csv in the output folder)"
+              << std::endl;
     return 3;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << std::endl;

@@ -35,9 +35,9 @@ struct ForceInput {
 struct ForceOutput {
   std::vector<double> rho, P;
   std::vector<Vec3> a;
-  std::vector<Vec3> virial;      ///< per fluid particle: sum_j (r_ij)_k (f_ij)_k, k = x, y, z (f = m dv/dt)
-  std::vector<double> epot;      ///< per fluid particle: its share of the pair potential energy
-  std::uint64_t pairs = 0;       ///< interacting (r < h) ordered pairs evaluated in the force pass
+  std::vector<Vec3> virial;  ///< per fluid particle: sum_j (r_ij)_k (f_ij)_k, k = x, y, z (f = m dv/dt)
+  std::vector<double> epot;  ///< per fluid particle: its share of the pair potential energy
+  std::uint64_t pairs = 0;   ///< interacting (r < h) ordered pairs evaluated in the force pass
 
   void resize(std::size_t n);
 };

@@ -12,14 +12,14 @@ namespace pfsph {
 
 /// One row of the time series.
 struct Observables {
-  double kinetic = 0.0;      ///< sum over fluid of m v^2 / 2
-  double internal = 0.0;     ///< sum over fluid of m u(rho) (EOS internal energy)
-  double interaction = 0.0;  ///< pair potential of the interaction force, s Phi(r) per pair
-  double gravitational = 0.0;///< -sum m g . x (unwrapped); 0 without gravity
-  double total = 0.0;        ///< the sum of the four
+  double kinetic = 0.0;        ///< sum over fluid of m v^2 / 2
+  double internal = 0.0;       ///< sum over fluid of m u(rho) (EOS internal energy)
+  double interaction = 0.0;    ///< pair potential of the interaction force, s Phi(r) per pair
+  double gravitational = 0.0;  ///< -sum m g . x (unwrapped); 0 without gravity
+  double total = 0.0;          ///< the sum of the four
   Vec3 momentum = Vec3::Zero();
-  Vec3 com = Vec3::Zero();   ///< fluid centre of mass (unwrapped positions)
-  double front = 0.0;        ///< largest unwrapped fluid coordinate along the downhill direction
+  Vec3 com = Vec3::Zero();  ///< fluid centre of mass (unwrapped positions)
+  double front = 0.0;       ///< largest unwrapped fluid coordinate along the downhill direction
   double rho_min = 0.0, rho_max = 0.0;
   double max_speed = 0.0, mach = 0.0;
   std::size_t fluid = 0;

@@ -16,9 +16,9 @@ enum class Kind : std::uint8_t { fluid = 0, solid = 1 };
 struct ParticleSet {
   std::vector<std::uint32_t> id;
   std::vector<Kind> kind;
-  std::vector<Vec3> x;   ///< position (wrapped into the box on periodic axes)
-  std::vector<Vec3> v;   ///< velocity (for solids: the wall's prescribed velocity)
-  std::vector<Vec3> a;   ///< acceleration from the last force evaluation
+  std::vector<Vec3> x;  ///< position (wrapped into the box on periodic axes)
+  std::vector<Vec3> v;  ///< velocity (for solids: the wall's prescribed velocity)
+  std::vector<Vec3> a;  ///< acceleration from the last force evaluation
   std::vector<double> rho, P;
   std::vector<std::array<int, 3>> image;  ///< periodic crossings, for unwrapped positions
 

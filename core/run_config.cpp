@@ -16,10 +16,14 @@ ScheduledParam parse_scheduled_param(const std::string& s) {
 
 const char* to_string(ScheduledParam p) {
   switch (p) {
-    case ScheduledParam::alpha: return "alpha";
-    case ScheduledParam::g: return "g";
-    case ScheduledParam::s_sf: return "s_sf";
-    case ScheduledParam::kT: return "kT";
+    case ScheduledParam::alpha:
+      return "alpha";
+    case ScheduledParam::g:
+      return "g";
+    case ScheduledParam::s_sf:
+      return "s_sf";
+    case ScheduledParam::kT:
+      return "kT";
   }
   return "?";
 }

@@ -39,18 +39,18 @@ double scheduled_value(const std::vector<Schedule>& schedules, ScheduledParam p,
 /// A solid slab the fluid must not enter (for the invariant guard); z extent of the solid lattice.
 struct WallRegion {
   std::string name;
-  double z_lo = 0.0, z_hi = 0.0;  ///< centres of the bottom and top solid layers
-  double surface = 0.0;           ///< the fluid-side wall surface (model.md §8)
+  double z_lo = 0.0, z_hi = 0.0;                                    ///< centres of the bottom and top solid layers
+  double surface = 0.0;                                             ///< the fluid-side wall surface (model.md §8)
   double x_lo = -1e300, x_hi = 1e300, y_lo = -1e300, y_hi = 1e300;  ///< x-y extent of the plate
-  Vec3 velocity = Vec3::Zero();   ///< prescribed translation (Couette walls)
+  Vec3 velocity = Vec3::Zero();                                     ///< prescribed translation (Couette walls)
 };
 
 struct IntegratorConfig {
-  double dt = 0.04;        ///< fixed step, or the initial/maximum step when adaptive
-  bool adaptive = false;   ///< dt = safety * min(model.md §9 bounds) every step, capped at dt
+  double dt = 0.04;       ///< fixed step, or the initial/maximum step when adaptive
+  bool adaptive = false;  ///< dt = safety * min(model.md §9 bounds) every step, capped at dt
   double safety = 1.0;
-  double lambda = 0.5;     ///< velocity prediction v~ = v + lambda dt a (model.md §9)
-  bool force = false;      ///< allow a fixed dt beyond the stability bounds
+  double lambda = 0.5;  ///< velocity prediction v~ = v + lambda dt a (model.md §9)
+  bool force = false;   ///< allow a fixed dt beyond the stability bounds
 };
 
 struct SettleConfig {
@@ -66,8 +66,8 @@ struct RunConfig {
   SettleConfig settle;
   std::vector<Schedule> schedules;
   std::vector<WallRegion> walls;
-  std::uint64_t steps = 0;           ///< measured steps after settling (0 with end_time)
-  std::optional<double> end_time;    ///< alternatively run until this time (after settling)
+  std::uint64_t steps = 0;         ///< measured steps after settling (0 with end_time)
+  std::optional<double> end_time;  ///< alternatively run until this time (after settling)
   std::uint64_t seed = 1;
   double mach_warning = 0.1;
   double mach_limit = 1.0;  ///< stop: beyond this the weakly compressible model is meaningless

@@ -20,11 +20,15 @@ bool finite(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) &
 }  // namespace
 
 Simulation::Simulation(RunConfig cfg, ParticleSet particles, std::unique_ptr<Backend> backend, Logger log)
-    : cfg_(std::move(cfg)), backend_(std::move(backend)), log_(std::move(log)), eos_(make_eos(cfg_)),
+    : cfg_(std::move(cfg)),
+      backend_(std::move(backend)),
+      log_(std::move(log)),
+      eos_(make_eos(cfg_)),
       kernel_(cfg_.params.kernel_constant, cfg_.params.h) {
   cfg_.box.validate(cfg_.params.h);
   if (cfg_.effects.noise() && !cfg_.effects.viscosity())
-    throw std::invalid_argument("effects: 'noise' needs 'viscosity' (the random force balances the viscous friction, model.md §7)");
+    throw std::invalid_argument(
+        "effects: 'noise' needs 'viscosity' (the random force balances the viscous friction, model.md §7)");
   if (!(cfg_.params.mu >= 0.0)) throw std::invalid_argument("viscosity must be >= 0");
   state_.particles = std::move(particles);
   state_.particles.resize_fields();
@@ -111,7 +115,7 @@ DtBounds Simulation::dt_bounds() const {
   }
   if (!std::isfinite(rho_min)) rho_min = rho_max = eos_.params().rho0;
   const double c_sq = cfg_.effects.pressure() ? eos_.max_sound_speed_sq(std::min(rho_min, eos_.params().rho0),
-                                                                         std::max(rho_max, eos_.params().rho0))
+                                                                        std::max(rho_max, eos_.params().rho0))
                                               : 0.0;
   return compute_dt_bounds(cfg_.params.h, c_sq, rho_min, cfg_.effects.viscosity() ? cfg_.params.mu : 0.0, a_max);
 }
@@ -133,9 +137,11 @@ void Simulation::initialize() {
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (p.is_fluid(i) && !eos_.valid(dens.rho[i])) {
         std::ostringstream m;
-        m << "equation of state '" << model::to_string(eos_.params().kind) << "' has no liquid state at the initial density "
-          << dens.rho[i] << " of particle " << p.id[i] << " (valid: " << eos_.valid_range()
-          << "); the paper's literal van der Waals parameters (b rho/m >= 1) cannot describe this fluid, see docs/paper-departures.md";
+        m << "equation of state '" << model::to_string(eos_.params().kind)
+          << "' has no liquid state at the initial density " << dens.rho[i] << " of particle " << p.id[i]
+          << " (valid: " << eos_.valid_range()
+          << "); the paper's literal van der Waals parameters (b rho/m >= 1) cannot describe this fluid, see "
+             "docs/paper-departures.md";
         throw std::invalid_argument(m.str());
       }
     }
@@ -220,9 +226,11 @@ void Simulation::check_invariants() {
     if (!finite(p.x[i])) fail(i, "has a non-finite position");
     if (!finite(p.v[i])) fail(i, "has a non-finite velocity");
     if (!finite(p.a[i])) fail(i, "has a non-finite acceleration");
-    if (!std::isfinite(p.rho[i]) || !(p.rho[i] > 0.0)) fail(i, "has density " + std::to_string(p.rho[i]) + " (must be > 0)");
+    if (!std::isfinite(p.rho[i]) || !(p.rho[i] > 0.0))
+      fail(i, "has density " + std::to_string(p.rho[i]) + " (must be > 0)");
     if (!eos_.valid(p.rho[i]))
-      fail(i, "has density " + std::to_string(p.rho[i]) + " outside the equation of state's range " + eos_.valid_range());
+      fail(i,
+           "has density " + std::to_string(p.rho[i]) + " outside the equation of state's range " + eos_.valid_range());
     for (const auto& w : cfg_.walls) {
       const double z0 = w.z_lo + w.velocity[2] * state_.time, z1 = w.z_hi + w.velocity[2] * state_.time;
       const Vec3& xi = p.x[i];
@@ -233,13 +241,17 @@ void Simulation::check_invariants() {
       }
     }
     const double s = p.v[i].norm();
-    if (s > vmax) { vmax = s; imax = i; }
+    if (s > vmax) {
+      vmax = s;
+      imax = i;
+    }
   }
   const double mach = sound_speed_ > 0.0 ? vmax / sound_speed_ : 0.0;
   if (mach > cfg_.mach_limit) {
     std::ostringstream m;
-    m << "moves at Mach " << mach << " (speed " << vmax << ", sound speed " << sound_speed_ << "), beyond run.mach_limit = "
-      << cfg_.mach_limit << ": the weakly compressible model no longer holds; the usual cause is a time step beyond the "
+    m << "moves at Mach " << mach << " (speed " << vmax << ", sound speed " << sound_speed_
+      << "), beyond run.mach_limit = " << cfg_.mach_limit
+      << ": the weakly compressible model no longer holds; the usual cause is a time step beyond the "
       << "stability bound (" << dt_bounds().limiting() << ", dt = " << state_.dt << ")";
     fail(imax, m.str());
   }
@@ -255,8 +267,9 @@ void Simulation::check_invariants() {
 }
 
 bool Simulation::done() const {
-  if (cfg_.end_time) return state_.step >= cfg_.settle.steps && state_.settle_end_time >= 0.0 &&
-                            state_.time >= state_.settle_end_time + *cfg_.end_time - 1e-12 * state_.dt;
+  if (cfg_.end_time)
+    return state_.step >= cfg_.settle.steps && state_.settle_end_time >= 0.0 &&
+           state_.time >= state_.settle_end_time + *cfg_.end_time - 1e-12 * state_.dt;
   return state_.step >= total_steps();
 }
 

@@ -11,9 +11,12 @@ double DtBounds::min() const { return std::min({sound, viscous, acceleration}); 
 std::string DtBounds::limiting() const {
   std::ostringstream s;
   const double m = min();
-  if (m == sound) s << "sound-speed bound 0.25 h_M/c = " << sound << " (c = " << c << ", h_M = h/3)";
-  else if (m == viscous) s << "viscous bound 0.125 h_M^2 rho/mu = " << viscous << " (rho = " << rho_min << ", mu = " << mu << ")";
-  else s << "acceleration bound 0.25 sqrt(h_M/|a|max) = " << acceleration << " (|a|max = " << a_max << ")";
+  if (m == sound)
+    s << "sound-speed bound 0.25 h_M/c = " << sound << " (c = " << c << ", h_M = h/3)";
+  else if (m == viscous)
+    s << "viscous bound 0.125 h_M^2 rho/mu = " << viscous << " (rho = " << rho_min << ", mu = " << mu << ")";
+  else
+    s << "acceleration bound 0.25 sqrt(h_M/|a|max) = " << acceleration << " (|a|max = " << a_max << ")";
   return s.str();
 }
 

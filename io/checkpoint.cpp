@@ -93,7 +93,8 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
   }
   const std::uint64_t sum = fnv1a(w.buf.data(), w.buf.size());
   w.put(sum);
-  write_atomically(path, [&](std::ostream& out) { out.write(w.buf.data(), static_cast<std::streamsize>(w.buf.size())); });
+  write_atomically(path,
+                   [&](std::ostream& out) { out.write(w.buf.data(), static_cast<std::streamsize>(w.buf.size())); });
 }
 
 Checkpoint read_checkpoint(const std::filesystem::path& path) {
@@ -110,8 +111,8 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
   for (std::size_t i = 0; i < sizeof kMagic; ++i) r.get<char>();
   const auto version = r.get<std::uint32_t>();
   if (version != kVersion)
-    throw std::runtime_error(name + ": checkpoint format version " + std::to_string(version) + " is not supported (expected " +
-                             std::to_string(kVersion) + ")");
+    throw std::runtime_error(name + ": checkpoint format version " + std::to_string(version) +
+                             " is not supported (expected " + std::to_string(kVersion) + ")");
   if (fnv1a(buf.data(), buf.size() - sizeof stored) != stored)
     throw std::runtime_error(name + ": checkpoint checksum mismatch: the file is truncated or corrupted");
   Checkpoint c;

@@ -71,9 +71,12 @@ std::vector<CsvParticle> parse_particles_csv(std::istream& in, const std::string
     p.v = Vec3(number("vx", 0), number("vy", 0), number("vz", 0));
     if (auto it = col.find("kind"); it != col.end()) {
       const std::string& k = cells[it->second];
-      if (k == "fluid" || k == "0") p.kind = Kind::fluid;
-      else if (k == "solid" || k == "1") p.kind = Kind::solid;
-      else err("column 'kind': '" + k + "' is neither fluid/0 nor solid/1");
+      if (k == "fluid" || k == "0")
+        p.kind = Kind::fluid;
+      else if (k == "solid" || k == "1")
+        p.kind = Kind::solid;
+      else
+        err("column 'kind': '" + k + "' is neither fluid/0 nor solid/1");
       p.kind_given = true;
     }
     rows.push_back(p);

@@ -20,7 +20,8 @@ std::string build_description() { return std::string(PFSPH_BUILD_TYPE) + ", " + 
 std::string Provenance::text() const {
   std::ostringstream s;
   s << "pfsph version: " << version << "\nbuild: " << build_type << "\nbackend: " << backend << "\nthreads: " << threads
-    << "\nscene: " << scene_file << "\nseed: " << seed << "\ncommand: " << command << "\nstarted (UTC): " << started << "\n";
+    << "\nscene: " << scene_file << "\nseed: " << seed << "\ncommand: " << command << "\nstarted (UTC): " << started
+    << "\n";
   return s.str();
 }
 
@@ -50,8 +51,10 @@ void RunOutput::on_start(const Simulation& sim) {
   moving_.clear();
   static_solids_.clear();
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!p.is_fluid(i) && p.v[i].isZero(0.0)) static_solids_.push_back(i);
-    else moving_.push_back(i);
+    if (!p.is_fluid(i) && p.v[i].isZero(0.0))
+      static_solids_.push_back(i);
+    else
+      moving_.push_back(i);
   }
   write_atomically(dir_ / "run.toml", [&](std::ostream& o) {
     std::istringstream h(header());
@@ -68,7 +71,10 @@ void RunOutput::on_start(const Simulation& sim) {
     std::ifstream in(series);
     std::ostringstream kept;
     for (std::string l; std::getline(in, l);) {
-      if (l.empty() || l[0] == '#' || l.rfind("step,", 0) == 0) { kept << l << "\n"; continue; }
+      if (l.empty() || l[0] == '#' || l.rfind("step,", 0) == 0) {
+        kept << l << "\n";
+        continue;
+      }
       if (std::stoull(l.substr(0, l.find(','))) <= sim.step_index()) kept << l << "\n";
     }
     write_atomically(series, [&](std::ostream& o) { o << kept.str(); });
@@ -99,10 +105,10 @@ void RunOutput::write_series_row(const Simulation& sim) {
   const Observables o = sim.observe();
   series_ << std::setprecision(12) << sim.step_index() << ',' << sim.time() << ',' << sim.dt() << ','
           << (sim.settling() ? "settle" : "run") << ',' << o.kinetic << ',' << o.internal << ',' << o.interaction << ','
-          << o.gravitational << ',' << o.total << ',' << o.momentum[0] << ',' << o.momentum[1] << ',' << o.momentum[2] << ','
-          << o.com[0] << ',' << o.com[1] << ',' << o.com[2] << ',' << o.front << ',' << o.rho_min << ',' << o.rho_max << ','
-          << o.max_speed << ',' << o.mach << ',' << sim.alpha_deg() << ',' << sim.g() << ',' << sim.s_sf() << ',' << sim.kT()
-          << '\n';
+          << o.gravitational << ',' << o.total << ',' << o.momentum[0] << ',' << o.momentum[1] << ',' << o.momentum[2]
+          << ',' << o.com[0] << ',' << o.com[1] << ',' << o.com[2] << ',' << o.front << ',' << o.rho_min << ','
+          << o.rho_max << ',' << o.max_speed << ',' << o.mach << ',' << sim.alpha_deg() << ',' << sim.g() << ','
+          << sim.s_sf() << ',' << sim.kT() << '\n';
   series_.flush();
 }
 
@@ -110,7 +116,8 @@ void RunOutput::write_frame(const Simulation& sim) {
   if (last_frame_step_ == sim.step_index()) return;
   last_frame_step_ = sim.step_index();
   const std::string name = frame_name(sim.step_index());
-  const std::string comment = header() + "step: " + std::to_string(sim.step_index()) + "\ntime: " + std::to_string(sim.time());
+  const std::string comment =
+      header() + "step: " + std::to_string(sim.step_index()) + "\ntime: " + std::to_string(sim.time());
   if (scene_.output.vtu) {
     write_vtu(dir_ / "frames" / (name + ".vtu"), sim.particles(), moving_, comment);
     pvd_.push_back({sim.time(), 0, "frames/" + name + ".vtu"});
@@ -159,7 +166,8 @@ void RunOutput::on_abort(const Simulation& sim, const std::string& reason) {
   write_vtu(dir_ / "last_good.vtu", sim.particles(), moving_, header() + "last good state before: " + reason);
   write_atomically(dir_ / "last_good.csv", [&](std::ostream& o) { write_particles_csv(o, sim.particles(), header()); });
   write_atomically(dir_ / "failure.txt", [&](std::ostream& o) {
-    o << reason << "\nThe last good state (step " << sim.step_index() << ") is in last_good.pfc (restartable with --restart), "
+    o << reason << "\nThe last good state (step " << sim.step_index()
+      << ") is in last_good.pfc (restartable with --restart), "
       << "last_good.vtu and last_good.csv.\n";
   });
 }

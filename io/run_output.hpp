@@ -26,8 +26,8 @@ struct Provenance {
   std::string backend;
   int threads = 1;
   std::string scene_file;
-  std::string command;     ///< the command line
-  std::string started;     ///< UTC time
+  std::string command;  ///< the command line
+  std::string started;  ///< UTC time
   std::uint64_t seed = 0;
   std::string text() const;  ///< "key: value" lines
 };

@@ -28,19 +28,27 @@ std::string where_line(const Value* v) {
   return " (line " + std::to_string(loc.line()) + ": `" + loc.line_str() + "`)";
 }
 
-[[noreturn]] void fail(const std::string& file, const std::string& key, const std::string& msg, const Value* v = nullptr) {
+[[noreturn]] void fail(const std::string& file, const std::string& key, const std::string& msg,
+                       const Value* v = nullptr) {
   throw SceneError(file + ": " + key + ": " + msg + where_line(v));
 }
 
 const char* type_name(const Value& v) {
   switch (v.type()) {
-    case toml::value_t::boolean: return "a boolean";
-    case toml::value_t::integer: return "an integer";
-    case toml::value_t::floating: return "a number";
-    case toml::value_t::string: return "a string";
-    case toml::value_t::array: return "an array";
-    case toml::value_t::table: return "a table";
-    default: return "a date or time";
+    case toml::value_t::boolean:
+      return "a boolean";
+    case toml::value_t::integer:
+      return "an integer";
+    case toml::value_t::floating:
+      return "a number";
+    case toml::value_t::string:
+      return "a string";
+    case toml::value_t::array:
+      return "an array";
+    case toml::value_t::table:
+      return "a table";
+    default:
+      return "a date or time";
   }
 }
 
@@ -61,7 +69,8 @@ class Table {
       if (!known) {
         std::string list;
         for (const auto& d : scene_keys())
-          if (std::find(sections.begin(), sections.end(), d.section) != sections.end()) list += (list.empty() ? "" : ", ") + d.key;
+          if (std::find(sections.begin(), sections.end(), d.section) != sections.end())
+            list += (list.empty() ? "" : ", ") + d.key;
         fail(file_, key(k), "unknown key (known keys here: " + list + ")", &val);
       }
     }
@@ -108,9 +117,12 @@ class Table {
       fail(file_, key(k), "expected an array of " + std::to_string(n) + " numbers", &x);
     std::vector<double> out;
     for (const auto& e : x.as_array()) {
-      if (e.is_integer()) out.push_back(static_cast<double>(e.as_integer()));
-      else if (e.is_floating()) out.push_back(e.as_floating());
-      else fail(file_, key(k), "expected an array of " + std::to_string(n) + " numbers, found " + type_name(e), &x);
+      if (e.is_integer())
+        out.push_back(static_cast<double>(e.as_integer()));
+      else if (e.is_floating())
+        out.push_back(e.as_floating());
+      else
+        fail(file_, key(k), "expected an array of " + std::to_string(n) + " numbers, found " + type_name(e), &x);
     }
     for (double d : out)
       if (!std::isfinite(d)) fail(file_, key(k), "must be finite", &x);
@@ -166,9 +178,12 @@ class Table {
   double number_at(const std::string& k) const {
     const Value& x = at(k);
     double d = 0.0;
-    if (x.is_integer()) d = static_cast<double>(x.as_integer());
-    else if (x.is_floating()) d = x.as_floating();
-    else fail(file_, key(k), std::string("expected a number, got ") + type_name(x), &x);
+    if (x.is_integer())
+      d = static_cast<double>(x.as_integer());
+    else if (x.is_floating())
+      d = x.as_floating();
+    else
+      fail(file_, key(k), std::string("expected a number, got ") + type_name(x), &x);
     if (!std::isfinite(d)) fail(file_, key(k), "must be finite", &x);
     return d;
   }
@@ -181,7 +196,8 @@ const Value* section(const Value& root, const std::string& name, const std::stri
   const auto& t = root.as_table();
   auto it = t.find(name);
   if (it == t.end()) return nullptr;
-  if (!it->second.is_table()) fail(file, name, std::string("expected a table [") + name + "], got " + type_name(it->second), &it->second);
+  if (!it->second.is_table())
+    fail(file, name, std::string("expected a table [") + name + "], got " + type_name(it->second), &it->second);
   return &it->second;
 }
 
@@ -250,7 +266,8 @@ GeneratorSpec read_generator(const Table& t, const Scene& s) {
   GeneratorSpec g;
   g.type = t.required_string("type");
   static const std::set<std::string> types = {"block", "drop", "plate", "film", "csv"};
-  if (!types.count(g.type)) t.error("type", "unknown generator type '" + g.type + "' (expected block, drop, plate, film or csv)");
+  if (!types.count(g.type))
+    t.error("type", "unknown generator type '" + g.type + "' (expected block, drop, plate, film or csv)");
   t.check_keys({"particles", "particles." + g.type});
   const auto& P = s.run.params;
   const auto& box = s.run.box;
@@ -277,8 +294,14 @@ GeneratorSpec read_generator(const Table& t, const Scene& s) {
     g.surface = t.required_number("surface");
     g.lo = Vec3(box.lo[0], box.lo[1], 0.0);
     g.hi = Vec3(box.hi[0], box.hi[1], 0.0);
-    if (t.has("lo")) { const auto v = t.numbers("lo", 2); g.lo = Vec3(v[0], v[1], 0.0); }
-    if (t.has("hi")) { const auto v = t.numbers("hi", 2); g.hi = Vec3(v[0], v[1], 0.0); }
+    if (t.has("lo")) {
+      const auto v = t.numbers("lo", 2);
+      g.lo = Vec3(v[0], v[1], 0.0);
+    }
+    if (t.has("hi")) {
+      const auto v = t.numbers("hi", 2);
+      g.hi = Vec3(v[0], v[1], 0.0);
+    }
     for (int d = 0; d < 2; ++d)
       if (!(g.hi[d] > g.lo[d])) t.error("hi", "must exceed lo in x and y");
     if (g.type == "plate") {
@@ -309,13 +332,19 @@ Schedule read_schedule(const Table& t) {
   t.required_string("parameter");
   s.param = t.parse_enum("parameter", "", parse_scheduled_param);
   const std::string kind = t.string("kind", "ramp");
-  if (kind == "ramp") s.kind = Schedule::Kind::ramp;
-  else if (kind == "steps") s.kind = Schedule::Kind::steps;
-  else t.error("kind", "expected 'ramp' or 'steps', got '" + kind + "'");
+  if (kind == "ramp")
+    s.kind = Schedule::Kind::ramp;
+  else if (kind == "steps")
+    s.kind = Schedule::Kind::steps;
+  else
+    t.error("kind", "expected 'ramp' or 'steps', got '" + kind + "'");
   const std::string clock = t.string("clock", "step");
-  if (clock == "step") s.clock = Schedule::Clock::step;
-  else if (clock == "time") s.clock = Schedule::Clock::time;
-  else t.error("clock", "expected 'step' or 'time', got '" + clock + "'");
+  if (clock == "step")
+    s.clock = Schedule::Clock::step;
+  else if (clock == "time")
+    s.clock = Schedule::Clock::time;
+  else
+    t.error("clock", "expected 'step' or 'time', got '" + clock + "'");
   s.start = t.number("start", 0.0);
   if (s.start < 0.0) t.error("start", "must be >= 0");
   return s;
@@ -323,10 +352,14 @@ Schedule read_schedule(const Table& t) {
 
 double base_value(const pfsph::model::ModelParams& p, ScheduledParam q) {
   switch (q) {
-    case ScheduledParam::alpha: return p.alpha_deg;
-    case ScheduledParam::g: return p.g;
-    case ScheduledParam::s_sf: return p.s_sf;
-    case ScheduledParam::kT: return p.kT;
+    case ScheduledParam::alpha:
+      return p.alpha_deg;
+    case ScheduledParam::g:
+      return p.g;
+    case ScheduledParam::s_sf:
+      return p.s_sf;
+    case ScheduledParam::kT:
+      return p.kT;
   }
   return 0.0;
 }
@@ -348,11 +381,14 @@ void finish_schedule(const Table& t, Schedule& s, const pfsph::model::ModelParam
 }
 
 Scene parse_root(Value& root, const std::string& file, const std::filesystem::path& base_dir) {
-  static const std::set<std::string> sections = {"scene",  "domain", "physics", "eos",     "integrator",
-                                                 "run",    "settle", "output",  "schedule", "particles"};
+  static const std::set<std::string> sections = {"scene", "domain", "physics", "eos",      "integrator",
+                                                 "run",   "settle", "output",  "schedule", "particles"};
   for (const auto& [k, v] : root.as_table())
     if (!sections.count(k))
-      fail(file, k, "unknown section (expected scene, domain, physics, eos, integrator, run, settle, output, schedule, particles)", &v);
+      fail(file, k,
+           "unknown section (expected scene, domain, physics, eos, integrator, run, settle, output, schedule, "
+           "particles)",
+           &v);
 
   Scene s;
   s.file = file;
@@ -501,7 +537,8 @@ Scene parse_root(Value& root, const std::string& file, const std::filesystem::pa
     const auto& tab = root.as_table();
     auto it = tab.find(name);
     if (it == tab.end()) return out;
-    if (!it->second.is_array()) fail(file, name, std::string("expected an array of tables [[") + name + "]]", &it->second);
+    if (!it->second.is_array())
+      fail(file, name, std::string("expected an array of tables [[") + name + "]]", &it->second);
     for (const auto& e : it->second.as_array()) {
       if (!e.is_table()) fail(file, name, std::string("expected an array of tables [[") + name + "]]", &e);
       out.push_back(&e);
@@ -596,8 +633,9 @@ void check_commensurate(Scene& s, const GeneratorSpec& g, const Vec3& lo, const 
     const double cells = (hi[d] - lo[d]) / period;
     if (std::abs(cells - std::round(cells)) > 1e-3) {  // a seam under 0.001 lattice constants is harmless
       std::ostringstream m;
-      m << "particles." << idx << " (" << g.type << ") spans periodic axis " << "xyz"[d] << " of length " << hi[d] - lo[d]
-        << " = " << cells << " lattice constants: the lattice does not close across the boundary (a seam); "
+      m << "particles." << idx << " (" << g.type << ") spans periodic axis "
+        << "xyz"[d] << " of length " << hi[d] - lo[d] << " = " << cells
+        << " lattice constants: the lattice does not close across the boundary (a seam); "
         << "a length of " << std::max(1.0, std::round(cells)) * period << " would close it";
       s.warnings.push_back(m.str());
     }
@@ -647,8 +685,14 @@ ParticleSet build_particles(Scene& s) {
         w.z_hi = zhi - 0.5 * d;
         w.surface = g.surface;
         w.velocity = g.velocity;
-        if (!box.periodic[0]) { w.x_lo = g.lo[0]; w.x_hi = g.hi[0]; }
-        if (!box.periodic[1]) { w.y_lo = g.lo[1]; w.y_hi = g.hi[1]; }
+        if (!box.periodic[0]) {
+          w.x_lo = g.lo[0];
+          w.x_hi = g.hi[0];
+        }
+        if (!box.periodic[1]) {
+          w.y_lo = g.lo[1];
+          w.y_hi = g.hi[1];
+        }
         s.run.walls.push_back(w);
       }
     } else {  // csv
@@ -674,38 +718,54 @@ std::string resolved_toml(const Scene& s) {
   const auto& P = rc.params;
   std::ostringstream o;
   o << std::setprecision(17);
-  auto v3 = [&](const Vec3& v) { std::ostringstream t; t << std::setprecision(17) << "[" << v[0] << ", " << v[1] << ", " << v[2] << "]"; return t.str(); };
+  auto v3 = [&](const Vec3& v) {
+    std::ostringstream t;
+    t << std::setprecision(17) << "[" << v[0] << ", " << v[1] << ", " << v[2] << "]";
+    return t.str();
+  };
   auto b = [](bool x) { return x ? "true" : "false"; };
   auto q = [](const std::string& x) {
     std::string r = "\"";
-    for (char c : x) { if (c == '"' || c == '\\') r += '\\'; r += c; }
+    for (char c : x) {
+      if (c == '"' || c == '\\') r += '\\';
+      r += c;
+    }
     return r + "\"";
   };
-  o << "# resolved scene: every value as used by the run\n[scene]\nname = " << q(s.name) << "\ndescription = " << q(s.description)
-    << "\nseed = " << rc.seed << "\n\n[domain]\nlo = " << v3(rc.box.lo) << "\nhi = " << v3(rc.box.hi) << "\nperiodic = ["
-    << b(rc.box.periodic[0]) << ", " << b(rc.box.periodic[1]) << ", " << b(rc.box.periodic[2]) << "]\n\n[physics]\neffects = [";
+  o << "# resolved scene: every value as used by the run\n[scene]\nname = " << q(s.name)
+    << "\ndescription = " << q(s.description) << "\nseed = " << rc.seed << "\n\n[domain]\nlo = " << v3(rc.box.lo)
+    << "\nhi = " << v3(rc.box.hi) << "\nperiodic = [" << b(rc.box.periodic[0]) << ", " << b(rc.box.periodic[1]) << ", "
+    << b(rc.box.periodic[2]) << "]\n\n[physics]\neffects = [";
   const auto names = rc.effects.names();
   for (std::size_t i = 0; i < names.size(); ++i) o << (i ? ", " : "") << q(names[i]);
   o << "]\nkernel = " << q(pfsph::model::to_string(P.kernel_constant)) << "\nmass = " << P.mass << "\nn0 = " << P.n0
     << "\ns_ff = " << P.s_ff << "\ns_sf = " << P.s_sf << "\nviscosity = " << P.mu << "\ngravity = " << P.g
     << "\nalpha = " << P.alpha_deg << "\nkT = " << P.kT << "\nnoise = " << q(pfsph::model::to_string(P.noise))
-    << "\n\n[eos]\nkind = " << q(pfsph::model::to_string(P.eos.kind)) << "\nc0_sq = " << P.eos.c0_sq << "\nrho0 = " << P.eos.rho0
-    << "\nclamp = " << b(P.eos.clamp);
+    << "\n\n[eos]\nkind = " << q(pfsph::model::to_string(P.eos.kind)) << "\nc0_sq = " << P.eos.c0_sq
+    << "\nrho0 = " << P.eos.rho0 << "\nclamp = " << b(P.eos.clamp);
   if (P.eos.kind == pfsph::model::EosKind::van_der_waals) {
     const pfsph::model::Eos e(P.eos);
     o << "\nkT = " << P.eos.kT << "\na = " << P.eos.a << "\nb = " << P.eos.b << "\nrho_s = " << e.rho_scale();
   }
-  o << "\n\n[integrator]\ndt = " << rc.integrator.dt << "\nadaptive = " << b(rc.integrator.adaptive) << "\nsafety = "
-    << rc.integrator.safety << "\nlambda = " << rc.integrator.lambda << "\nforce = " << b(rc.integrator.force) << "\n\n[run]\n";
-  if (rc.end_time) o << "end_time = " << *rc.end_time << "\n";
-  else o << "steps = " << rc.steps << "\n";
-  o << "mach_warning = " << rc.mach_warning << "\nmach_limit = " << rc.mach_limit << "\n\n[settle]\nsteps = " << rc.settle.steps << "\ndamping = " << rc.settle.damping
-    << "\n\n[output]\nevery = " << s.output.every << "\nseries_every = " << s.output.series_every << "\nvtu = " << b(s.output.vtu)
-    << "\ncsv_particles = " << b(s.output.csv_particles) << "\ncheckpoint_every = " << s.output.checkpoint_every << "\n";
+  o << "\n\n[integrator]\ndt = " << rc.integrator.dt << "\nadaptive = " << b(rc.integrator.adaptive)
+    << "\nsafety = " << rc.integrator.safety << "\nlambda = " << rc.integrator.lambda
+    << "\nforce = " << b(rc.integrator.force) << "\n\n[run]\n";
+  if (rc.end_time)
+    o << "end_time = " << *rc.end_time << "\n";
+  else
+    o << "steps = " << rc.steps << "\n";
+  o << "mach_warning = " << rc.mach_warning << "\nmach_limit = " << rc.mach_limit
+    << "\n\n[settle]\nsteps = " << rc.settle.steps << "\ndamping = " << rc.settle.damping
+    << "\n\n[output]\nevery = " << s.output.every << "\nseries_every = " << s.output.series_every
+    << "\nvtu = " << b(s.output.vtu) << "\ncsv_particles = " << b(s.output.csv_particles)
+    << "\ncheckpoint_every = " << s.output.checkpoint_every << "\n";
   for (const auto& sc : rc.schedules) {
-    o << "\n[[schedule]]\nparameter = " << q(to_string(sc.param)) << "\nkind = " << q(sc.kind == Schedule::Kind::ramp ? "ramp" : "steps")
-      << "\nclock = " << q(sc.clock == Schedule::Clock::step ? "step" : "time") << "\nstart = " << sc.start << "\nfrom = " << sc.from << "\n";
-    if (sc.kind == Schedule::Kind::ramp) o << "end = " << sc.end << "\nto = " << sc.to << "\n";
+    o << "\n[[schedule]]\nparameter = " << q(to_string(sc.param))
+      << "\nkind = " << q(sc.kind == Schedule::Kind::ramp ? "ramp" : "steps")
+      << "\nclock = " << q(sc.clock == Schedule::Clock::step ? "step" : "time") << "\nstart = " << sc.start
+      << "\nfrom = " << sc.from << "\n";
+    if (sc.kind == Schedule::Kind::ramp)
+      o << "end = " << sc.end << "\nto = " << sc.to << "\n";
     else {
       o << "every = " << sc.every << "\nby = " << sc.by << "\n";
       if (sc.limit) o << "limit = " << *sc.limit << "\n";
@@ -714,13 +774,19 @@ std::string resolved_toml(const Scene& s) {
   for (const auto& g : s.generators) {
     o << "\n[[particles]]\ntype = " << q(g.type) << "\n";
     if (g.type != "csv") o << "lattice = " << q(to_string(g.lattice)) << "\nspacing = " << g.spacing << "\n";
-    if (g.type == "block") o << "kind = " << q(g.kind == Kind::fluid ? "fluid" : "solid") << "\nlo = " << v3(g.lo) << "\nhi = " << v3(g.hi) << "\nvelocity = " << v3(g.velocity) << "\n";
-    if (g.type == "drop") o << "centre = " << v3(g.centre) << "\nradius = " << g.radius << "\nvelocity = " << v3(g.velocity) << "\n";
+    if (g.type == "block")
+      o << "kind = " << q(g.kind == Kind::fluid ? "fluid" : "solid") << "\nlo = " << v3(g.lo) << "\nhi = " << v3(g.hi)
+        << "\nvelocity = " << v3(g.velocity) << "\n";
+    if (g.type == "drop")
+      o << "centre = " << v3(g.centre) << "\nradius = " << g.radius << "\nvelocity = " << v3(g.velocity) << "\n";
     if (g.type == "plate" || g.type == "film")
-      o << "surface = " << g.surface << "\nlo = [" << g.lo[0] << ", " << g.lo[1] << "]\nhi = [" << g.hi[0] << ", " << g.hi[1] << "]\n";
-    if (g.type == "plate") o << "side = " << q(g.side) << "\nlayers = " << g.layers << "\nvelocity = " << v3(g.velocity) << "\n";
+      o << "surface = " << g.surface << "\nlo = [" << g.lo[0] << ", " << g.lo[1] << "]\nhi = [" << g.hi[0] << ", "
+        << g.hi[1] << "]\n";
+    if (g.type == "plate")
+      o << "side = " << q(g.side) << "\nlayers = " << g.layers << "\nvelocity = " << v3(g.velocity) << "\n";
     if (g.type == "film") o << "thickness = " << g.thickness << "\n";
-    if (g.type == "csv") o << "file = " << q(g.file) << "\nkind = " << q(g.kind == Kind::fluid ? "fluid" : "solid") << "\n";
+    if (g.type == "csv")
+      o << "file = " << q(g.file) << "\nkind = " << q(g.kind == Kind::fluid ? "fluid" : "solid") << "\n";
   }
   return o.str();
 }

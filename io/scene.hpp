@@ -28,17 +28,17 @@ struct GeneratorSpec {
   std::string type;  ///< block, drop, plate, film, csv
   Kind kind = Kind::fluid;
   Lattice lattice = Lattice::fcc;
-  double spacing = 0.0;  ///< lattice constant (fcc cube side or sc spacing); 0 = from n0/mass
+  double spacing = 0.0;                       ///< lattice constant (fcc cube side or sc spacing); 0 = from n0/mass
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  ///< block/film/plate extent (plate, film: x-y only)
   bool has_extent = false;
   Vec3 centre = Vec3::Zero();
   double radius = 0.0;
-  double surface = 0.0;     ///< plate: height of the wall surface; film: the surface it lies on
+  double surface = 0.0;        ///< plate: height of the wall surface; film: the surface it lies on
   std::string side = "below";  ///< plate: solid below or above the surface
-  int layers = 0;           ///< plate: solid layers (0 = enough for >= 4 layers and >= h)
-  double thickness = 0.0;   ///< film
+  int layers = 0;              ///< plate: solid layers (0 = enough for >= 4 layers and >= h)
+  double thickness = 0.0;      ///< film
   Vec3 velocity = Vec3::Zero();
-  std::string file;         ///< csv
+  std::string file;  ///< csv
 };
 
 struct OutputSpec {
@@ -55,7 +55,7 @@ struct Scene {
   RunConfig run;
   std::vector<GeneratorSpec> generators;
   OutputSpec output;
-  std::optional<double> s_sf_ratio;  ///< s_sf given as a ratio to s_ff
+  std::optional<double> s_sf_ratio;   ///< s_sf given as a ratio to s_ff
   std::vector<std::string> warnings;  ///< things worth knowing that do not stop a run
 };
 

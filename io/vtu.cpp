@@ -14,7 +14,10 @@ namespace {
 std::string xml_comment(const std::string& s) {
   std::string out;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s[i] == '-' && i + 1 < s.size() && s[i + 1] == '-') { out += "- "; continue; }  // "--" is not allowed in comments
+    if (s[i] == '-' && i + 1 < s.size() && s[i + 1] == '-') {
+      out += "- ";
+      continue;
+    }  // "--" is not allowed in comments
     out += s[i];
   }
   return out;
@@ -59,8 +62,8 @@ void write_vtu(const std::filesystem::path& path, const ParticleSet& p, const st
   std::uint64_t offset = 0;
   std::ostringstream head;
   auto decl = [&](const Array& a) {
-    head << "        <DataArray type=\"" << a.type << "\" Name=\"" << a.name << "\" NumberOfComponents=\"" << a.components
-         << "\" format=\"appended\" offset=\"" << offset << "\"/>\n";
+    head << "        <DataArray type=\"" << a.type << "\" Name=\"" << a.name << "\" NumberOfComponents=\""
+         << a.components << "\" format=\"appended\" offset=\"" << offset << "\"/>\n";
     offset += sizeof(std::uint64_t) + a.bytes.size();
   };
   head << "<?xml version=\"1.0\"?>\n<!-- " << xml_comment(comment) << " -->\n"
@@ -89,10 +92,12 @@ void write_vtu(const std::filesystem::path& path, const ParticleSet& p, const st
 
 void write_pvd(const std::filesystem::path& path, const std::vector<PvdEntry>& entries) {
   write_atomically(path, [&](std::ostream& out) {
-    out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <Collection>\n"
+    out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n  "
+           "<Collection>\n"
         << std::setprecision(17);
     for (const auto& e : entries)
-      out << "    <DataSet timestep=\"" << e.time << "\" group=\"\" part=\"" << e.part << "\" file=\"" << e.file << "\"/>\n";
+      out << "    <DataSet timestep=\"" << e.time << "\" group=\"\" part=\"" << e.part << "\" file=\"" << e.file
+          << "\"/>\n";
     out << "  </Collection>\n</VTKFile>\n";
   });
 }

@@ -27,8 +27,8 @@ struct Box {
         throw std::invalid_argument("domain: hi must exceed lo on axis " + std::string(1, "xyz"[d]));
       if (periodic[d] && hi[d] - lo[d] < 2.0 * h)
         throw std::invalid_argument("domain: periodic axis " + std::string(1, "xyz"[d]) + " is " +
-                                    std::to_string(hi[d] - lo[d]) + " long; a periodic axis must be at least 2h = " +
-                                    std::to_string(2.0 * h));
+                                    std::to_string(hi[d] - lo[d]) +
+                                    " long; a periodic axis must be at least 2h = " + std::to_string(2.0 * h));
     }
   }
 
@@ -61,8 +61,14 @@ struct Box {
       const double s = std::floor((x[k] - lo[k]) / L);
       x[k] -= s * L;
       image[k] += static_cast<int>(s);
-      if (x[k] >= hi[k]) { x[k] -= L; ++image[k]; }  // rounding at the upper edge
-      if (x[k] < lo[k]) { x[k] += L; --image[k]; }
+      if (x[k] >= hi[k]) {
+        x[k] -= L;
+        ++image[k];
+      }  // rounding at the upper edge
+      if (x[k] < lo[k]) {
+        x[k] += L;
+        --image[k];
+      }
     }
   }
 

@@ -6,12 +6,18 @@ namespace pfsph::model {
 
 const char* to_string(Effect e) {
   switch (e) {
-    case Effect::pressure: return "pressure";
-    case Effect::viscosity: return "viscosity";
-    case Effect::cohesion: return "cohesion";
-    case Effect::adhesion: return "adhesion";
-    case Effect::gravity: return "gravity";
-    case Effect::noise: return "noise";
+    case Effect::pressure:
+      return "pressure";
+    case Effect::viscosity:
+      return "viscosity";
+    case Effect::cohesion:
+      return "cohesion";
+    case Effect::adhesion:
+      return "adhesion";
+    case Effect::gravity:
+      return "gravity";
+    case Effect::noise:
+      return "noise";
   }
   return "?";
 }

@@ -78,8 +78,10 @@ double Eos::rho_max() const {
 
 std::string Eos::valid_range() const {
   std::ostringstream s;
-  if (p_.kind == EosKind::linear) s << "rho > 0";
-  else s << "0 < rho < rho_s/b = " << rho_max() << " (van der Waals, rho_s = " << rho_s_ << ")";
+  if (p_.kind == EosKind::linear)
+    s << "rho > 0";
+  else
+    s << "0 < rho < rho_s/b = " << rho_max() << " (van der Waals, rho_s = " << rho_s_ << ")";
   return s.str();
 }
 

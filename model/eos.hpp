@@ -19,11 +19,11 @@ const char* to_string(EosKind k);
 
 struct EosParams {
   EosKind kind = EosKind::linear;
-  double c0_sq = 1.0;   ///< linear: c0^2 (h^2/time^2)
-  double rho0 = 39.2;   ///< rest density where P = 0 (resolved from s_ff unless set, model.md §4)
-  bool clamp = true;    ///< clamp P at >= 0
+  double c0_sq = 1.0;                       ///< linear: c0^2 (h^2/time^2)
+  double rho0 = 39.2;                       ///< rest density where P = 0 (resolved from s_ff unless set, model.md §4)
+  bool clamp = true;                        ///< clamp P at >= 0
   double kT = 1.6, a = 3.0, b = 1.0 / 3.0;  ///< van der Waals constants of the paper
-  double rho_s = 0.0;   ///< van der Waals density scale; 0 = derive from rho0 (P(rho0) = 0)
+  double rho_s = 0.0;                       ///< van der Waals density scale; 0 = derive from rho0 (P(rho0) = 0)
 };
 
 class Eos {

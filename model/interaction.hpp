@@ -30,7 +30,10 @@ inline double spline_w(double q) {
 inline double spline_w_tail_integral(double q) {
   if (q >= 1.0) return 0.0;
   // integral_0^1/2 w = 1/2 - 1/4 + 3/32 = 11/32; integral_1/2^1 w = 2 (1/2)^4/4 = 1/32
-  if (q >= 0.5) { const double t = 1.0 - q; return 0.5 * t * t * t * t; }
+  if (q >= 0.5) {
+    const double t = 1.0 - q;
+    return 0.5 * t * t * t * t;
+  }
   const double head = q - 2.0 * q * q * q + 1.5 * q * q * q * q;  // integral_0^q w
   return 12.0 / 32.0 - head;
 }

@@ -26,9 +26,9 @@ inline const char* to_string(KernelConstant k) { return k == KernelConstant::exa
 class QuinticKernel {
  public:
   explicit QuinticKernel(KernelConstant c = KernelConstant::exact, double h = 1.0)
-      : h_(h), inv_h_(1.0 / h),
-        alpha_((c == KernelConstant::exact ? 9.0 / (40.0 * std::numbers::pi)
-                                           : 81.0 / (359.0 * std::numbers::pi)) /
+      : h_(h),
+        inv_h_(1.0 / h),
+        alpha_((c == KernelConstant::exact ? 9.0 / (40.0 * std::numbers::pi) : 81.0 / (359.0 * std::numbers::pi)) /
                (h * h * h)) {}
 
   double h() const { return h_; }
@@ -68,7 +68,10 @@ class QuinticKernel {
   }
 
  private:
-  static double pow4(double x) { const double x2 = x * x; return x2 * x2; }
+  static double pow4(double x) {
+    const double x2 = x * x;
+    return x2 * x2;
+  }
   static double pow5(double x) { return pow4(x) * x; }
   double h_, inv_h_, alpha_;
 };

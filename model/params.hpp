@@ -24,11 +24,11 @@ inline NoiseVariant parse_noise_variant(const std::string& s) {
 inline const char* to_string(NoiseVariant v) { return v == NoiseVariant::consistent ? "consistent" : "paper"; }
 
 struct ModelParams {
-  double h = 1.0;      ///< kernel support (fixed at 1 in this model, §1)
-  double mass = 1.0;   ///< particle mass (1; operator tests scale it as n0 dx^3)
-  double n0 = 39.2;    ///< reference density, mass/h^3 (number density n0/mass)
+  double h = 1.0;     ///< kernel support (fixed at 1 in this model, §1)
+  double mass = 1.0;  ///< particle mass (1; operator tests scale it as n0 dx^3)
+  double n0 = 39.2;   ///< reference density, mass/h^3 (number density n0/mass)
   KernelConstant kernel_constant = KernelConstant::exact;
-  EosParams eos;           ///< eos.rho0 is resolved by resolve_rho0() unless rho0_explicit
+  EosParams eos;  ///< eos.rho0 is resolved by resolve_rho0() unless rho0_explicit
   bool rho0_explicit = false;
   double s_ff = 0.18;      ///< fluid-fluid interaction strength (eq. 3)
   double s_sf = 0.0;       ///< fluid-solid interaction strength (eq. 3)

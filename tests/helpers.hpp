@@ -24,7 +24,8 @@ inline std::vector<Vec3> fcc_block(const Vec3& lo, const Eigen::Vector3i& cells,
 
 /// A fully periodic box of `cells` fcc cells per axis filled with fluid, positions jittered by up
 /// to `jitter` lattice constants (uniform, seeded).
-inline ParticleSet periodic_fluid(int cells, double jitter, unsigned seed, model::Box& box, double a = 0.4672951871697985) {
+inline ParticleSet periodic_fluid(int cells, double jitter, unsigned seed, model::Box& box,
+                                  double a = 0.4672951871697985) {
   box.lo = Vec3::Zero();
   box.hi = Vec3::Constant(cells * a);
   box.periodic = {true, true, true};

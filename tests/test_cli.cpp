@@ -84,9 +84,10 @@ BOOST_AUTO_TEST_CASE(a_run_writes_its_files_with_provenance) {
   // the CSV state reads back as a scene's particles
   const fs::path d2 = fresh("csvback");
   fs::create_directories(d2);
-  std::ofstream(d2 / "s.toml") << "[domain]\nlo=[0,0,0]\nhi=[2.3364759,2.3364759,2.3364759]\nperiodic=[true,true,true]\n"
-                                  "[physics]\neffects=[\"pressure\"]\n[run]\nsteps=1\n[[particles]]\ntype=\"csv\"\nfile=\""
-                               << (d / "csv/frame_000000020.csv").string() << "\"\n";
+  std::ofstream(d2 / "s.toml")
+      << "[domain]\nlo=[0,0,0]\nhi=[2.3364759,2.3364759,2.3364759]\nperiodic=[true,true,true]\n"
+         "[physics]\neffects=[\"pressure\"]\n[run]\nsteps=1\n[[particles]]\ntype=\"csv\"\nfile=\""
+      << (d / "csv/frame_000000020.csv").string() << "\"\n";
   BOOST_TEST(run("check " + (d2 / "s.toml").string(), &out) == 0, out);
   BOOST_TEST(out.find("particles: 500 (fluid 500") != std::string::npos, out);
   fs::remove_all(d);
@@ -109,9 +110,12 @@ BOOST_AUTO_TEST_CASE(restart_through_the_checkpoint_file_is_exact) {
   const fs::path full = fresh("full"), half = fresh("half");
   std::string out;
   BOOST_TEST_REQUIRE(run("run " + data("tiny.toml") + " --quiet --output " + full.string(), &out) == 0, out);
-  BOOST_TEST_REQUIRE(run("run " + data("tiny.toml") + " --quiet --set run.steps=10 --output " + half.string(), &out) == 0, out);
+  BOOST_TEST_REQUIRE(
+      run("run " + data("tiny.toml") + " --quiet --set run.steps=10 --output " + half.string(), &out) == 0, out);
   BOOST_TEST_REQUIRE(run("run " + data("tiny.toml") + " --quiet --restart " + (half / "checkpoint.pfc").string() +
-                             " --output " + half.string(), &out) == 0, out);
+                             " --output " + half.string(),
+                         &out) == 0,
+                     out);
   const auto a = io::read_checkpoint(full / "checkpoint.pfc"), b = io::read_checkpoint(half / "checkpoint.pfc");
   BOOST_TEST(a.state.step == 20u);
   BOOST_TEST(b.state.step == 20u);
@@ -123,8 +127,9 @@ BOOST_AUTO_TEST_CASE(restart_through_the_checkpoint_file_is_exact) {
   BOOST_TEST(series.find("\n10,") == series.rfind("\n10,"));
   BOOST_TEST(series.find("\n20,") != std::string::npos);
   // a checkpoint of another seed is refused
-  BOOST_TEST(run("run " + data("tiny.toml") + " --quiet --set scene.seed=6 --restart " + (half / "checkpoint.pfc").string() +
-                     " --output " + fresh("seed").string(), &out) == 2);
+  BOOST_TEST(run("run " + data("tiny.toml") + " --quiet --set scene.seed=6 --restart " +
+                     (half / "checkpoint.pfc").string() + " --output " + fresh("seed").string(),
+                 &out) == 2);
   BOOST_TEST(out.find("seed") != std::string::npos);
   fs::remove_all(full);
   fs::remove_all(half);
@@ -135,8 +140,8 @@ BOOST_AUTO_TEST_CASE(sigterm_writes_a_checkpoint) {
   const pid_t pid = fork();
   if (pid == 0) {
     const std::string scene = data("tiny.toml"), out = d.string();
-    execl(bin.c_str(), bin.c_str(), "run", scene.c_str(), "--quiet", "--set", "run.steps=1000000", "--output", out.c_str(),
-          static_cast<char*>(nullptr));
+    execl(bin.c_str(), bin.c_str(), "run", scene.c_str(), "--quiet", "--set", "run.steps=1000000", "--output",
+          out.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
   // wait until the run has started writing (series rows), then ask it to stop as a scheduler would
@@ -156,12 +161,14 @@ BOOST_AUTO_TEST_CASE(sigterm_writes_a_checkpoint) {
 BOOST_AUTO_TEST_CASE(divergence_leaves_the_last_good_state) {
   const fs::path d = fresh("diverge");
   std::string out;
-  const int rc = run("run " + data("tiny.toml") + " --quiet --set integrator.dt=3.0 --set integrator.force=true --output " +
-                         d.string(), &out);
+  const int rc = run("run " + data("tiny.toml") +
+                         " --quiet --set integrator.dt=3.0 --set integrator.force=true --output " + d.string(),
+                     &out);
   BOOST_TEST(rc == 3, out);
   BOOST_TEST(out.find("invariant violated: step ") != std::string::npos, out);
   BOOST_TEST(out.find("particle ") != std::string::npos);
-  for (const char* f : {"last_good.pfc", "last_good.vtu", "last_good.csv", "failure.txt", "series.csv"}) BOOST_TEST(fs::exists(d / f), f);
+  for (const char* f : {"last_good.pfc", "last_good.vtu", "last_good.csv", "failure.txt", "series.csv"})
+    BOOST_TEST(fs::exists(d / f), f);
   const auto c = io::read_checkpoint(d / "last_good.pfc");
   for (const auto& x : c.state.particles.x) BOOST_TEST_REQUIRE(x.allFinite());
   fs::remove_all(d);
@@ -170,7 +177,8 @@ BOOST_AUTO_TEST_CASE(divergence_leaves_the_last_good_state) {
 BOOST_AUTO_TEST_CASE(bad_input_is_refused_and_existing_output_kept) {
   const fs::path d = fresh("keep");
   std::string out;
-  BOOST_TEST_REQUIRE(run("run " + data("tiny.toml") + " --quiet --set run.steps=5 --output " + d.string(), &out) == 0, out);
+  BOOST_TEST_REQUIRE(run("run " + data("tiny.toml") + " --quiet --set run.steps=5 --output " + d.string(), &out) == 0,
+                     out);
   const std::string before = slurp(d / "series.csv");
   BOOST_TEST(run("run " + data("tiny.toml") + " --quiet --set physics.viscosity=-1 --output " + d.string(), &out) == 2);
   BOOST_TEST(out.find("physics.viscosity") != std::string::npos, out);

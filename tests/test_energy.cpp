@@ -10,7 +10,9 @@ using namespace pfsph;
 using namespace pfsph::model;
 
 namespace {
-Simulation make(const RunConfig& cfg, const ParticleSet& p) { return Simulation(cfg, p, std::make_unique<ReferenceBackend>()); }
+Simulation make(const RunConfig& cfg, const ParticleSet& p) {
+  return Simulation(cfg, p, std::make_unique<ReferenceBackend>());
+}
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(energy_is_bounded_for_the_conservative_model) {
@@ -47,4 +49,3 @@ BOOST_AUTO_TEST_CASE(energy_is_bounded_for_the_conservative_model) {
   BOOST_TEST_MESSAGE("dt/2: first 200 steps " << early2 << " (ratio " << early / early2 << ")");
   BOOST_TEST(early / early2 > 2.5);  // ~4 for second order; first order would give 2
 }
-

@@ -89,7 +89,8 @@ BOOST_AUTO_TEST_CASE(bad_parameters_are_refused) {
 
 BOOST_AUTO_TEST_CASE(literal_scene_is_refused_naming_the_eos) {
   std::string out;
-  const int rc = test::run_command(std::string(PFSPH_BINARY) + " check " + test::source_path("tests/data/literal-paper-eos.toml"), &out);
+  const int rc = test::run_command(
+      std::string(PFSPH_BINARY) + " check " + test::source_path("tests/data/literal-paper-eos.toml"), &out);
   BOOST_TEST(rc != 0);
   BOOST_TEST(out.find("van_der_waals") != std::string::npos);
   BOOST_TEST(out.find("no liquid state") != std::string::npos);

@@ -15,7 +15,9 @@ using namespace pfsph::model;
 
 namespace {
 
-Simulation make(const RunConfig& cfg, const ParticleSet& p) { return Simulation(cfg, p, std::make_unique<ReferenceBackend>()); }
+Simulation make(const RunConfig& cfg, const ParticleSet& p) {
+  return Simulation(cfg, p, std::make_unique<ReferenceBackend>());
+}
 
 bool same_state(const ParticleSet& a, const ParticleSet& b) {
   return a.x == b.x && a.v == b.v && a.a == b.a && a.rho == b.rho && a.image == b.image && a.id == b.id;
@@ -42,7 +44,8 @@ BOOST_AUTO_TEST_CASE(restart_is_bit_identical) {
   // bit, with noise on (the RNG key is (seed, step, ids)) and a moving wall.
   model::Box box;
   ParticleSet p = test::periodic_fluid(5, 0.05, 4, box);
-  RunConfig cfg = test::config(box, test::effects({Effect::pressure, Effect::viscosity, Effect::cohesion, Effect::noise}));
+  RunConfig cfg =
+      test::config(box, test::effects({Effect::pressure, Effect::viscosity, Effect::cohesion, Effect::noise}));
   cfg.params.kT = 1e-5;
   cfg.seed = 99;
   cfg.steps = 20;

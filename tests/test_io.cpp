@@ -96,7 +96,10 @@ BOOST_AUTO_TEST_CASE(atomic_write_never_leaves_half_a_file) {
                     std::runtime_error);
   BOOST_TEST(slurp(d / "a.txt") == "good");  // the good file survived
   std::size_t files = 0;
-  for (const auto& e : fs::directory_iterator(d)) { (void)e; ++files; }
+  for (const auto& e : fs::directory_iterator(d)) {
+    (void)e;
+    ++files;
+  }
   BOOST_TEST(files == 1u);  // no temporary left behind
   BOOST_CHECK_THROW(io::write_atomically("/nonexistent/dir/x", [](std::ostream& o) { o << 1; }), std::runtime_error);
   fs::remove_all(d);
@@ -134,7 +137,10 @@ BOOST_AUTO_TEST_CASE(corrupted_or_truncated_checkpoints_are_refused) {
   io::write_checkpoint(d / "c.pfc", c);
   const std::string good = slurp(d / "c.pfc");
   auto expect_refusal = [&](const std::string& bytes, const std::string& words) {
-    { std::ofstream o(d / "bad.pfc", std::ios::binary); o << bytes; }
+    {
+      std::ofstream o(d / "bad.pfc", std::ios::binary);
+      o << bytes;
+    }
     try {
       io::read_checkpoint(d / "bad.pfc");
       BOOST_FAIL("accepted a bad checkpoint (" << words << ")");

@@ -21,10 +21,13 @@ namespace {
 /// 4 pi integral_0^h f(r) r^2 dr by GSL adaptive quadrature with break points at the spline joints.
 template <class F>
 double radial_integral(F f, int power = 2) {
-  struct Ctx { F* f; int p; } ctx{&f, power};
+  struct Ctx {
+    F* f;
+    int p;
+  } ctx{&f, power};
   gsl_function g{[](double r, void* c) {
                    auto* x = static_cast<Ctx*>(c);
-                   return (*x->f)(r) * std::pow(r, x->p);
+                   return (*x->f)(r)*std::pow(r, x->p);
                  },
                  &ctx};
   double pts[] = {0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0};
@@ -39,8 +42,8 @@ double radial_integral(F f, int power = 2) {
 
 /// Sum over a lattice (sc spacing dx, or fcc cube side a) of W, and the neighbour count inside h.
 double lattice_sum(const QuinticKernel& k, bool fcc, double a, int* count = nullptr) {
-  const std::vector<Vec3> basis = fcc ? std::vector<Vec3>{{0, 0, 0}, {.5, .5, 0}, {.5, 0, .5}, {0, .5, .5}}
-                                      : std::vector<Vec3>{{0, 0, 0}};
+  const std::vector<Vec3> basis =
+      fcc ? std::vector<Vec3>{{0, 0, 0}, {.5, .5, 0}, {.5, 0, .5}, {0, .5, .5}} : std::vector<Vec3>{{0, 0, 0}};
   double s = 0.0;
   int c = 0;
   const int n = static_cast<int>(1.0 / a) + 2;

@@ -144,7 +144,8 @@ BOOST_AUTO_TEST_CASE(two_particle_friction_noise_balance) {
   for (double b : block) var += (b - mean) * (b - mean);
   const double sem = std::sqrt(var / (blocks - 1) / blocks);
   const double target = 2.0 * 1e-4 / 1.0;
-  BOOST_TEST_MESSAGE("relative-velocity variance " << mean << " +- " << sem << ", target " << target << ", max r " << rmax);
+  BOOST_TEST_MESSAGE("relative-velocity variance " << mean << " +- " << sem << ", target " << target << ", max r "
+                                                   << rmax);
   BOOST_TEST(rmax < 1.0);  // the pair stayed in range (otherwise the test measured nothing)
   BOOST_TEST(std::abs(mean - target) < 4.0 * sem + 0.03 * target);
   // The same check rejects a noise amplitude off by 10/9 (the paper variant's heating):

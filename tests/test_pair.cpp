@@ -145,10 +145,14 @@ BOOST_AUTO_TEST_CASE(momentum_is_conserved_to_round_off) {
   std::mt19937_64 rng(5);
   std::normal_distribution<double> n(0.0, 0.01);
   Vec3 mean = Vec3::Zero();
-  for (auto& v : p.v) { v = Vec3(n(rng), n(rng), n(rng)); mean += v; }
+  for (auto& v : p.v) {
+    v = Vec3(n(rng), n(rng), n(rng));
+    mean += v;
+  }
   mean /= static_cast<double>(p.size());
   for (auto& v : p.v) v -= mean;
-  RunConfig cfg = test::config(box, test::effects({Effect::pressure, Effect::viscosity, Effect::cohesion, Effect::noise}));
+  RunConfig cfg =
+      test::config(box, test::effects({Effect::pressure, Effect::viscosity, Effect::cohesion, Effect::noise}));
   cfg.params.kT = 1e-5;
   cfg.integrator.dt = 0.02;
   Simulation sim(cfg, p, std::make_unique<ReferenceBackend>());
@@ -168,7 +172,8 @@ BOOST_AUTO_TEST_CASE(momentum_is_conserved_to_round_off) {
       if (j == i || r >= 1.0) continue;
       ++nj;
       magnitude += pair_acceleration(cfg.effects, c, rij, r, PairSide{q.v[i], q.rho[i], q.P[i], q.id[i]},
-                                     PairSide{q.v[j], q.rho[j], q.P[j], q.id[j]}, false).norm();
+                                     PairSide{q.v[j], q.rho[j], q.P[j], q.id[j]}, false)
+                       .norm();
     }
     n_max = std::max(n_max, nj);
   }

@@ -78,35 +78,57 @@ BOOST_AUTO_TEST_CASE(every_class_of_scene_error_is_named) {
   const std::vector<Case> cases = {
       {"syntax", kBase + "\n[physics\n", {"bad.toml", "not valid TOML"}},
       {"unknown section", kBase + "\n[fluid]\nx = 1\n", {"bad.toml", "fluid", "unknown section"}},
-      {"unknown key", edit("s_sf = 0.05", "s_sf = 0.05\nviscosty = 0.1"), {"physics.viscosty", "unknown key", "viscosity"}},
+      {"unknown key",
+       edit("s_sf = 0.05", "s_sf = 0.05\nviscosty = 0.1"),
+       {"physics.viscosty", "unknown key", "viscosity"}},
       {"wrong type", edit("s_sf = 0.05", "s_sf = \"strong\""), {"physics.s_sf", "expected a number", "a string"}},
       {"negative viscosity", edit("s_sf = 0.05", "viscosity = -0.1"), {"physics.viscosity", "must be >= 0", "line"}},
       {"missing domain", kBase.substr(kBase.find("[physics]")), {"domain", "required"}},
-      {"missing effects", edit("effects = [\"pressure\", \"viscosity\", \"cohesion\", \"adhesion\"]", ""), {"physics.effects", "required"}},
-      {"unknown effect", edit("\"adhesion\"]", "\"adhesion\", \"magnetism\"]"), {"physics.effects", "unknown effect 'magnetism'"}},
+      {"missing effects",
+       edit("effects = [\"pressure\", \"viscosity\", \"cohesion\", \"adhesion\"]", ""),
+       {"physics.effects", "required"}},
+      {"unknown effect",
+       edit("\"adhesion\"]", "\"adhesion\", \"magnetism\"]"),
+       {"physics.effects", "unknown effect 'magnetism'"}},
       {"effect twice", edit("\"adhesion\"]", "\"adhesion\", \"pressure\"]"), {"listed twice"}},
       {"unknown enum", edit("s_sf = 0.05", "kernel = \"gaussian\""), {"physics.kernel", "gaussian", "exact"}},
       {"noise without viscosity", edit("\"viscosity\", ", "\"noise\", "), {"physics.effects", "needs 'viscosity'"}},
       {"s_sf twice", edit("s_sf = 0.05", "s_sf = 0.05\ns_sf_ratio = 0.3"), {"s_sf_ratio", "not both"}},
-      {"short periodic axis", edit("hi = [4.67295, 4.67295, 6]", "hi = [1.5, 4.67295, 6]"), {"domain", "periodic axis x", "at least 2h"}},
-      {"hi below lo", edit("hi = [4.67295, 4.67295, 6]", "hi = [4.67295, 4.67295, -2]"), {"domain", "hi must exceed lo"}},
+      {"short periodic axis",
+       edit("hi = [4.67295, 4.67295, 6]", "hi = [1.5, 4.67295, 6]"),
+       {"domain", "periodic axis x", "at least 2h"}},
+      {"hi below lo",
+       edit("hi = [4.67295, 4.67295, 6]", "hi = [4.67295, 4.67295, -2]"),
+       {"domain", "hi must exceed lo"}},
       {"array length", edit("lo = [0, 0, -1.5]", "lo = [0, 0]"), {"domain.lo", "array of 3 numbers"}},
       {"steps and end_time", edit("steps = 10", "steps = 10\nend_time = 5.0"), {"run", "exactly one"}},
       {"negative steps", edit("steps = 10", "steps = -10"), {"run.steps", ">= 0"}},
       {"integer expected", edit("steps = 10", "steps = 10.5"), {"run.steps", "expected an integer"}},
       {"lambda range", kBase + "\n[integrator]\nlambda = 2.0\n", {"integrator.lambda", "[0, 1]"}},
       {"dt positive", kBase + "\n[integrator]\ndt = 0\n", {"integrator.dt", "> 0"}},
-      {"unknown generator", edit("type = \"drop\"", "type = \"cloud\""), {"particles.1.type", "unknown generator type 'cloud'"}},
-      {"key of another generator", edit("radius = 1.2", "radius = 1.2\nthickness = 0.4"), {"particles.1.thickness", "unknown key"}},
+      {"unknown generator",
+       edit("type = \"drop\"", "type = \"cloud\""),
+       {"particles.1.type", "unknown generator type 'cloud'"}},
+      {"key of another generator",
+       edit("radius = 1.2", "radius = 1.2\nthickness = 0.4"),
+       {"particles.1.thickness", "unknown key"}},
       {"missing radius", edit("radius = 1.2", ""), {"particles.1.radius", "required"}},
       {"thin plate", edit("surface = 0.0", "surface = 0.0\nlayers = 2"), {"particles.0.layers", "at least 4 layers"}},
-      {"empty film", kBase + "\n[[particles]]\ntype = \"film\"\nsurface = 0.0\nthickness = 0.01\n", {"particles.2", "no particles"}},
+      {"empty film",
+       kBase + "\n[[particles]]\ntype = \"film\"\nsurface = 0.0\nthickness = 0.01\n",
+       {"particles.2", "no particles"}},
       {"no generators", kBase.substr(0, kBase.find("[[particles]]")), {"particles", "at least one"}},
       {"eos key of other law", kBase + "\n[eos]\nkind = \"linear\"\nb = 0.5\n", {"eos.b", "van_der_waals"}},
       {"ramp without to", kBase + "\n[[schedule]]\nparameter = \"g\"\nend = 100\n", {"schedule.0.to", "required"}},
-      {"steps with end", kBase + "\n[[schedule]]\nparameter = \"alpha\"\nkind = \"steps\"\nevery = 10\nby = 1\nend = 5\n", {"schedule.0.end", "ramp"}},
-      {"unknown schedule parameter", kBase + "\n[[schedule]]\nparameter = \"mu\"\nend = 10\nto = 1\n", {"schedule.0.parameter", "unknown scheduled parameter 'mu'"}},
-      {"csv missing", kBase + "\n[[particles]]\ntype = \"csv\"\nfile = \"/nonexistent/p.csv\"\n", {"/nonexistent/p.csv", "cannot open"}},
+      {"steps with end",
+       kBase + "\n[[schedule]]\nparameter = \"alpha\"\nkind = \"steps\"\nevery = 10\nby = 1\nend = 5\n",
+       {"schedule.0.end", "ramp"}},
+      {"unknown schedule parameter",
+       kBase + "\n[[schedule]]\nparameter = \"mu\"\nend = 10\nto = 1\n",
+       {"schedule.0.parameter", "unknown scheduled parameter 'mu'"}},
+      {"csv missing",
+       kBase + "\n[[particles]]\ntype = \"csv\"\nfile = \"/nonexistent/p.csv\"\n",
+       {"/nonexistent/p.csv", "cannot open"}},
   };
   for (const auto& c : cases) {
     const std::string msg = error_of(c.text);
@@ -118,7 +140,9 @@ BOOST_AUTO_TEST_CASE(every_class_of_scene_error_is_named) {
 }
 
 BOOST_AUTO_TEST_CASE(set_overrides) {
-  Scene s = parse_scene(kBase, "base.toml", {"physics.viscosity=0.03", "particles.1.radius=1.5", "run.steps=7", "physics.kernel=literature"});
+  Scene s =
+      parse_scene(kBase, "base.toml",
+                  {"physics.viscosity=0.03", "particles.1.radius=1.5", "run.steps=7", "physics.kernel=literature"});
   BOOST_TEST(s.run.params.mu == 0.03);
   BOOST_TEST(s.generators[1].radius == 1.5);
   BOOST_TEST(s.run.steps == 7u);
@@ -147,7 +171,10 @@ BOOST_AUTO_TEST_CASE(generators_follow_model_md) {
   BOOST_TEST(s.generators[0].layers == 5);
   double ztop = -1e9, zbot = 1e9;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (!p.is_fluid(i)) { ztop = std::max(ztop, p.x[i][2]); zbot = std::min(zbot, p.x[i][2]); }
+    if (!p.is_fluid(i)) {
+      ztop = std::max(ztop, p.x[i][2]);
+      zbot = std::min(zbot, p.x[i][2]);
+    }
   BOOST_TEST(std::abs(ztop - (-a / 4.0)) < 1e-4);
   BOOST_TEST(std::abs((ztop - zbot) - 4.0 * a / 2.0) < 1e-4);
   BOOST_TEST(s.run.walls.size() == 1u);
@@ -200,7 +227,7 @@ BOOST_AUTO_TEST_CASE(key_table_drives_validation) {
   // that names it (a key listed but ignored would pass silently).
   for (const auto& k : scene_keys()) {
     if (k.section.rfind("particles", 0) == 0 || k.section == "schedule") continue;  // covered by the cases above
-    if (k.section == "physics" && k.key == "effects") continue;  // required list, tested above
+    if (k.section == "physics" && k.key == "effects") continue;                     // required list, tested above
     const std::string bad = k.type.find("string") != std::string::npos ? "{ x = 1 }" : "\"wrong\"";
     const std::string msg = error_of(kBase, {k.section + "." + k.key + "=" + bad});
     BOOST_TEST_CONTEXT(k.section << "." << k.key << ": " << msg) {
@@ -213,5 +240,6 @@ BOOST_AUTO_TEST_CASE(generated_key_reference_is_current) {
   std::ifstream in(test::source_path("docs/scene-keys.md"));
   std::stringstream doc;
   doc << in.rdbuf();
-  BOOST_TEST(doc.str() == scene_keys_markdown(), "docs/scene-keys.md is stale: regenerate with `pfsph keys > docs/scene-keys.md`");
+  BOOST_TEST(doc.str() == scene_keys_markdown(),
+             "docs/scene-keys.md is stale: regenerate with `pfsph keys > docs/scene-keys.md`");
 }
