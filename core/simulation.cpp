@@ -30,6 +30,9 @@ Simulation::Simulation(RunConfig cfg, ParticleSet particles, std::unique_ptr<Bac
     throw std::invalid_argument(
         "effects: 'noise' needs 'viscosity' (the random force balances the viscous friction, model.md §7)");
   if (!(cfg_.params.mu >= 0.0)) throw std::invalid_argument("viscosity must be >= 0");
+  if (cfg_.effects.noise() && !(cfg_.params.mu > 0.0))
+    throw std::invalid_argument(
+        "noise needs a viscosity > 0 (the random force balances the viscous friction, model.md §7)");
   state_.particles = std::move(particles);
   state_.particles.resize_fields();
   state_.dt = cfg_.integrator.dt;
@@ -71,7 +74,12 @@ void Simulation::compute_forces(std::uint64_t step, double dt, const std::vector
   auto& p = state_.particles;
   const model::PairContext ctx = pair_context(step, dt);
   const ForceInput in{p.id, p.kind, p.x, v, cfg_.box, eos_, ctx, cfg_.effects, gravity()};
-  backend_->compute(in, forces_);
+  try {
+    backend_->compute(in, forces_);
+  } catch (const std::runtime_error& e) {  // e.g. two particles at the same position mid-run
+    if (!initialized_) throw;
+    throw InvariantViolation("step " + std::to_string(step) + ": " + e.what(), step, 0);
+  }
   p.a = forces_.a;
   p.rho = forces_.rho;
   p.P = forces_.P;
@@ -193,17 +201,19 @@ void Simulation::step() {
     p.x[i] += dt * p.v[i];
     cfg_.box.wrap(p.x[i], p.image[i]);
   }
+  // The forces belong to the new step: advance the clock first so that scheduled parameters
+  // (alpha, g, s_sf, kT) and the noise key are those of step n+1 at time t + dt.
   const std::uint64_t next = state_.step + 1;
+  const bool damp = next <= cfg_.settle.steps && cfg_.settle.damping > 0.0;
+  state_.step = next;
+  state_.time += dt;
   compute_forces(next, dt, v_pred_);
   // Kick: v = v_half + dt/2 a(x, v~).
-  const bool damp = state_.step < cfg_.settle.steps && cfg_.settle.damping > 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!p.is_fluid(i)) continue;
     p.v[i] += 0.5 * dt * p.a[i];
     if (damp) p.v[i] *= (1.0 - cfg_.settle.damping);
   }
-  state_.step = next;
-  state_.time += dt;
   if (cfg_.settle.steps > 0 && state_.step == cfg_.settle.steps) {
     state_.settle_end_time = state_.time;
     if (log_) log_("settling ended at step " + std::to_string(state_.step) + ", t = " + std::to_string(state_.time));

@@ -449,6 +449,8 @@ Scene parse_root(Value& root, const std::string& file, const std::filesystem::pa
     P.noise = t.parse_enum("noise", "consistent", pfsph::model::parse_noise_variant);
     if (rc.effects.noise() && !rc.effects.viscosity())
       t.error("effects", "'noise' needs 'viscosity' (the random force balances the viscous friction, model.md §7)");
+    if (rc.effects.noise() && P.mu == 0.0)
+      t.error("viscosity", "must be > 0 with 'noise': the random force balances the viscous friction (model.md §7)");
     if (rc.effects.viscosity() && P.mu == 0.0) s.warnings.push_back("viscosity is enabled with viscosity = 0");
   }
   try {

@@ -22,16 +22,14 @@ Eos::Eos(const EosParams& p) : p_(p) {
   }
   if (!(p_.kT > 0.0 && p_.a > 0.0 && p_.b > 0.0))
     throw std::invalid_argument("van der Waals constants kT, a, b must be > 0");
-  if (p_.rho_s > 0.0) {
-    rho_s_ = p_.rho_s;
-  } else {
-    // P = 0 on the liquid branch: a b rt^2 - a rt + kT = 0, larger root.
-    const double disc = p_.a * p_.a - 4.0 * p_.a * p_.b * p_.kT;
-    if (disc <= 0.0)
-      throw std::invalid_argument("van der Waals constants have no liquid branch (a < 4 b kT): no P = 0 root");
-    const double rt0 = (p_.a + std::sqrt(disc)) / (2.0 * p_.a * p_.b);
-    rho_s_ = p_.rho0 / rt0;
-  }
+  const double disc = p_.a * p_.a - 4.0 * p_.a * p_.b * p_.kT;
+  if (disc <= 0.0)
+    throw std::invalid_argument("van der Waals constants have no liquid branch (a < 4 b kT): no P = 0 root");
+  const double rt_liquid = (p_.a + std::sqrt(disc)) / (2.0 * p_.a * p_.b);  // a b rt^2 - a rt + kT = 0
+  const double rt_gas = (p_.a - std::sqrt(disc)) / (2.0 * p_.a * p_.b);
+  rho_s_ = p_.rho_s > 0.0 ? p_.rho_s : p_.rho0 / rt_liquid;  // default: P = 0 at rho0 on the liquid branch
+  rho_liquid_ = rho_s_ * rt_liquid;
+  rho_gas_ = rho_s_ * rt_gas;
 }
 
 double Eos::sound_speed_sq(double rho) const {
@@ -64,11 +62,10 @@ double Eos::internal_energy(double rho) const {
   auto F = [&](double r) {
     return p_.kT / rho_s_ * (std::log(r) - std::log(1.0 - p_.b * r / rho_s_)) - p_.a * r / (rho_s_ * rho_s_);
   };
-  if (!p_.clamp) return F(rho) - F(p_.rho0);
-  // Clamped: P = 0 wherever the formula is negative. The formula is negative between the two P = 0
-  // roots; rho0 is the upper (liquid) root, so below rho0 (down to the lower root) u is constant.
-  if (rho <= p_.rho0) return 0.0;
-  return F(rho) - F(p_.rho0);
+  // u = 0 at the liquid root (= rho0 unless rho_s is set). Clamped: P = 0 between the two roots of
+  // the formula; above the liquid root and below the gas-branch root the formula applies.
+  if (!p_.clamp || rho >= rho_liquid_) return F(rho) - F(rho_liquid_);
+  return rho >= rho_gas_ ? 0.0 : F(rho) - F(rho_gas_);
 }
 
 double Eos::rho_max() const {

@@ -50,7 +50,8 @@ class Eos {
   /// Largest c^2 over the density range [rho_lo, rho_hi] (sampled; for the bound).
   double max_sound_speed_sq(double rho_lo, double rho_hi) const;
 
-  /// Internal energy per unit mass u(rho) = integral_{rho0}^{rho} P/rho'^2 drho' (energy checks).
+  /// Internal energy per unit mass u(rho) = integral_{rho0}^{rho} P/rho'^2 drho' (energy checks);
+  /// for van der Waals the lower limit is the liquid root of the formula (rho0 unless rho_s is set).
   double internal_energy(double rho) const;
 
   /// True when rho lies where the law is defined (rho > 0, and b rho/rho_s < 1 for van der Waals).
@@ -65,6 +66,7 @@ class Eos {
  private:
   EosParams p_;
   double rho_s_ = 1.0;
+  double rho_liquid_ = 0.0, rho_gas_ = 0.0;  ///< van der Waals: the roots of the unclamped formula
 };
 
 }  // namespace pfsph::model

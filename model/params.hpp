@@ -1,5 +1,5 @@
 // The resolved physical parameters of a run (model.md §13 gives the defaults). Units are model units:
-// length h, mass m (particle mass 1), time from c0 = 1 (see docs/units.md).
+// length h, mass m (particle mass 1), model time (see docs/units.md for what they mean in SI).
 #pragma once
 #include <cmath>
 #include <numbers>

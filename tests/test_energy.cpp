@@ -18,10 +18,15 @@ Simulation make(const RunConfig& cfg, const ParticleSet& p) {
 BOOST_AUTO_TEST_CASE(energy_is_bounded_for_the_conservative_model) {
   // Pressure + cohesion, no viscosity, no noise, no walls, periodic: a Hamiltonian system, and KDK
   // with lambda = 1/2 is symplectic for it (the predicted velocity is not used by any term). The
-  // energy error then oscillates at O(dt^2) without secular drift. Gate: over 1e4 steps the error
-  // band of the last 1000 steps stays within 3x the band of the first 1000 (a drifting integrator
-  // grows linearly: 10x over this run), and halving dt shrinks the band by ~4 (second order).
-  auto band = [](double dt, int steps, double* late) {
+  // energy error then oscillates at O(dt^2) without secular drift. Gates:
+  //  - over 1e4 steps the error band of the last 1000 steps stays within 3x the band of the first
+  //    1000 (a drifting integrator grows linearly: ~10x over this run);
+  //  - over the same physical window (the first 40 time units), halving dt shrinks the band by more
+  //    than 2.5 (second order gives 4, first order 2).
+  struct Bands {
+    double first = 0.0, last = 0.0;
+  };
+  auto run = [](double dt, int steps, int window) {
     model::Box box;
     ParticleSet p = test::periodic_fluid(5, 0.1, 21, box);
     RunConfig cfg = test::config(box, test::effects({Effect::pressure, Effect::cohesion}));
@@ -29,23 +34,21 @@ BOOST_AUTO_TEST_CASE(energy_is_bounded_for_the_conservative_model) {
     Simulation sim = make(cfg, p);
     sim.initialize();
     const double e0 = sim.observe().total;
-    double early = 0, lat = 0;
+    Bands b;
     for (int s = 1; s <= steps; ++s) {
       sim.step();
       const double de = std::abs(sim.observe().total - e0);
-      if (s <= steps / 10) early = std::max(early, de);
-      if (s > steps - steps / 10) lat = std::max(lat, de);
+      if (s <= window) b.first = std::max(b.first, de);
+      if (s > steps - window) b.last = std::max(b.last, de);
     }
-    if (late) *late = lat;
-    return early;
+    return b;
   };
-  double late = 0.0;
-  const double early = band(0.04, 10000, &late);
-  BOOST_TEST_MESSAGE("energy error band: first 1000 steps " << early << ", last 1000 " << late);
-  BOOST_TEST(early > 0.0);
-  BOOST_TEST(late < 3.0 * early);
-  double late2 = 0.0;
-  const double early2 = band(0.02, 2000, &late2);
-  BOOST_TEST_MESSAGE("dt/2: first 200 steps " << early2 << " (ratio " << early / early2 << ")");
-  BOOST_TEST(early / early2 > 2.5);  // ~4 for second order; first order would give 2
+  const Bands coarse = run(0.04, 10000, 1000);
+  const Bands fine = run(0.02, 2000, 2000);
+  BOOST_TEST_MESSAGE("energy error band, dt = 0.04: steps 1-1000 "
+                     << coarse.first << ", steps 9001-10000 " << coarse.last << "; dt = 0.02, same 40 time units: "
+                     << fine.first << " (ratio " << coarse.first / fine.first << ")");
+  BOOST_TEST(coarse.first > 0.0);
+  BOOST_TEST(coarse.last < 3.0 * coarse.first);
+  BOOST_TEST(coarse.first / fine.first > 2.5);
 }

@@ -74,6 +74,17 @@ BOOST_AUTO_TEST_CASE(internal_energy_derivative_is_P_over_rho_squared) {
     }
     BOOST_TEST(e.internal_energy(37.0) == 0.0);  // clamped region
   }
+  // van der Waals gas branch (rho below the lower root rho_s * 0.694, where P > 0 again)
+  EosParams v;
+  v.kind = EosKind::van_der_waals;
+  v.rho0 = 38.0;
+  const Eos e(v);
+  for (double rho : {2.0, 5.0, 10.0}) {
+    const double h = 1e-6;
+    const double du = (e.internal_energy(rho + h) - e.internal_energy(rho - h)) / (2 * h);
+    BOOST_TEST(e.pressure(rho) > 0.0);
+    BOOST_TEST(std::abs(du - e.pressure(rho) / (rho * rho)) < 1e-7);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(bad_parameters_are_refused) {

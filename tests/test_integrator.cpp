@@ -263,3 +263,26 @@ BOOST_AUTO_TEST_CASE(interrupt_flag_stops_the_run) {
   BOOST_TEST(rec.reason == "interrupted by a signal");
   BOOST_TEST(s.step_index() == 0u);
 }
+
+BOOST_AUTO_TEST_CASE(scheduled_values_belong_to_the_new_step) {
+  // The forces that end step n -> n+1 use the parameters of step n+1 (no one-step lag).
+  model::Box box;
+  box.hi = Vec3::Constant(10.0);
+  ParticleSet p;
+  p.add(Kind::fluid, Vec3(5, 5, 5));
+  RunConfig cfg = test::config(box, test::effects({Effect::gravity}));
+  Schedule ramp;
+  ramp.param = ScheduledParam::g;
+  ramp.start = 0;
+  ramp.end = 10;
+  ramp.from = 0.0;
+  ramp.to = 1e-2;
+  cfg.schedules.push_back(ramp);
+  cfg.steps = 10;
+  Simulation s = make(cfg, p);
+  s.initialize();
+  BOOST_TEST(s.particles().a[0][2] == 0.0);
+  s.step();
+  BOOST_TEST(std::abs(s.particles().a[0][2] - (-1e-3)) < 1e-18);
+  BOOST_TEST(std::abs(s.g() - 1e-3) < 1e-18);
+}

@@ -37,14 +37,14 @@ BOOST_AUTO_TEST_CASE(virial_pressure_of_a_uniform_bulk_equals_the_eos_pressure) 
   // virial pressure equals the EOS pressure. Error budget: the sphere holds N_in sites instead of
   // n V (the estimator scales with N_in/(n V)), plus the lattice-sum error of sum r W' (< 1 %).
   model::Box box;
-  ParticleSet p = test::periodic_fluid(10, 0.0, 1, box);
+  ParticleSet p = test::periodic_fluid(7, 0.0, 1, box);
   RunConfig cfg = test::config(box, test::effects({Effect::pressure}));
   cfg.params.eos.rho0 = 38.0;
   cfg.params.rho0_explicit = true;
   Simulation sim(cfg, p, std::make_unique<ReferenceBackend>());
   sim.initialize();
   const Vec3 c = 0.5 * box.hi + Vec3::Constant(0.01);
-  const double rv = 1.6;
+  const double rv = 1.3;  // inside half the 3.27 h box
   const double P = sim.particles().P[0];
   const double P0 = virial_pressure(sim.particles(), sim.forces().virial, box, c, rv, 1.0);
   std::size_t inside = 0;

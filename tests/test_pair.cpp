@@ -192,3 +192,33 @@ BOOST_AUTO_TEST_CASE(momentum_is_conserved_to_round_off) {
   for (const auto& v : broken.v) pb += v;
   BOOST_TEST((pb - p0).norm() > bound);
 }
+
+BOOST_AUTO_TEST_CASE(mass_scaling_of_the_pair_terms) {
+  // m != 1 (operator tests scale m = n0 dx^3): SPH terms carry m_j, the interaction force 1/m_i.
+  PairContext c1 = context(0.0), c2 = context(0.0);
+  c2.mass = 2.0;
+  const Vec3 rij(0.3, -0.2, 0.1), vi(0.1, 0, 0), vj(0, 0.2, 0);
+  const double r = rij.norm();
+  const PairSide si{vi, 38.0, 0.5, 1}, sj{vj, 39.0, 0.7, 2};
+  for (Effect e : {Effect::pressure, Effect::viscosity}) {
+    const EffectSet s = EffectSet{}.with(e);
+    BOOST_TEST((pair_acceleration(s, c2, rij, r, si, sj, false) - 2.0 * pair_acceleration(s, c1, rij, r, si, sj, false))
+                   .norm() < 1e-15);
+  }
+  const EffectSet coh = EffectSet{}.with(Effect::cohesion);
+  BOOST_TEST(
+      (pair_acceleration(coh, c2, rij, r, si, sj, false) - 0.5 * pair_acceleration(coh, c1, rij, r, si, sj, false))
+          .norm() < 1e-15);
+}
+
+BOOST_AUTO_TEST_CASE(noise_on_fluid_solid_pairs_uses_the_mirror) {
+  // Walls take part in the noise (or they would cool the fluid): the solid side mirrors rho_i.
+  PairContext c = context(1e-4);
+  const Vec3 rij(0.3, -0.2, 0.1), v = Vec3::Zero();
+  const double r = rij.norm();
+  const EffectSet n = EffectSet{}.with(Effect::noise);
+  const PairSide fluid{v, 38.0, 0.5, 1}, solid{v, 0.0, 0.0, 2}, mirrored{v, 38.0, 0.5, 2};
+  const Vec3 wall = pair_acceleration(n, c, rij, r, fluid, solid, true);
+  BOOST_TEST(wall.norm() > 0.0);
+  BOOST_TEST((wall == pair_acceleration(n, c, rij, r, fluid, mirrored, false)));
+}
