@@ -116,7 +116,9 @@ int main(int argc, char** argv) {
   run->add_option("scene", scene_file, "Scene file (TOML)")->required();
   run->add_option("--set", sets, "Override a scene key: section.key=value (repeatable)");
   run->add_option("--backend", backend, "reference or optimized")->check(CLI::IsMember({"reference", "optimized"}));
-  run->add_option("--threads", threads, "Threads (overrides OMP_NUM_THREADS)")->check(CLI::PositiveNumber);
+  run->add_option("--threads", threads,
+                  "Threads for the optimised backend (overrides OMP_NUM_THREADS; the reference is serial)")
+      ->check(CLI::PositiveNumber);
   run->add_option("--output", output, "Output folder (default: output/<scene name>)");
   run->add_option("--restart", restart, "Continue from a checkpoint written by a run of this scene");
   run->add_flag("--quiet", quiet, "No progress line");
