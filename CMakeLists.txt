@@ -63,7 +63,7 @@ add_library(pfsph_reference STATIC reference/reference_backend.cpp)
 target_link_libraries(pfsph_reference PUBLIC pfsph_core PRIVATE pfsph_warnings)
 
 # io/: scene files, generators, VTU/PVD, CSV, checkpoints, run outputs.
-add_library(pfsph_io STATIC io/scene.cpp io/scene_keys.cpp io/csv.cpp io/vtu.cpp io/atomic_file.cpp io/checkpoint.cpp
+add_library(pfsph_io STATIC io/scene.cpp io/scene_keys.cpp io/generators.cpp io/csv.cpp io/vtu.cpp io/atomic_file.cpp io/checkpoint.cpp
                             io/run_output.cpp)
 add_dependencies(pfsph_io pfsph_version_header)
 target_include_directories(pfsph_io PUBLIC ${TOML11_INCLUDE_DIR} PRIVATE ${CMAKE_BINARY_DIR}/generated)

@@ -82,5 +82,7 @@ ParticleSet build_particles(Scene& s);
 
 /// Lattice constant from density: fcc cube side (4 m/n0)^(1/3), sc spacing (m/n0)^(1/3).
 double default_spacing(Lattice l, double n0, double mass);
+/// Spacing between lattice layers normal to a cube axis: a/2 for fcc, a for sc.
+double layer_spacing(Lattice l, double a);
 
 }  // namespace pfsph::io
