@@ -106,3 +106,19 @@ BOOST_AUTO_TEST_CASE(literal_scene_is_refused_naming_the_eos) {
   BOOST_TEST(out.find("van_der_waals") != std::string::npos);
   BOOST_TEST(out.find("no liquid state") != std::string::npos);
 }
+
+BOOST_AUTO_TEST_CASE(van_der_waals_gas_branch_pressure) {
+  // The clamp removes only the negative range between the formula's roots; an isolated particle
+  // (rho = W(0) = 4.727) sits on the gas branch with P ~ 0.26 at the default rho0 = 37.75
+  // (rho_s = 16.37): rt = 0.2888, P = 1.6 rt/(1 - rt/3) - 3 rt^2 = 0.261.
+  EosParams p;
+  p.kind = EosKind::van_der_waals;
+  p.rho0 = 37.7505;
+  const Eos e(p);
+  BOOST_TEST(std::abs(e.pressure(4.727) - 0.261) < 0.002);
+  double pmax = 0.0;
+  for (double rho = 0.1; rho < 11.0; rho += 0.01) pmax = std::max(pmax, e.pressure(rho));
+  BOOST_TEST(pmax < 0.27);
+  BOOST_TEST(pmax > 0.26);
+  BOOST_TEST(e.pressure(20.0) == 0.0);  // between the roots: clamped
+}
