@@ -84,8 +84,20 @@ void print_check(const pfsph::io::Scene& scene, pfsph::Simulation& sim) {
   std::cout << "scene: " << scene.file.string() << " (" << scene.name << ")\n"
             << "particles: " << p.size() << " (fluid " << p.count(pfsph::Kind::fluid) << ", solid "
             << p.count(pfsph::Kind::solid) << ")\n"
-            << "effects: " << rc.effects.to_string() << "\n"
-            << "rho0 = " << sim.eos().params().rho0 << ", sound speed c = " << sim.sound_speed() << "\n";
+            << "effects: " << rc.effects.to_string() << "\n";
+  for (std::size_t g = 0; g < scene.generators.size() && g < scene.generated.size(); ++g) {
+    const auto& gen = scene.generators[g];
+    std::cout << "  particles." << g << " (" << gen.type << "): " << scene.generated[g];
+    if (gen.type == "plate") std::cout << " solid, " << gen.layers << " layers";
+    if (gen.type == "film") {
+      const double d = pfsph::io::layer_spacing(gen.lattice, gen.spacing);
+      const int layers = static_cast<int>(std::floor(gen.thickness / d + 0.5));
+      std::cout << " fluid, " << layers << " lattice layers (" << layers * d << " h of fluid for thickness "
+                << gen.thickness << ")";
+    }
+    std::cout << "\n";
+  }
+  std::cout << "rho0 = " << sim.eos().params().rho0 << ", sound speed c = " << sim.sound_speed() << "\n";
   const pfsph::DtBounds b = sim.dt_bounds();
   std::cout << "dt = " << sim.dt() << (rc.integrator.adaptive ? " (adaptive)" : "") << "; bounds: " << b.describe()
             << "\n  limiting: " << b.limiting() << "\n";

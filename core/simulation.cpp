@@ -65,6 +65,7 @@ model::PairContext Simulation::pair_context(std::uint64_t step, double dt) const
   c.mu = cfg_.params.mu;
   c.kT = kT();
   c.noise = cfg_.params.noise;
+  c.wall_pressure = cfg_.params.wall_pressure;
   c.inv_sqrt_dt = dt > 0.0 ? 1.0 / std::sqrt(dt) : 0.0;
   c.random = model::PairRandom(cfg_.seed, step);
   return c;

@@ -1,6 +1,7 @@
 // Particle generators (model.md §1, §8): lattice blocks, drops cut from a lattice, plates (walls)
 // with their guard regions, films, and particles read from CSV.
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include "io/csv.hpp"
@@ -26,22 +27,28 @@ std::vector<Vec3> basis(Lattice l) {
   return {Vec3(0, 0, 0), Vec3(0.5, 0.5, 0), Vec3(0.5, 0, 0.5), Vec3(0, 0.5, 0.5)};
 }
 
-/// Lattice sites in [lo, hi) with the first layer half a layer spacing inside each face, so that two
-/// blocks (or a block and its periodic image) meet at the lattice's own layer spacing.
+/// Lattice sites in [lo, hi) of the lattice that has a site of the basis' first sublattice at
+/// `origin`. Blocks use origin = lo + half a layer spacing (the first layer half a layer inside each
+/// face, so two blocks, or a block and its periodic image, meet at the lattice's own layer
+/// spacing). Plates and films anchor z at their surface instead (see build_particles).
 template <class F>
-void fill_block(Lattice l, double a, const Vec3& lo, const Vec3& hi, F&& emit) {
-  const double off = 0.5 * layer_spacing(l, a);
+void fill_block(Lattice l, double a, const Vec3& lo, const Vec3& hi, const Vec3& origin, F&& emit) {
   const auto b = basis(l);
-  Eigen::Vector3i n;
-  for (int d = 0; d < 3; ++d) n[d] = static_cast<int>(std::ceil((hi[d] - lo[d]) / a)) + 1;
-  for (int i = 0; i < n[0]; ++i)
-    for (int j = 0; j < n[1]; ++j)
-      for (int k = 0; k < n[2]; ++k)
+  Eigen::Vector3i first, last;
+  for (int d = 0; d < 3; ++d) {
+    first[d] = static_cast<int>(std::floor((lo[d] - origin[d]) / a)) - 1;
+    last[d] = static_cast<int>(std::ceil((hi[d] - origin[d]) / a)) + 1;
+  }
+  for (int i = first[0]; i <= last[0]; ++i)
+    for (int j = first[1]; j <= last[1]; ++j)
+      for (int k = first[2]; k <= last[2]; ++k)
         for (const auto& e : b) {
-          const Vec3 p = lo + a * (Vec3(i, j, k) + e) + Vec3::Constant(off);
+          const Vec3 p = origin + a * (Vec3(i, j, k) + e);
           if ((p.array() < hi.array()).all() && (p.array() >= lo.array()).all()) emit(p);
         }
 }
+
+Vec3 block_origin(Lattice l, double a, const Vec3& lo) { return lo + Vec3::Constant(0.5 * layer_spacing(l, a)); }
 
 void check_commensurate(Scene& s, const GeneratorSpec& g, const Vec3& lo, const Vec3& hi, std::size_t idx) {
   const auto& box = s.run.box;
@@ -55,7 +62,7 @@ void check_commensurate(Scene& s, const GeneratorSpec& g, const Vec3& lo, const 
       m << "particles." << idx << " (" << g.type << ") spans periodic axis "
         << "xyz"[d] << " of length " << hi[d] - lo[d] << " = " << cells
         << " lattice constants: the lattice does not close across the boundary (a seam); "
-        << "a length of " << std::max(1.0, std::round(cells)) * period << " would close it";
+        << "a length of " << std::setprecision(12) << std::max(1.0, std::round(cells)) * period << " would close it";
       s.warnings.push_back(m.str());
     }
   }
@@ -67,12 +74,14 @@ ParticleSet build_particles(Scene& s) {
   ParticleSet p;
   auto& box = s.run.box;
   s.run.walls.clear();
+  s.generated.clear();
   for (std::size_t gi = 0; gi < s.generators.size(); ++gi) {
     const auto& g = s.generators[gi];
     const std::size_t before = p.size();
     if (g.type == "block") {
       check_commensurate(s, g, g.lo, g.hi, gi);
-      fill_block(g.lattice, g.spacing, g.lo, g.hi, [&](const Vec3& x) { p.add(g.kind, x, g.velocity); });
+      fill_block(g.lattice, g.spacing, g.lo, g.hi, block_origin(g.lattice, g.spacing, g.lo),
+                 [&](const Vec3& x) { p.add(g.kind, x, g.velocity); });
     } else if (g.type == "drop") {
       const int n = static_cast<int>(std::ceil(g.radius / g.spacing)) + 1;
       const auto b = basis(g.lattice);
@@ -96,7 +105,13 @@ ParticleSet build_particles(Scene& s) {
       }
       const Vec3 lo(g.lo[0], g.lo[1], zlo), hi(g.hi[0], g.hi[1], zhi);
       check_commensurate(s, g, lo, hi, gi);
-      fill_block(g.lattice, g.spacing, lo, hi, [&](const Vec3& x) { p.add(g.kind, x, g.velocity); });
+      // One lattice on both sides of a surface: the first fluid layer sits half a layer above the
+      // surface and the solid's top layer half a layer below it, in fcc stacking order (ABAB), so a
+      // film or fluid block on a plate continues the plate's lattice whatever its layer count.
+      Vec3 origin = block_origin(g.lattice, g.spacing, lo);
+      const double above = g.type == "film" || g.side == "below" ? 0.5 * d : -0.5 * d;
+      origin[2] = g.surface + above;
+      fill_block(g.lattice, g.spacing, lo, hi, origin, [&](const Vec3& x) { p.add(g.kind, x, g.velocity); });
       if (g.type == "plate") {
         WallRegion w;
         w.name = "particles." + std::to_string(gi) + " (plate)";
@@ -118,6 +133,7 @@ ParticleSet build_particles(Scene& s) {
       const auto rows = read_particles_csv(g.file);
       for (const auto& r : rows) p.add(r.kind_given ? r.kind : g.kind, r.x, r.v);
     }
+    s.generated.push_back(p.size() - before);
     if (p.size() == before && g.type != "csv")
       throw SceneError(s.file.string() + ": particles." + std::to_string(gi) + " (" + g.type +
                        "): the generator produced no particles (region smaller than one lattice layer?)");

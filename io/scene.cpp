@@ -442,6 +442,7 @@ Scene parse_root(Value& root, const std::string& file, const std::filesystem::pa
     P.kT = t.number("kT", 0.0);
     if (P.kT < 0.0) t.error("kT", "must be >= 0");
     P.noise = t.parse_enum("noise", "consistent", pfsph::model::parse_noise_variant);
+    P.wall_pressure = t.parse_enum("wall_pressure", "mirror", pfsph::model::parse_wall_pressure);
     if (rc.effects.noise() && !rc.effects.viscosity())
       t.error("effects", "'noise' needs 'viscosity' (the random force balances the viscous friction, model.md §7)");
     if (rc.effects.noise() && P.mu == 0.0)
@@ -618,6 +619,7 @@ std::string resolved_toml(const Scene& s) {
   o << "]\nkernel = " << q(pfsph::model::to_string(P.kernel_constant)) << "\nmass = " << P.mass << "\nn0 = " << P.n0
     << "\ns_ff = " << P.s_ff << "\ns_sf = " << P.s_sf << "\nviscosity = " << P.mu << "\ngravity = " << P.g
     << "\nalpha = " << P.alpha_deg << "\nkT = " << P.kT << "\nnoise = " << q(pfsph::model::to_string(P.noise))
+    << "\nwall_pressure = " << q(pfsph::model::to_string(P.wall_pressure))
     << "\n\n[eos]\nkind = " << q(pfsph::model::to_string(P.eos.kind)) << "\nc0_sq = " << P.eos.c0_sq
     << "\nrho0 = " << P.eos.rho0 << "\nclamp = " << b(P.eos.clamp);
   if (P.eos.kind == pfsph::model::EosKind::van_der_waals) {

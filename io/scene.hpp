@@ -57,6 +57,7 @@ struct Scene {
   OutputSpec output;
   std::optional<double> s_sf_ratio;   ///< s_sf given as a ratio to s_ff
   std::vector<std::string> warnings;  ///< things worth knowing that do not stop a run
+  std::vector<std::size_t> generated;  ///< particles made by each generator (build_particles)
 };
 
 /// A documented scene key: section ("physics", "particles.drop", ...), key, type, unit, default,

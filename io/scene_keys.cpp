@@ -34,6 +34,9 @@ const std::vector<KeyDoc>& scene_keys() {
       {"physics", "alpha", "number", "degree", "0", "model.md §8",
        "Plate inclination: g = |g| (sin a, 0, -cos a), +x downhill."},
       {"physics", "kT", "number", "m h^2/t^2", "0", "model.md §7", "Thermal energy kT* of the noise (eq. 16)."},
+      {"physics", "wall_pressure", "string", "-", "\"mirror\"", "model.md §8",
+       "Fluid-wall pressure: mirror (wall takes P_i, rho_i) or conservative (wall adds no P_j/rho_j^2 term; "
+       "energy-conserving)."},
       {"physics", "noise", "string", "-", "\"consistent\"", "model.md §7",
        "Noise variant: consistent (FDT with Morris) or paper (eq. 15-16 as printed)."},
 

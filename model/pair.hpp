@@ -11,7 +11,8 @@
 //                   (dW: traceless symmetric part of a 3x3 standard-normal matrix)
 //
 // Walls (model.md §8): for a solid j the solid mirrors i: rho_j := rho_i, P_j := P_i, mu_j := mu, and
-// v_j is the wall's velocity. Solid-solid pairs are never evaluated.
+// v_j is the wall's velocity. Solid-solid pairs are never evaluated. Option wall_pressure =
+// conservative drops the wall's P_j/rho_j^2 from the pressure term (see params.hpp).
 // Every term is antisymmetric bit for bit: swapping i and j negates r_ij, e_ij, v_ij and xi_ij exactly
 // and every scalar factor is a symmetric expression (a + b, a * b), so force(i,j) == -force(j,i).
 #pragma once
@@ -35,6 +36,7 @@ struct PairContext {
   double mu = 0.1;
   double kT = 0.0;
   NoiseVariant noise = NoiseVariant::consistent;
+  WallPressure wall_pressure = WallPressure::mirror;
   double inv_sqrt_dt = 0.0;  ///< 1/sqrt(dt) of the step the noise is drawn for
   PairRandom random{0, 0};   ///< keyed by (seed, step)
 };
@@ -58,7 +60,10 @@ inline Vec3 pair_acceleration(const E& eff, const PairContext& c, const Vec3& ri
   const double dW = c.kernel.dW(r);
   Vec3 a = Vec3::Zero();
 
-  if (eff.pressure()) a -= m * (i.P / (i.rho * i.rho) + P_j / (rho_j * rho_j)) * dW * e;
+  if (eff.pressure()) {
+    const double pj = (j_solid && c.wall_pressure == WallPressure::conservative) ? 0.0 : P_j / (rho_j * rho_j);
+    a -= m * (i.P / (i.rho * i.rho) + pj) * dW * e;
+  }
 
   if (eff.viscosity()) a += m * (2.0 * c.mu) / (i.rho * rho_j) * (dW / r) * (i.v - j.v);
 

@@ -23,6 +23,20 @@ inline NoiseVariant parse_noise_variant(const std::string& s) {
 }
 inline const char* to_string(NoiseVariant v) { return v == NoiseVariant::consistent ? "consistent" : "paper"; }
 
+/// How a wall particle enters the pressure term of a fluid-solid pair (model.md §8).
+///  mirror:       P_j/rho_j^2 := P_i/rho_i^2 (the specification's default: the wall pushes back with
+///                the fluid's own pressure, twice the gradient of the fluid's internal energy);
+///  conservative: P_j/rho_j^2 := 0, i.e. exactly minus the gradient of sum_i m u(rho_i) with the
+///                walls counted in rho_i: fluid-wall pressure forces then conserve energy.
+enum class WallPressure { mirror, conservative };
+
+inline WallPressure parse_wall_pressure(const std::string& s) {
+  if (s == "mirror") return WallPressure::mirror;
+  if (s == "conservative") return WallPressure::conservative;
+  throw std::invalid_argument("unknown wall pressure '" + s + "' (expected 'mirror' or 'conservative')");
+}
+inline const char* to_string(WallPressure w) { return w == WallPressure::mirror ? "mirror" : "conservative"; }
+
 struct ModelParams {
   double h = 1.0;     ///< kernel support (fixed at 1 in this model, §1)
   double mass = 1.0;  ///< particle mass (1; operator tests scale it as n0 dx^3)
@@ -38,6 +52,7 @@ struct ModelParams {
   NoiseVariant noise = NoiseVariant::consistent;
   double kT = 0.0;         ///< thermal energy kT* of the noise (eq. 16), mass h^2/time^2
   InteractionShape shape;  ///< A, h1, B, h2 of eq. (3)
+  WallPressure wall_pressure = WallPressure::mirror;
 };
 
 /// g = |g| (sin a, 0, -cos a): the plate stays in the x-y plane and gravity turns (+x is downhill).

@@ -88,6 +88,11 @@ BOOST_AUTO_TEST_CASE(terms_match_their_equations) {
   // wall mirror: a solid j takes rho_i and P_i
   const Vec3 wall = pair_acceleration(EffectSet{}.with(Effect::pressure), c, rij, r, si, sj, true);
   BOOST_TEST((wall - (-2.0 * 0.5 / (38.0 * 38.0)) * k.dW(r) * e).norm() < 1e-15);
+  // the conservative option keeps only the fluid particle's own P_i/rho_i^2
+  PairContext cons = c;
+  cons.wall_pressure = WallPressure::conservative;
+  const Vec3 half = pair_acceleration(EffectSet{}.with(Effect::pressure), cons, rij, r, si, sj, true);
+  BOOST_TEST((half - (-0.5 / (38.0 * 38.0)) * k.dW(r) * e).norm() < 1e-15);
 }
 
 BOOST_AUTO_TEST_CASE(minimum_image_and_cutoff_convention) {

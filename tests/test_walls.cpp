@@ -1,0 +1,48 @@
+// Walls and energy (model.md §8). A drop on a plate without viscosity, noise or gravity: every force
+// is conservative except, possibly, the fluid-wall pressure term.
+//  - wall_pressure = conservative: the energy error is a discretisation error: it shrinks ~4x when
+//    dt is halved over the same 4 time units (second order), like the bulk test in test_energy.cpp.
+//  - wall_pressure = mirror (the specification's default): the wall answers with the fluid's own
+//    pressure, twice the gradient of the fluid's internal energy, and injects energy that does not
+//    shrink with dt. The test records this as a measured property of the specified model.
+#define BOOST_TEST_MODULE walls
+#include <boost/test/unit_test.hpp>
+
+#include "io/scene.hpp"
+#include "reference/reference_backend.hpp"
+#include "tests/helpers.hpp"
+
+using namespace pfsph;
+
+namespace {
+
+double energy_error(const std::string& variant, double dt, int steps) {
+  io::Scene s = io::load_scene(test::source_path("tests/data/wall-energy.toml"),
+                               {"physics.wall_pressure=" + variant, "integrator.dt=" + std::to_string(dt)});
+  ParticleSet p = io::build_particles(s);
+  Simulation sim(s.run, p, std::make_unique<ReferenceBackend>());
+  sim.initialize();
+  const double e0 = sim.observe().total;
+  double worst = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    sim.step();
+    worst = std::max(worst, std::abs(sim.observe().total - e0));
+  }
+  return worst;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(conservative_wall_pressure_conserves_energy_to_second_order) {
+  const double e1 = energy_error("conservative", 0.04, 100), e2 = energy_error("conservative", 0.02, 200);
+  BOOST_TEST_MESSAGE("conservative: |dE| " << e1 << " at dt 0.04, " << e2 << " at dt 0.02 (ratio " << e1 / e2 << ")");
+  BOOST_TEST(e1 / e2 > 2.5);
+}
+
+BOOST_AUTO_TEST_CASE(mirrored_wall_pressure_injects_energy) {
+  const double m1 = energy_error("mirror", 0.04, 100), m2 = energy_error("mirror", 0.02, 200);
+  const double c2 = energy_error("conservative", 0.02, 200);
+  BOOST_TEST_MESSAGE("mirror: |dE| " << m1 << " at dt 0.04, " << m2 << " at dt 0.02; conservative at dt 0.02: " << c2);
+  BOOST_TEST(m2 > 10.0 * c2);  // not a discretisation error ...
+  BOOST_TEST(m1 / m2 < 2.0);   // ... and it does not shrink like one
+}
