@@ -137,26 +137,20 @@ double Simulation::next_dt() const {
 void Simulation::initialize() {
   check_initial_state();
   auto& p = state_.particles;
-  // Refuse an EOS that has no liquid state where the fluid starts (model.md §4), before any force.
-  {
-    ForceOutput dens;
-    const model::PairContext ctx = pair_context(0, state_.dt);
-    const ForceInput in{p.id, p.kind, p.x, p.v, cfg_.box, eos_, ctx, model::EffectSet{}, Vec3::Zero()};
-    backend_->compute(in, dens);
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      if (p.is_fluid(i) && !eos_.valid(dens.rho[i])) {
-        std::ostringstream m;
-        m << "equation of state '" << model::to_string(eos_.params().kind)
-          << "' has no liquid state at the initial density " << dens.rho[i] << " of particle " << p.id[i]
-          << " (valid: " << eos_.valid_range()
-          << "); the paper's literal van der Waals parameters (b rho/m >= 1) cannot describe this fluid, see "
-             "docs/paper-departures.md";
-        throw std::invalid_argument(m.str());
-      }
-    }
-  }
   v_pred_ = p.v;
   compute_forces(0, state_.dt, v_pred_);
+  // Refuse an EOS that has no liquid state where the fluid starts (model.md §4).
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.is_fluid(i) && !eos_.valid(p.rho[i])) {
+      std::ostringstream m;
+      m << "equation of state '" << model::to_string(eos_.params().kind)
+        << "' has no liquid state at the initial density " << p.rho[i] << " of particle " << p.id[i]
+        << " (valid: " << eos_.valid_range()
+        << "); the paper's literal van der Waals parameters (b rho/m >= 1) cannot describe this fluid, see "
+           "docs/paper-departures.md";
+      throw std::invalid_argument(m.str());
+    }
+  }
   state_.dt = next_dt();
   const DtBounds b = dt_bounds();
   if (!cfg_.integrator.adaptive && state_.dt > b.min()) {
