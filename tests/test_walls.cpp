@@ -8,6 +8,8 @@
 #define BOOST_TEST_MODULE walls
 #include <boost/test/unit_test.hpp>
 
+#include <map>
+
 #include "io/scene.hpp"
 #include "reference/reference_backend.hpp"
 #include "tests/helpers.hpp"
@@ -16,7 +18,18 @@ using namespace pfsph;
 
 namespace {
 
+double energy_error_uncached(const std::string& variant, double dt, int steps);
+
+/// Each (variant, dt) run is made once per test process (both test cases use the conservative one).
 double energy_error(const std::string& variant, double dt, int steps) {
+  static std::map<std::string, double> cache;
+  const std::string key = variant + "/" + std::to_string(dt) + "/" + std::to_string(steps);
+  auto it = cache.find(key);
+  if (it == cache.end()) it = cache.emplace(key, energy_error_uncached(variant, dt, steps)).first;
+  return it->second;
+}
+
+double energy_error_uncached(const std::string& variant, double dt, int steps) {
   io::Scene s = io::load_scene(test::source_path("tests/data/wall-energy.toml"),
                                {"physics.wall_pressure=" + variant, "integrator.dt=" + std::to_string(dt)});
   ParticleSet p = io::build_particles(s);
