@@ -166,7 +166,8 @@ void RunOutput::on_abort(const Simulation& sim, const std::string& reason) {
   write_vtu(dir_ / "last_good.vtu", sim.particles(), moving_, header() + "last good state before: " + reason);
   write_atomically(dir_ / "last_good.csv", [&](std::ostream& o) { write_particles_csv(o, sim.particles(), header()); });
   write_atomically(dir_ / "failure.txt", [&](std::ostream& o) {
-    o << header() << "\n" << reason << "\nThe last good state (step " << sim.step_index()
+    o << header() << "\n"
+      << reason << "\nThe last good state (step " << sim.step_index()
       << ") is in last_good.pfc (restartable with --restart), "
       << "last_good.vtu and last_good.csv.\n";
   });

@@ -55,8 +55,8 @@ struct Scene {
   RunConfig run;
   std::vector<GeneratorSpec> generators;
   OutputSpec output;
-  std::optional<double> s_sf_ratio;   ///< s_sf given as a ratio to s_ff
-  std::vector<std::string> warnings;  ///< things worth knowing that do not stop a run
+  std::optional<double> s_sf_ratio;    ///< s_sf given as a ratio to s_ff
+  std::vector<std::string> warnings;   ///< things worth knowing that do not stop a run
   std::vector<std::size_t> generated;  ///< particles made by each generator (build_particles)
 };
 
