@@ -153,6 +153,10 @@ int main(int argc, char** argv) {
       std::cout << pfsph::io::scene_keys_markdown();
       return 0;
     }
+    if (run->parsed()) {  // from here on a signal asks for a checkpoint instead of killing the run
+      std::signal(SIGINT, on_signal);
+      std::signal(SIGTERM, on_signal);
+    }
     pfsph::io::Scene scene = pfsph::io::load_scene(scene_file, sets);
     pfsph::ParticleSet particles = pfsph::io::build_particles(scene);
     const int nthreads = threads_from(threads);
@@ -188,8 +192,6 @@ int main(int argc, char** argv) {
     }
     pfsph::io::RunOutput out(outdir, scene, prov, !restart.empty());
     Progress progress(quiet);
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
     const auto outcome = sim.run({&out, &progress}, &g_stop);
     if (outcome == pfsph::Simulation::Outcome::interrupted) {
       std::cerr << "interrupted at step " << sim.step_index() << ": checkpoint written to "

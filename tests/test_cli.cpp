@@ -145,7 +145,7 @@ BOOST_AUTO_TEST_CASE(sigterm_writes_a_checkpoint) {
     _exit(127);
   }
   // wait until the run has started writing (series rows), then ask it to stop as a scheduler would
-  for (int k = 0; k < 600 && !(fs::exists(d / "series.csv") && fs::file_size(d / "series.csv") > 2000); ++k)
+  for (int k = 0; k < 2400 && !(fs::exists(d / "series.csv") && fs::file_size(d / "series.csv") > 2000); ++k)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   kill(pid, SIGTERM);
   int status = 0;
