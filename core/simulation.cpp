@@ -26,13 +26,8 @@ Simulation::Simulation(RunConfig cfg, ParticleSet particles, std::unique_ptr<Bac
       eos_(make_eos(cfg_)),
       kernel_(cfg_.params.kernel_constant, cfg_.params.h) {
   cfg_.box.validate(cfg_.params.h);
-  if (cfg_.effects.noise() && !cfg_.effects.viscosity())
-    throw std::invalid_argument(
-        "effects: 'noise' needs 'viscosity' (the random force balances the viscous friction, model.md §7)");
-  if (!(cfg_.params.mu >= 0.0)) throw std::invalid_argument("viscosity must be >= 0");
-  if (cfg_.effects.noise() && !(cfg_.params.mu > 0.0))
-    throw std::invalid_argument(
-        "noise needs a viscosity > 0 (the random force balances the viscous friction, model.md §7)");
+  if (const std::string why = model::noise_viscosity_problem(cfg_.effects, cfg_.params.mu); !why.empty())
+    throw std::invalid_argument("effects: " + why);
   state_.particles = std::move(particles);
   state_.particles.resize_fields();
   state_.dt = cfg_.integrator.dt;

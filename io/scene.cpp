@@ -275,7 +275,6 @@ GeneratorSpec read_generator(const Table& t, const Scene& s) {
     g.kind = t.parse_enum("kind", "fluid", parse_kind);
     g.lo = t.required_vec3("lo");
     g.hi = t.required_vec3("hi");
-    g.has_extent = true;
     for (int d = 0; d < 3; ++d)
       if (!(g.hi[d] > g.lo[d])) t.error("hi", "must exceed lo on every axis");
     g.velocity = t.vec3("velocity", Vec3::Zero());
@@ -443,10 +442,8 @@ Scene parse_root(Value& root, const std::string& file, const std::filesystem::pa
     if (P.kT < 0.0) t.error("kT", "must be >= 0");
     P.noise = t.parse_enum("noise", "consistent", pfsph::model::parse_noise_variant);
     P.wall_pressure = t.parse_enum("wall_pressure", "mirror", pfsph::model::parse_wall_pressure);
-    if (rc.effects.noise() && !rc.effects.viscosity())
-      t.error("effects", "'noise' needs 'viscosity' (the random force balances the viscous friction, model.md §7)");
-    if (rc.effects.noise() && P.mu == 0.0)
-      t.error("viscosity", "must be > 0 with 'noise': the random force balances the viscous friction (model.md §7)");
+    if (const std::string why = pfsph::model::noise_viscosity_problem(rc.effects, P.mu); !why.empty())
+      t.error(rc.effects.viscosity() ? "viscosity" : "effects", why);
     if (rc.effects.viscosity() && P.mu == 0.0) s.warnings.push_back("viscosity is enabled with viscosity = 0");
   }
   try {

@@ -30,7 +30,6 @@ struct GeneratorSpec {
   Lattice lattice = Lattice::fcc;
   double spacing = 0.0;                       ///< lattice constant (fcc cube side or sc spacing); 0 = from n0/mass
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  ///< block/film/plate extent (plate, film: x-y only)
-  bool has_extent = false;
   Vec3 centre = Vec3::Zero();
   double radius = 0.0;
   double surface = 0.0;        ///< plate: height of the wall surface; film: the surface it lies on

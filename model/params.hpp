@@ -61,6 +61,15 @@ inline Vec3 gravity_vector(double g, double alpha_deg) {
   return Vec3(g * std::sin(a), 0.0, -g * std::cos(a));
 }
 
+/// Noise balances the viscous friction (model.md §7): it needs the viscosity effect and mu > 0.
+/// Returns what is wrong, or an empty string.
+inline std::string noise_viscosity_problem(const EffectSet& e, double mu) {
+  if (!e.noise()) return "";
+  if (!e.viscosity()) return "'noise' needs 'viscosity' (the random force balances the viscous friction, model.md §7)";
+  if (!(mu > 0.0)) return "'noise' needs a viscosity > 0 (the random force balances the viscous friction, model.md §7)";
+  return "";
+}
+
 /// rho0 of model.md §4: with cohesion, the liquid settles with its cohesive (negative) pair pressure
 /// balanced by the EOS: rho0 = n0 + P_pair(n0/m) s_ff / c0^2 (P_pair ~ -8.05 at n = 39.2).
 inline double default_rho0(const ModelParams& p, const EffectSet& e) {

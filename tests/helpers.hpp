@@ -8,6 +8,7 @@
 #include "app/backend_factory.hpp"
 #include "core/simulation.hpp"
 #include "io/scene.hpp"
+#include "reference/reference_backend.hpp"
 
 namespace pfsph::test {
 
@@ -39,6 +40,11 @@ inline ParticleSet periodic_fluid(int cells, double jitter, unsigned seed, model
     p.add(Kind::fluid, y);
   }
   return p;
+}
+
+/// A simulation on the reference backend.
+inline Simulation make_reference(const RunConfig& cfg, const ParticleSet& p) {
+  return Simulation(cfg, p, std::make_unique<ReferenceBackend>());
 }
 
 inline RunConfig config(const model::Box& box, model::EffectSet e) {

@@ -9,12 +9,6 @@
 using namespace pfsph;
 using namespace pfsph::model;
 
-namespace {
-Simulation make(const RunConfig& cfg, const ParticleSet& p) {
-  return Simulation(cfg, p, std::make_unique<ReferenceBackend>());
-}
-}  // namespace
-
 BOOST_AUTO_TEST_CASE(energy_is_bounded_for_the_conservative_model) {
   // Pressure + cohesion, no viscosity, no noise, no walls, periodic: a Hamiltonian system, and KDK
   // with lambda = 1/2 is symplectic for it (the predicted velocity is not used by any term). The
@@ -31,7 +25,7 @@ BOOST_AUTO_TEST_CASE(energy_is_bounded_for_the_conservative_model) {
     ParticleSet p = test::periodic_fluid(5, 0.1, 21, box);
     RunConfig cfg = test::config(box, test::effects({Effect::pressure, Effect::cohesion}));
     cfg.integrator.dt = dt;
-    Simulation sim = make(cfg, p);
+    Simulation sim = test::make_reference(cfg, p);
     sim.initialize();
     const double e0 = sim.observe().total;
     Bands b;

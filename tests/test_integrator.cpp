@@ -15,10 +15,6 @@ using namespace pfsph::model;
 
 namespace {
 
-Simulation make(const RunConfig& cfg, const ParticleSet& p) {
-  return Simulation(cfg, p, std::make_unique<ReferenceBackend>());
-}
-
 bool same_state(const ParticleSet& a, const ParticleSet& b) {
   return a.x == b.x && a.v == b.v && a.a == b.a && a.rho == b.rho && a.image == b.image && a.id == b.id;
 }
@@ -49,9 +45,9 @@ BOOST_AUTO_TEST_CASE(restart_is_bit_identical) {
   cfg.params.kT = 1e-5;
   cfg.seed = 99;
   cfg.steps = 20;
-  Simulation a = make(cfg, p);
+  Simulation a = test::make_reference(cfg, p);
   a.run({});
-  Simulation b = make(cfg, p);
+  Simulation b = test::make_reference(cfg, p);
   b.initialize();
   for (int s = 0; s < 10; ++s) b.step();
   const auto path = std::filesystem::temp_directory_path() / "pfsph_test_restart.pfc";
@@ -59,7 +55,7 @@ BOOST_AUTO_TEST_CASE(restart_is_bit_identical) {
   c.state = b.state();
   c.seed = cfg.seed;
   io::write_checkpoint(path, c);
-  Simulation r = make(cfg, p);
+  Simulation r = test::make_reference(cfg, p);
   r.restore(io::read_checkpoint(path).state);
   r.run({});
   BOOST_TEST(r.step_index() == 20u);
@@ -76,7 +72,7 @@ BOOST_AUTO_TEST_CASE(dt_beyond_the_bound_is_refused_unless_forced) {
   ParticleSet p = test::periodic_fluid(5, 0.0, 1, box);
   RunConfig cfg = test::config(box, test::effects({Effect::pressure, Effect::viscosity}));
   cfg.integrator.dt = 0.1;  // sound bound 0.0833
-  Simulation s = make(cfg, p);
+  Simulation s = test::make_reference(cfg, p);
   try {
     s.initialize();
     BOOST_FAIL("dt = 0.1 was accepted");
@@ -86,11 +82,11 @@ BOOST_AUTO_TEST_CASE(dt_beyond_the_bound_is_refused_unless_forced) {
     BOOST_TEST(m.find("integrator.force") != std::string::npos);
   }
   cfg.integrator.force = true;
-  Simulation f = make(cfg, p);
+  Simulation f = test::make_reference(cfg, p);
   BOOST_CHECK_NO_THROW(f.initialize());
   cfg.integrator.force = false;
   cfg.integrator.adaptive = true;
-  Simulation ad = make(cfg, p);
+  Simulation ad = test::make_reference(cfg, p);
   ad.initialize();
   BOOST_TEST(ad.dt() <= 0.0834);
   BOOST_TEST(ad.dt() > 0.08);
@@ -116,7 +112,7 @@ BOOST_AUTO_TEST_CASE(divergence_is_caught_reported_and_rolled_back) {
   cfg.integrator.dt = 3.0;
   cfg.integrator.force = true;
   cfg.steps = 1000;
-  Simulation s = make(cfg, p);
+  Simulation s = test::make_reference(cfg, p);
   Recorder rec;
   try {
     s.run({&rec});
@@ -151,7 +147,7 @@ BOOST_AUTO_TEST_CASE(fluid_entering_a_wall_is_caught) {
   cfg.walls.push_back(w);
   cfg.integrator.dt = 0.04;
   cfg.steps = 100;
-  Simulation s = make(cfg, p);
+  Simulation s = test::make_reference(cfg, p);
   try {
     s.run({});
     BOOST_FAIL("wall penetration not caught");
@@ -169,7 +165,7 @@ BOOST_AUTO_TEST_CASE(identical_positions_are_refused_close_pairs_allowed) {
   p.add(Kind::fluid, Vec3(2, 2, 2));
   p.add(Kind::fluid, Vec3(1, 1, 1));
   RunConfig cfg = test::config(box, test::effects({Effect::pressure, Effect::cohesion}));
-  Simulation s = make(cfg, p);
+  Simulation s = test::make_reference(cfg, p);
   try {
     s.initialize();
     BOOST_FAIL("identical positions accepted");
@@ -182,7 +178,7 @@ BOOST_AUTO_TEST_CASE(identical_positions_are_refused_close_pairs_allowed) {
   q.add(Kind::fluid, Vec3(1, 1, 1));
   q.add(Kind::fluid, Vec3(1.01, 1, 1));  // 0.01 h apart: allowed
   cfg.integrator.adaptive = true;
-  Simulation t = make(cfg, q);
+  Simulation t = test::make_reference(cfg, q);
   BOOST_CHECK_NO_THROW(t.initialize());
 }
 
@@ -192,7 +188,7 @@ BOOST_AUTO_TEST_CASE(noise_without_viscosity_is_refused) {
   ParticleSet p;
   p.add(Kind::fluid, Vec3(1, 1, 1));
   RunConfig cfg = test::config(box, test::effects({Effect::noise}));
-  BOOST_CHECK_THROW(make(cfg, p), std::invalid_argument);
+  BOOST_CHECK_THROW(test::make_reference(cfg, p), std::invalid_argument);
 }
 
 BOOST_AUTO_TEST_CASE(schedules_ramp_and_step) {
@@ -237,7 +233,7 @@ BOOST_AUTO_TEST_CASE(settling_damps_then_releases) {
   cfg.settle.steps = 50;
   cfg.settle.damping = 0.5;
   cfg.steps = 50;
-  Simulation s = make(cfg, p);
+  Simulation s = test::make_reference(cfg, p);
   s.initialize();
   for (int k = 0; k < 50; ++k) s.step();
   const double v_settled = s.particles().v[0].norm();
@@ -256,7 +252,7 @@ BOOST_AUTO_TEST_CASE(interrupt_flag_stops_the_run) {
   p.add(Kind::fluid, Vec3(5, 5, 5));
   RunConfig cfg = test::config(box, test::effects({}));
   cfg.steps = 100;
-  Simulation s = make(cfg, p);
+  Simulation s = test::make_reference(cfg, p);
   std::atomic<bool> stop{true};
   Recorder rec;
   BOOST_TEST((s.run({&rec}, &stop) == Simulation::Outcome::interrupted));
@@ -279,7 +275,7 @@ BOOST_AUTO_TEST_CASE(scheduled_values_belong_to_the_new_step) {
   ramp.to = 1e-2;
   cfg.schedules.push_back(ramp);
   cfg.steps = 10;
-  Simulation s = make(cfg, p);
+  Simulation s = test::make_reference(cfg, p);
   s.initialize();
   BOOST_TEST(s.particles().a[0][2] == 0.0);
   s.step();

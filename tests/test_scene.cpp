@@ -95,7 +95,7 @@ BOOST_AUTO_TEST_CASE(every_class_of_scene_error_is_named) {
       {"noise without viscosity", edit("\"viscosity\", ", "\"noise\", "), {"physics.effects", "needs 'viscosity'"}},
       {"noise at zero viscosity",
        edit("\"adhesion\"]", "\"adhesion\", \"noise\"]\nviscosity = 0\nkT = 1e-6"),
-       {"physics.viscosity", "must be > 0 with 'noise'"}},
+       {"physics.viscosity", "needs a viscosity > 0"}},
       {"s_sf twice", edit("s_sf = 0.05", "s_sf = 0.05\ns_sf_ratio = 0.3"), {"s_sf_ratio", "not both"}},
       {"short periodic axis",
        edit("hi = [4.67295, 4.67295, 6]", "hi = [1.5, 4.67295, 6]"),
