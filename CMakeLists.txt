@@ -56,11 +56,18 @@ target_link_libraries(pfsph_model PUBLIC Eigen3::Eigen GSL::gsl PRIVATE pfsph_wa
 # core/: particles, backend interface, time loop, guards, observables.
 add_library(pfsph_core STATIC core/particles.cpp core/backend.cpp core/run_config.cpp core/timestep.cpp
                               core/observables.cpp core/simulation.cpp)
-target_link_libraries(pfsph_core PUBLIC pfsph_model PRIVATE pfsph_warnings)
+target_link_libraries(pfsph_core PUBLIC pfsph_model OpenMP::OpenMP_CXX PRIVATE pfsph_warnings)
 
 # reference/: the all-pairs serial backend.
 add_library(pfsph_reference STATIC reference/reference_backend.cpp)
 target_link_libraries(pfsph_reference PUBLIC pfsph_core PRIVATE pfsph_warnings)
+
+# optimized/: cell lists + Verlet skin, half lists, OpenMP colour phases, per-effect-set loops.
+# Built for this machine's vector units (PFSPH_NATIVE): the pair loop is written to vectorise.
+option(PFSPH_NATIVE "Build the optimised backend with -march=native" ON)
+add_library(pfsph_optimized STATIC optimized/pair_finder.cpp optimized/optimized_backend.cpp)
+target_link_libraries(pfsph_optimized PUBLIC pfsph_core OpenMP::OpenMP_CXX PRIVATE pfsph_warnings)
+target_compile_options(pfsph_optimized PRIVATE -fno-math-errno $<$<BOOL:${PFSPH_NATIVE}>:-march=native>)
 
 # io/: scene files, generators, VTU/PVD, CSV, checkpoints, run outputs.
 add_library(pfsph_io STATIC io/scene.cpp io/scene_keys.cpp io/generators.cpp io/csv.cpp io/vtu.cpp io/atomic_file.cpp io/checkpoint.cpp
@@ -71,7 +78,7 @@ target_link_libraries(pfsph_io PUBLIC pfsph_core PRIVATE pfsph_warnings)
 
 # app/: backend factory and the program.
 add_library(pfsph_app STATIC app/backend_factory.cpp)
-target_link_libraries(pfsph_app PUBLIC pfsph_reference pfsph_io PRIVATE pfsph_warnings)
+target_link_libraries(pfsph_app PUBLIC pfsph_reference pfsph_optimized pfsph_io PRIVATE pfsph_warnings)
 
 add_executable(pfsph app/main.cpp)
 target_include_directories(pfsph PRIVATE ${CLI11_INCLUDE_DIR})

@@ -2,18 +2,17 @@
 
 #include <stdexcept>
 
+#include "optimized/optimized_backend.hpp"
 #include "reference/reference_backend.hpp"
 
 namespace pfsph {
 
-std::unique_ptr<Backend> make_backend(BackendKind kind, int /*threads*/) {
+std::unique_ptr<Backend> make_backend(BackendKind kind, int threads) {
   switch (kind) {
     case BackendKind::reference:
       return std::make_unique<ReferenceBackend>();
     case BackendKind::optimized:
-      throw std::invalid_argument(
-          "the optimised backend (cell lists + OpenMP) is not built yet; it is the next milestone "
-          "(see optimized/README.md). Use --backend reference");
+      return std::make_unique<OptimizedBackend>(threads);
   }
   throw std::invalid_argument("unknown backend");
 }

@@ -6,7 +6,7 @@
 
 namespace pfsph {
 
-/// threads = 0: OMP_NUM_THREADS or the machine's default (used by the optimised backend).
+/// threads <= 0: OMP_NUM_THREADS, else every core (used by the optimised backend; the reference is serial).
 std::unique_ptr<Backend> make_backend(BackendKind kind, int threads);
 
 }  // namespace pfsph

@@ -69,15 +69,6 @@ std::string utc_now() {
   return s.str();
 }
 
-int threads_from(int cli) {
-  if (cli > 0) return cli;
-  if (const char* e = std::getenv("OMP_NUM_THREADS")) {
-    const int n = std::atoi(e);
-    if (n > 0) return n;
-  }
-  return 1;
-}
-
 void print_check(const pfsph::io::Scene& scene, pfsph::Simulation& sim) {
   const auto& p = sim.particles();
   const auto& rc = scene.run;
@@ -118,7 +109,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", pfsph::io::build_version() + " (" + pfsph::io::build_description() + ")");
 
-  std::string scene_file, backend = "reference", output, restart;
+  std::string scene_file, backend = "optimized", output, restart;
   std::vector<std::string> sets;
   int threads = 0;
   bool quiet = false;
@@ -127,9 +118,11 @@ int main(int argc, char** argv) {
       app.add_subcommand("run", "Run a scene: writes VTU/PVD frames, series.csv, checkpoints into the output folder");
   run->add_option("scene", scene_file, "Scene file (TOML)")->required();
   run->add_option("--set", sets, "Override a scene key: section.key=value (repeatable)");
-  run->add_option("--backend", backend, "reference or optimized")->check(CLI::IsMember({"reference", "optimized"}));
-  run->add_option("--threads", threads,
-                  "Threads for the optimised backend (overrides OMP_NUM_THREADS; the reference is serial)")
+  run->add_option("--backend", backend, "optimized (default: cell lists + OpenMP) or reference (all pairs, serial)")
+      ->check(CLI::IsMember({"reference", "optimized"}));
+  run->add_option(
+         "--threads", threads,
+         "Threads for the optimised backend (default: OMP_NUM_THREADS, else every core; the reference is serial)")
       ->check(CLI::PositiveNumber);
   run->add_option("--output", output, "Output folder (default: output/<scene name>)");
   run->add_option("--restart", restart, "Continue from a checkpoint written by a run of this scene");
@@ -159,10 +152,10 @@ int main(int argc, char** argv) {
     }
     pfsph::io::Scene scene = pfsph::io::load_scene(scene_file, sets);
     pfsph::ParticleSet particles = pfsph::io::build_particles(scene);
-    const int nthreads = threads_from(threads);
     auto log = [&](const std::string& m) { std::cerr << m << std::endl; };
-    pfsph::Simulation sim(scene.run, std::move(particles), pfsph::make_backend(pfsph::parse_backend(backend), nthreads),
-                          log);
+    auto engine = pfsph::make_backend(pfsph::parse_backend(backend), threads);
+    const int nthreads = engine->threads();
+    pfsph::Simulation sim(scene.run, std::move(particles), std::move(engine), log);
 
     if (check->parsed()) {
       sim.initialize();

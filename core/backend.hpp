@@ -37,7 +37,7 @@ struct ForceOutput {
   std::vector<Vec3> a;
   std::vector<Vec3> virial;  ///< per fluid particle: sum_j (r_ij)_k (f_ij)_k, k = x, y, z (f = m dv/dt)
   std::vector<double> epot;  ///< per fluid particle: its share of the pair potential energy
-  std::uint64_t pairs = 0;   ///< interacting (r < h) ordered pairs evaluated in the force pass
+  std::uint64_t pairs = 0;   ///< ordered pairs within h (fluid-fluid twice, fluid-solid once)
 
   void resize(std::size_t n);
 };
@@ -46,6 +46,8 @@ class Backend {
  public:
   virtual ~Backend() = default;
   virtual std::string name() const = 0;
+  /// Threads the backend runs on; the time loop uses as many for its per-particle loops.
+  virtual int threads() const { return 1; }
   /// Density, EOS and force pass for the given state. Throws on an invalid state (for example two
   /// particles at the same position), naming the particles.
   virtual void compute(const ForceInput& in, ForceOutput& out) = 0;

@@ -179,7 +179,9 @@ void Simulation::step() {
   const double lambda = cfg_.integrator.lambda;
   const std::size_t n = p.size();
   v_pred_.resize(n);
+  const int threads = backend_->threads();  // per-particle loops: independent, so any split is exact
   // Kick, drift (model.md §9): v_half = v + dt/2 a; x += dt v_half; v~ = v + lambda dt a.
+#pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t i = 0; i < n; ++i) {
     if (p.is_fluid(i)) {
       const Vec3 v_half = p.v[i] + 0.5 * dt * p.a[i];
@@ -199,6 +201,7 @@ void Simulation::step() {
   state_.time += dt;
   compute_forces(next, dt, v_pred_);
   // Kick: v = v_half + dt/2 a(x, v~).
+#pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t i = 0; i < n; ++i) {
     if (!p.is_fluid(i)) continue;
     p.v[i] += 0.5 * dt * p.a[i];

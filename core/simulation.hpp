@@ -85,6 +85,8 @@ class Simulation {
   const ForceOutput& forces() const { return forces_; }
   const model::Eos& eos() const { return eos_; }
   const Backend& backend() const { return *backend_; }
+  /// The pair terms' step constants (schedules applied) that a force pass at `step` with `dt` uses.
+  model::PairContext pair_context(std::uint64_t step, double dt) const;
   std::uint64_t step_index() const { return state_.step; }
   double time() const { return state_.time; }
   double dt() const { return state_.dt; }
@@ -101,7 +103,6 @@ class Simulation {
   Observables observe() const;
 
  private:
-  model::PairContext pair_context(std::uint64_t step, double dt) const;
   void compute_forces(std::uint64_t step, double dt, const std::vector<Vec3>& v_pred);
   void check_invariants();
   void check_initial_state() const;

@@ -18,12 +18,13 @@ struct InteractionShape {
   double A = 2.0, h1 = 0.8, B = -1.0, h2 = 1.0;
 };
 
-/// Unnormalised cubic spline w(q).
+/// Unnormalised cubic spline w(q). Both pieces are evaluated and one is selected (no branch, so
+/// pair loops vectorise); the outer piece is clamped at q >= 1, where it is exactly 0.
 inline double spline_w(double q) {
-  if (q >= 1.0) return 0.0;
-  if (q < 0.5) return 1.0 - 6.0 * q * q + 6.0 * q * q * q;
-  const double t = 1.0 - q;
-  return 2.0 * t * t * t;
+  const double t = 1.0 - q > 0.0 ? 1.0 - q : 0.0;
+  const double outer = 2.0 * t * t * t;
+  const double inner = 1.0 - 6.0 * q * q + 6.0 * q * q * q;
+  return q < 0.5 ? inner : outer;
 }
 
 /// Integral of w from q to 1 (in units of q), for the pair potential.

@@ -34,26 +34,20 @@ class QuinticKernel {
   double h() const { return h_; }
   double alpha() const { return alpha_; }
 
-  /// W(r), eq. (4). Zero for r >= h.
+  /// W(r), eq. (4). Zero for r >= h. Written without branches (each bracket clamped at 0, which
+  /// adds or subtracts an exact 0.0), so that a loop over pairs vectorises; the values are the same
+  /// bit for bit as the bracket-by-bracket form.
   double W(double r) const {
     const double q = r * inv_h_;
-    if (q >= 1.0) return 0.0;
-    const double a = 3.0 - 3.0 * q, b = 2.0 - 3.0 * q, c = 1.0 - 3.0 * q;
-    double s = pow5(a);
-    if (b > 0.0) s -= 6.0 * pow5(b);
-    if (c > 0.0) s += 15.0 * pow5(c);
-    return alpha_ * s;
+    const double a = pos(3.0 - 3.0 * q), b = pos(2.0 - 3.0 * q), c = pos(1.0 - 3.0 * q);
+    return alpha_ * (pow5(a) - 6.0 * pow5(b) + 15.0 * pow5(c));
   }
 
   /// dW/dr (<= 0), the gradient magnitude in eq. (1) and (2). Zero for r >= h and at r = 0.
   double dW(double r) const {
     const double q = r * inv_h_;
-    if (q >= 1.0) return 0.0;
-    const double a = 3.0 - 3.0 * q, b = 2.0 - 3.0 * q, c = 1.0 - 3.0 * q;
-    double s = pow4(a);
-    if (b > 0.0) s -= 6.0 * pow4(b);
-    if (c > 0.0) s += 15.0 * pow4(c);
-    return -15.0 * alpha_ * inv_h_ * s;  // d/dr (x)^5 with x = k - 3r/h gives -15/h x^4
+    const double a = pos(3.0 - 3.0 * q), b = pos(2.0 - 3.0 * q), c = pos(1.0 - 3.0 * q);
+    return -15.0 * alpha_ * inv_h_ * (pow4(a) - 6.0 * pow4(b) + 15.0 * pow4(c));  // d/dr x^5 = -15/h x^4
   }
 
   /// d2W/dr2, used by tests (continuity at the spline joints) and by the stability estimate.
@@ -73,6 +67,7 @@ class QuinticKernel {
     return x2 * x2;
   }
   static double pow5(double x) { return pow4(x) * x; }
+  static double pos(double x) { return x > 0.0 ? x : 0.0; }
   double h_, inv_h_, alpha_;
 };
 

@@ -48,47 +48,68 @@ struct PairSide {
   std::uint32_t id;
 };
 
+/// P / rho^2, the per-particle factor of the pressure term (backends may precompute it per particle).
+inline double pressure_factor(double P, double rho) { return P / (rho * rho); }
+
+/// The deterministic pair terms (pressure, viscosity, interaction force) reduce to two scalars:
+///   dv_i/dt |_(j) = radial * r_ij + velocity * v_ij,   v_ij = v_i - v_j.
+struct PairCoefficients {
+  double radial = 0.0, velocity = 0.0;
+};
+
+/// The two scalars for 0 < r < h. pf_i, pf_j: pressure_factor of each side (pf_j, rho_j are ignored
+/// for a solid j, which mirrors i). Plain scalars in and out, no branches but selects, so that the
+/// optimised backend's pair loop vectorises with this very function inlined.
+template <class E>
+inline PairCoefficients pair_coefficients(const E& eff, const PairContext& c, double r, double rho_i, double pf_i,
+                                          double rho_j, double pf_j, bool j_solid) {
+  const double m = c.mass;
+  const double inv_r = 1.0 / r;
+  const double dW_r = c.kernel.dW(r) * inv_r;
+  PairCoefficients k;
+  if (j_solid) {  // wall mirror, model.md §8
+    rho_j = rho_i;
+    pf_j = c.wall_pressure == WallPressure::conservative ? 0.0 : pf_i;
+  }
+  if (eff.pressure()) k.radial -= m * (pf_i + pf_j) * dW_r;
+  if (eff.viscosity()) k.velocity += m * (2.0 * c.mu) / (rho_i * rho_j) * dW_r;
+  if (j_solid ? eff.adhesion() : eff.cohesion()) k.radial += (j_solid ? c.s_sf : c.s_ff) * phi(r, c.shape) / m * inv_r;
+  return k;
+}
+
+/// The random pair force of eq. (15)-(16) as dv_i/dt, for 0 < r < h (model.md §7).
+inline Vec3 pair_noise(const PairContext& c, const Vec3& rij, double r, double rho_i, double rho_j, std::uint32_t id_i,
+                       std::uint32_t id_j, bool j_solid) {
+  if (j_solid) rho_j = rho_i;  // wall mirror, §8
+  const double m = c.mass;
+  const double friction = -c.kernel.dW(r) / (rho_i * rho_j * r);  // >= 0
+  if (c.noise == NoiseVariant::consistent) {
+    // Pair orientation: xi is drawn for (min id, max id) and used with + on the smaller id's side.
+    const double sign = id_i < id_j ? 1.0 : -1.0;
+    const auto n = c.random.normals4(id_i, id_j);
+    const double amp = std::sqrt(4.0 * c.kT * c.mu * m * m * friction) * c.inv_sqrt_dt;
+    return (sign * amp / m) * Vec3(n[0], n[1], n[2]);
+  }
+  const auto n0 = c.random.normals4(id_i, id_j, 0);
+  const auto n1 = c.random.normals4(id_i, id_j, 1);
+  const auto n2 = c.random.normals4(id_i, id_j, 2);
+  Eigen::Matrix3d w;
+  w << n0[0], n0[1], n0[2], n0[3], n1[0], n1[1], n1[2], n1[3], n2[0];
+  Eigen::Matrix3d s = 0.5 * (w + w.transpose());
+  s -= (s.trace() / 3.0) * Eigen::Matrix3d::Identity();
+  const double amp = std::sqrt(8.0 * c.kT * c.mu * friction) * c.inv_sqrt_dt;
+  return (amp / (m * r)) * (s * rij);  // e_ji = -e_ij makes this antisymmetric without a sign
+}
+
 /// dv_i/dt due to j, for 0 < r < h (callers guarantee r < h; r = 0 is refused at start).
 /// E is EffectSet (run-time) or StaticEffects<mask> (compile-time): the same body serves both.
 template <class E>
 inline Vec3 pair_acceleration(const E& eff, const PairContext& c, const Vec3& rij, double r, const PairSide& i,
                               const PairSide& j, bool j_solid) {
-  const double rho_j = j_solid ? i.rho : j.rho;  // wall mirror, §8
-  const double P_j = j_solid ? i.P : j.P;
-  const double m = c.mass;
-  const Vec3 e = rij / r;
-  const double dW = c.kernel.dW(r);
-  Vec3 a = Vec3::Zero();
-
-  if (eff.pressure()) {
-    const double pj = (j_solid && c.wall_pressure == WallPressure::conservative) ? 0.0 : P_j / (rho_j * rho_j);
-    a -= m * (i.P / (i.rho * i.rho) + pj) * dW * e;
-  }
-
-  if (eff.viscosity()) a += m * (2.0 * c.mu) / (i.rho * rho_j) * (dW / r) * (i.v - j.v);
-
-  if (j_solid ? eff.adhesion() : eff.cohesion()) a += ((j_solid ? c.s_sf : c.s_ff) * phi(r, c.shape) / m) * e;
-
-  if (eff.noise()) {
-    // Pair orientation: xi is drawn for (min id, max id) and used with + on the smaller id's side.
-    const double sign = i.id < j.id ? 1.0 : -1.0;
-    const double friction = -dW / (i.rho * rho_j * r);  // >= 0
-    if (c.noise == NoiseVariant::consistent) {
-      const auto n = c.random.normals4(i.id, j.id);
-      const double amp = std::sqrt(4.0 * c.kT * c.mu * m * m * friction) * c.inv_sqrt_dt;
-      a += (sign * amp / m) * Vec3(n[0], n[1], n[2]);
-    } else {
-      const auto n0 = c.random.normals4(i.id, j.id, 0);
-      const auto n1 = c.random.normals4(i.id, j.id, 1);
-      const auto n2 = c.random.normals4(i.id, j.id, 2);
-      Eigen::Matrix3d w;
-      w << n0[0], n0[1], n0[2], n0[3], n1[0], n1[1], n1[2], n1[3], n2[0];
-      Eigen::Matrix3d s = 0.5 * (w + w.transpose());
-      s -= (s.trace() / 3.0) * Eigen::Matrix3d::Identity();
-      const double amp = std::sqrt(8.0 * c.kT * c.mu * friction) * c.inv_sqrt_dt;
-      a += (amp / m) * (s * e);  // e_ji = -e_ij makes this antisymmetric without a sign
-    }
-  }
+  const PairCoefficients k = pair_coefficients(eff, c, r, i.rho, pressure_factor(i.P, i.rho), j.rho,
+                                               j_solid ? 0.0 : pressure_factor(j.P, j.rho), j_solid);
+  Vec3 a = k.radial * rij + k.velocity * (i.v - j.v);
+  if (eff.noise()) a += pair_noise(c, rij, r, i.rho, j.rho, i.id, j.id, j_solid);
   return a;
 }
 

@@ -25,3 +25,11 @@ pfsph_test(test_observables LABEL unit SOURCES test_observables.cpp)
 pfsph_test(test_io LABEL unit SOURCES test_io.cpp)
 pfsph_test(test_cli LABEL cli SOURCES test_cli.cpp)
 pfsph_test(test_walls LABEL physics SOURCES test_walls.cpp)
+
+# Reference against optimised backend, at 1, 2 and 4 threads (the backend's default is OMP_NUM_THREADS).
+pfsph_test(test_agreement LABEL agreement SOURCES test_agreement.cpp)
+set_tests_properties(test_agreement PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
+foreach(t 2 4)
+  add_test(NAME test_agreement_${t}threads COMMAND test_agreement --log_level=test_suite --report_level=short)
+  set_tests_properties(test_agreement_${t}threads PROPERTIES LABELS agreement TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=${t})
+endforeach()

@@ -1,0 +1,59 @@
+// The optimised backend: cell lists with a Verlet skin (pair_finder.hpp), particles sorted by cell,
+// Newton's third law over a half list, OpenMP over colour phases, and a force loop instantiated at
+// compile time for each set of pair terms (model::StaticEffects): a term a scene does not enable has
+// no code in the loop that runs. The pair terms themselves come from model/pair.hpp, as in the
+// reference; only finding, storing and looping over pairs differ.
+//
+// Deterministic by construction: the result is bit-identical for any number of threads (see
+// pair_finder.hpp for the phase colouring; all sums are serial loops in list order).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/backend.hpp"
+#include "optimized/pair_finder.hpp"
+
+namespace pfsph {
+
+class OptimizedBackend final : public Backend {
+ public:
+  /// threads <= 0: OpenMP's default (OMP_NUM_THREADS, else the number of cores).
+  /// skin: Verlet skin in units of h (lists hold pairs within (1 + skin) h).
+  explicit OptimizedBackend(int threads = 0, double skin = 0.1);
+  std::string name() const override { return "optimized"; }
+  int threads() const override { return threads_; }
+  void compute(const ForceInput& in, ForceOutput& out) override;
+
+  /// The pair-term mask (effects without gravity) of the force loop the last compute() ran, and how
+  /// many times each mask was dispatched: tests use it to show a disabled term is not dispatched.
+  std::uint8_t last_dispatched_mask() const { return last_mask_; }
+  const opt::PairFinder& pair_finder() const { return finder_; }
+  /// Bytes held by the backend (lists, grid, sorted copies), for the memory report.
+  std::size_t bytes() const;
+
+  /// Per-particle data of a neighbour j, one cache line: what the pair loop gathers.
+  struct alignas(64) Neighbour {
+    double x, y, z, pf, vx, vy, vz, rho;
+  };
+  /// Per-particle accumulators, one cache line: what the pair loop scatters into.
+  struct alignas(64) Accumulator {
+    double ax, ay, az, epot, vxx, vyy, vzz, rho;
+  };
+
+ private:
+  template <std::uint8_t Mask>
+  void force_pass(const ForceInput& in);
+  void density_pass(const ForceInput& in);
+
+  int threads_;
+  double skin_;
+  opt::PairFinder finder_;
+  std::vector<Neighbour> fluid_, solid_;  // sorted slots
+  std::vector<std::uint32_t> fluid_id_, solid_id_;
+  std::vector<Accumulator> acc_;
+  std::vector<double> P_;
+  std::uint64_t pairs_ = 0;
+  std::uint8_t last_mask_ = 0;
+};
+
+}  // namespace pfsph

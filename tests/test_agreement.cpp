@@ -1,0 +1,467 @@
+// The optimised backend against the reference (both from one test body): neighbour finding against
+// brute force, densities/pressures/accelerations/virials/energies for every effect combination with
+// and without walls and periodic axes, 200-step trajectories, bit-identical results for 1, 2 and 4
+// threads, and disabled effects (not dispatched, and contributing exactly nothing).
+//
+// Tolerance of the one-state comparison (docs/performance.md, "Agreement"): both backends add the
+// same pair terms (model/pair.hpp) for the same pairs, in different orders and, in the optimised
+// build, with fused multiply-adds. A sum of n terms computed in two orders differs by at most
+// 2 (n - 1) u sum|t| (u = 2^-53; Higham, Accuracy and Stability, eq. 4.4), plus a few u |t| per term
+// for the contraction. With n <= 400 neighbours that is < 1e-13 sum|t|: the bound 1e-12 sum|t|
+// leaves a factor 10 and still catches any wrong or missing term (one pair's term is ~1e-3 of the
+// sum). sum|t| counts, for the pressure term, the EOS's own magnitudes |P| + rho dP/drho (P is itself a
+// difference, c^2 rho - c^2 rho0, whose rounding the force inherits).
+#define BOOST_TEST_MODULE agreement
+#include <boost/test/unit_test.hpp>
+
+#include <omp.h>
+
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <random>
+#include <set>
+
+#include "io/scene.hpp"
+#include "optimized/optimized_backend.hpp"
+#include "reference/reference_backend.hpp"
+#include "tests/helpers.hpp"
+
+using namespace pfsph;
+
+namespace {
+
+constexpr double kTol = 1e-12;
+
+using PairSet = std::set<std::pair<std::uint32_t, std::uint32_t>>;
+
+/// All interacting pairs (r^2 < h^2) by brute force, as input-index pairs (fluid-fluid and
+/// fluid-solid; solid-solid pairs do not interact).
+PairSet brute_pairs(const model::Box& box, double h, const std::vector<Vec3>& x, const std::vector<Kind>& kind) {
+  PairSet s;
+  for (std::uint32_t a = 0; a < x.size(); ++a)
+    for (std::uint32_t b = a + 1; b < x.size(); ++b) {
+      if (kind[a] == Kind::solid && kind[b] == Kind::solid) continue;
+      if (box.displacement(x[a], x[b]).squaredNorm() < h * h) s.insert({a, b});
+    }
+  return s;
+}
+
+/// The pairs the PairFinder's lists hold within h, as input-index pairs; fails on a duplicate.
+PairSet finder_pairs(const opt::PairFinder& f, const model::Box& box, double h, const std::vector<Vec3>& x) {
+  PairSet s;
+  const auto& fi = f.fluid_input();
+  const auto& si = f.solid_input();
+  std::size_t duplicates = 0;
+  for (std::size_t i = 0; i < f.fluid_count(); ++i) {
+    for (auto k = f.ff_begin(i); k < f.ff_begin(i + 1); ++k) {
+      const std::uint32_t a = fi[i], b = fi[f.ff_list()[k]];
+      if (box.displacement(x[a], x[b]).squaredNorm() < h * h)
+        duplicates += !s.insert({std::min(a, b), std::max(a, b)}).second;
+    }
+    for (auto k = f.fs_begin(i); k < f.fs_begin(i + 1); ++k) {
+      const std::uint32_t a = fi[i], b = si[f.fs_list()[k]];
+      if (box.displacement(x[a], x[b]).squaredNorm() < h * h)
+        duplicates += !s.insert({std::min(a, b), std::max(a, b)}).second;
+    }
+  }
+  BOOST_TEST(duplicates == 0u);
+  return s;
+}
+
+void check_neighbours(const std::string& what, const model::Box& box, const std::vector<Vec3>& x,
+                      const std::vector<Kind>& kind, double skin = 0.1) {
+  BOOST_TEST_CONTEXT(what) {
+    std::vector<std::uint32_t> id(x.size());
+    for (std::uint32_t i = 0; i < id.size(); ++i) id[i] = i;
+    opt::PairFinder f;
+    f.build(box, 1.0, skin, x, kind, id, 2);
+    const PairSet want = brute_pairs(box, 1.0, x, kind);
+    const PairSet got = finder_pairs(f, box, 1.0, x);
+    BOOST_TEST(want.size() > 0u);
+    BOOST_TEST(got.size() == want.size());
+    BOOST_TEST((got == want));
+    // Every fluid slot appears exactly once in the colour phases.
+    std::vector<int> seen(f.fluid_count(), 0);
+    for (const auto& ph : f.phases())
+      for (const auto& c : ph)
+        for (auto s = c[0]; s < c[1]; ++s) ++seen[s];
+    BOOST_TEST(std::count(seen.begin(), seen.end(), 1) == static_cast<long>(f.fluid_count()));
+  }
+}
+
+std::vector<Kind> kinds(std::size_t n, double solid_fraction, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::bernoulli_distribution b(solid_fraction);
+  std::vector<Kind> k(n);
+  for (auto& v : k) v = b(rng) ? Kind::solid : Kind::fluid;
+  return k;
+}
+
+model::Box make_box(const Vec3& lo, const Vec3& hi, std::array<bool, 3> periodic) {
+  model::Box b;
+  b.lo = lo;
+  b.hi = hi;
+  b.periodic = periodic;
+  return b;
+}
+
+std::vector<Vec3> uniform(const model::Box& box, std::size_t n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<Vec3> x(n);
+  for (auto& p : x)
+    for (int d = 0; d < 3; ++d) p[d] = std::uniform_real_distribution<double>(box.lo[d], box.hi[d])(rng);
+  return x;
+}
+
+// ---------------------------------------------------------------------------------------------
+// One state, both backends.
+
+struct Case {
+  std::string name;
+  RunConfig cfg;
+  ParticleSet p;
+};
+
+/// Loads a scene and perturbs it: positions by up to 0.05 h, velocities by up to 0.02 (so that the
+/// viscous and wall terms are not zero).
+Case scene_case(const std::string& name, const std::string& file, const std::vector<std::string>& sets = {}) {
+  io::Scene s = io::load_scene(test::source_path(file), sets);
+  Case c{name, s.run, io::build_particles(s)};
+  std::mt19937_64 rng(std::hash<std::string>{}(name));
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t i = 0; i < c.p.size(); ++i) {
+    if (!c.p.is_fluid(i)) continue;
+    c.p.x[i] += 0.05 * Vec3(u(rng), u(rng), u(rng));
+    c.cfg.box.wrap(c.p.x[i], c.p.image[i]);
+    c.p.v[i] = 0.02 * Vec3(u(rng), u(rng), u(rng));
+  }
+  return c;
+}
+
+std::vector<Case>& cases() {
+  static std::vector<Case> all = [] {
+    std::vector<Case> v;
+    v.push_back(scene_case("periodic bulk", "tests/data/tiny.toml"));
+    v.push_back(scene_case("drop on plate, periodic x y", "tests/data/wall-drop.toml"));
+    v.push_back(scene_case("drop on plate, periodic x only", "tests/data/wall-drop.toml",
+                           {"domain.periodic=[true, false, false]"}));
+    v.push_back(
+        scene_case("free drop, open box", "tests/data/wall-drop.toml", {"domain.periodic=[false, false, false]"}));
+    // a moving wall: the solid's velocity enters the viscous term
+    Case m = scene_case("drop under a moving plate", "tests/data/wall-drop.toml");
+    for (std::size_t i = 0; i < m.p.size(); ++i)
+      if (!m.p.is_fluid(i)) m.p.v[i] = Vec3(0.01, -0.005, 0.0);
+    m.name = "drop on a moving plate";
+    v.push_back(std::move(m));
+    return v;
+  }();
+  return all;
+}
+
+struct Magnitude {
+  std::vector<double> a, vir, epot;
+};
+
+/// Per particle, the sum of the magnitudes of the terms that make up a, the virial and the energy.
+Magnitude magnitudes(const ForceInput& in, const ForceOutput& ref) {
+  const std::size_t n = in.x.size();
+  const auto& c = in.pair;
+  const double m = c.mass, h = c.kernel.h();
+  Magnitude g{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
+  auto pscale = [&](double P, double rho) {
+    return (std::abs(P) + rho * std::abs(in.eos.sound_speed_sq(rho))) / (rho * rho);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (in.kind[i] != Kind::fluid) continue;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j == i) continue;
+      const Vec3 rij = in.box.displacement(in.x[i], in.x[j]);
+      const double r = rij.norm();
+      if (!(r * r < h * h)) continue;
+      const bool js = in.kind[j] != Kind::fluid;
+      const double rho_j = js ? ref.rho[i] : ref.rho[j], P_j = js ? ref.P[i] : ref.P[j];
+      const double dW = std::abs(c.kernel.dW(r));
+      double t = 0.0;
+      if (in.effects.pressure()) t += m * (pscale(ref.P[i], ref.rho[i]) + pscale(P_j, rho_j)) * dW;
+      if (in.effects.viscosity()) t += m * 2.0 * c.mu / (ref.rho[i] * rho_j) * dW / r * (in.v[i] - in.v[j]).norm();
+      if (js ? in.effects.adhesion() : in.effects.cohesion())
+        t += std::abs((js ? c.s_sf : c.s_ff) * model::phi(r, c.shape)) / m;
+      if (in.effects.noise()) t += model::pair_noise(c, rij, r, ref.rho[i], rho_j, in.id[i], in.id[j], js).norm();
+      g.a[i] += t;
+      g.vir[i] += r * m * t;
+      g.epot[i] += std::abs(model::pair_potential(in.effects, c, r, js));
+    }
+  }
+  return g;
+}
+
+struct Compared {
+  double worst_a = 0.0, worst_rho = 0.0;  // in units of the tolerance
+  bool pairs_equal = true;
+};
+
+Compared compare_state(const Case& cs, model::EffectSet eff, OptimizedBackend& opt) {
+  Simulation sim(cs.cfg, cs.p, std::make_unique<ReferenceBackend>());
+  model::PairContext ctx = sim.pair_context(17, 0.01);
+  ctx.kT = 1e-4;  // noise amplitude well above round-off (scenes without noise have kT = 0)
+  model::EosParams ep = cs.cfg.params.eos;
+  if (!cs.cfg.params.rho0_explicit) ep.rho0 = model::default_rho0(cs.cfg.params, eff);
+  const model::Eos eos(ep);
+  const Vec3 g(1e-3, -2e-3, -3e-3);
+  const ForceInput in{cs.p.id, cs.p.kind, cs.p.x, cs.p.v, cs.cfg.box, eos, ctx, eff, g};
+  ReferenceBackend ref;
+  ForceOutput ro, oo;
+  ref.compute(in, ro);
+  opt.compute(in, oo);
+  const Magnitude mag = magnitudes(in, ro);
+  Compared r;
+  r.pairs_equal = ro.pairs == oo.pairs;
+  for (std::size_t i = 0; i < cs.p.size(); ++i) {
+    if (!cs.p.is_fluid(i)) {
+      BOOST_TEST_REQUIRE(oo.a[i].isZero(0.0));
+      continue;
+    }
+    const double ta = kTol * mag.a[i] + 1e-300, tv = kTol * mag.vir[i] + 1e-300, te = kTol * mag.epot[i] + 1e-300;
+    const double trho = kTol * ro.rho[i];
+    const double tP = kTol * (std::abs(ro.P[i]) + ro.rho[i] * std::abs(eos.sound_speed_sq(ro.rho[i])));
+    const double da = (oo.a[i] - ro.a[i]).cwiseAbs().maxCoeff();
+    r.worst_a = std::max(r.worst_a, da / ta);
+    r.worst_rho = std::max(r.worst_rho, std::abs(oo.rho[i] - ro.rho[i]) / trho);
+    if (da > ta || std::abs(oo.rho[i] - ro.rho[i]) > trho || std::abs(oo.P[i] - ro.P[i]) > tP ||
+        (oo.virial[i] - ro.virial[i]).cwiseAbs().maxCoeff() > tv || std::abs(oo.epot[i] - ro.epot[i]) > te) {
+      BOOST_ERROR(cs.name << ", effects " << eff.to_string() << ": particle " << cs.p.id[i] << " differs: a "
+                          << oo.a[i].transpose() << " vs " << ro.a[i].transpose() << " (tol " << ta << "), rho "
+                          << oo.rho[i] << " vs " << ro.rho[i] << ", P " << oo.P[i] << " vs " << ro.P[i] << ", virial "
+                          << oo.virial[i].transpose() << " vs " << ro.virial[i].transpose() << ", epot " << oo.epot[i]
+                          << " vs " << ro.epot[i]);
+      return r;
+    }
+  }
+  return r;
+}
+
+/// The particle state after `steps` steps.
+ParticleSet run_steps(const Case& cs, std::unique_ptr<Backend> b, int steps) {
+  Simulation sim(cs.cfg, cs.p, std::move(b));
+  sim.initialize();
+  for (int k = 0; k < steps; ++k) sim.step();
+  return sim.particles();
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(neighbours)
+
+BOOST_AUTO_TEST_CASE(random_open_box_with_solids) {
+  const auto box = make_box(Vec3(-1, 0, 0), Vec3(5, 4.5, 3.5), {false, false, false});
+  const auto x = uniform(box, 2500, 1);
+  check_neighbours("random, open", box, x, kinds(x.size(), 0.3, 2));
+}
+
+BOOST_AUTO_TEST_CASE(perturbed_lattice_periodic) {
+  model::Box box;
+  ParticleSet p = test::periodic_fluid(7, 0.3, 3, box);
+  check_neighbours("fcc lattice, jittered, periodic", box, p.x, p.kind);
+}
+
+BOOST_AUTO_TEST_CASE(clustered) {
+  const auto box = make_box(Vec3(0, 0, 0), Vec3(6, 6, 6), {true, false, true});
+  std::mt19937_64 rng(4);
+  std::normal_distribution<double> nd(0.0, 0.35);
+  std::vector<Vec3> x;
+  const Vec3 centres[] = {{0.2, 1, 1}, {3, 3, 5.9}, {5.5, 5.5, 0.1}, {3, 0.5, 3}};
+  for (const auto& c : centres)
+    for (int k = 0; k < 400; ++k) {
+      Vec3 y = c + Vec3(nd(rng), nd(rng), nd(rng));
+      std::array<int, 3> im{};
+      box.wrap(y, im);
+      x.push_back(y);
+    }
+  check_neighbours("gaussian clusters, periodic x z", box, x, kinds(x.size(), 0.2, 5));
+}
+
+BOOST_AUTO_TEST_CASE(tiny_and_mixed_periodic_boxes) {
+  // 2h is the smallest periodic axis allowed; 2.2h and 3.3h give one (minimum-image) cell, 3.4h and
+  // 4.5h three and four wrapping cells (cells >= h + skin = 1.1h). Odd and non-multiple-of-3
+  // column counts exercise the colour remainders.
+  for (double L : {2.0, 2.2, 3.3, 3.4, 4.5, 5.6})
+    for (std::array<bool, 3> per : {std::array<bool, 3>{true, true, true}, {true, false, true}, {false, true, false}}) {
+      const auto box = make_box(Vec3(0, 0, 0), Vec3(L, L * 1.1, L * 0.95), per);
+      const auto x = uniform(box, static_cast<std::size_t>(30 * L * L * L), static_cast<unsigned>(L * 10));
+      std::ostringstream what;
+      what << "L = " << L << ", periodic " << per[0] << per[1] << per[2];
+      check_neighbours(what.str(), box, x, kinds(x.size(), 0.25, 6));
+    }
+}
+
+BOOST_AUTO_TEST_CASE(pairs_at_exactly_h_do_not_interact) {
+  // Convention (both backends, docs/model.md): r < h interacts, r = h does not.
+  const auto box = make_box(Vec3(0, 0, 0), Vec3(6, 6, 6), {true, true, true});
+  const double below = std::nextafter(1.25, 0.0);
+  std::vector<Vec3> x = {{0.25, 0.5, 0.5}, {1.25, 0.5, 0.5},    // r = h exactly
+                         {0.25, 2.5, 2.5}, {5.25, 2.5, 2.5},    // r = h across the periodic face
+                         {0.25, 4.5, 4.5}, {below, 4.5, 4.5}};  // r just below h
+  const std::vector<Kind> k(x.size(), Kind::fluid);
+  PairSet want = brute_pairs(box, 1.0, x, k);
+  BOOST_TEST(want.size() == 1u);
+  BOOST_TEST((want.count({4, 5}) == 1u));
+  std::vector<std::uint32_t> id = {0, 1, 2, 3, 4, 5};
+  opt::PairFinder f;
+  f.build(box, 1.0, 0.1, x, k, id, 1);
+  BOOST_TEST((finder_pairs(f, box, 1.0, x) == want));
+  // ... and the force passes count the same single pair.
+  ParticleSet p;
+  for (const auto& y : x) p.add(Kind::fluid, y);
+  p.resize_fields();
+  RunConfig cfg = test::config(box, test::effects({model::Effect::pressure}));
+  const model::Eos eos(cfg.params.eos);
+  Simulation sim(cfg, p, std::make_unique<ReferenceBackend>());
+  const auto ctx = sim.pair_context(0, 0.01);
+  const ForceInput in{p.id, p.kind, p.x, p.v, box, eos, ctx, cfg.effects, Vec3::Zero()};
+  ForceOutput ro, oo;
+  ReferenceBackend().compute(in, ro);
+  OptimizedBackend(1).compute(in, oo);
+  BOOST_TEST(ro.pairs == 2u);
+  BOOST_TEST(oo.pairs == 2u);
+  BOOST_TEST(oo.rho[0] == ro.rho[0]);  // W(h) = 0 would hide a miscount: pairs are counted above
+}
+
+BOOST_AUTO_TEST_CASE(identical_positions_are_refused_naming_both) {
+  const auto box = make_box(Vec3(0, 0, 0), Vec3(3, 3, 3), {false, false, false});
+  ParticleSet p;
+  p.add(Kind::fluid, Vec3(1, 1, 1));
+  p.add(Kind::fluid, Vec3(1.5, 1, 1));
+  p.add(Kind::solid, Vec3(1.5, 1, 1));
+  p.resize_fields();
+  RunConfig cfg = test::config(box, test::effects({model::Effect::pressure}));
+  const model::Eos eos(cfg.params.eos);
+  Simulation sim(cfg, p, std::make_unique<ReferenceBackend>());
+  const auto ctx = sim.pair_context(0, 0.01);
+  const ForceInput in{p.id, p.kind, p.x, p.v, box, eos, ctx, cfg.effects, Vec3::Zero()};
+  ForceOutput o;
+  OptimizedBackend b(2);
+  try {
+    b.compute(in, o);
+    BOOST_ERROR("no error for identical positions");
+  } catch (const std::runtime_error& e) {
+    BOOST_TEST(std::string(e.what()).find("particles 1 and 2 are at the same position") != std::string::npos, e.what());
+  }
+  p.x[1] = Vec3(std::nan(""), 1, 1);
+  const ForceInput bad{p.id, p.kind, p.x, p.v, box, eos, ctx, cfg.effects, Vec3::Zero()};
+  BOOST_CHECK_EXCEPTION(OptimizedBackend(1).compute(bad, o), std::runtime_error, [](const std::runtime_error& e) {
+    return std::string(e.what()).find("particle 1 has a non-finite position") != std::string::npos;
+  });
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(forces)
+
+BOOST_AUTO_TEST_CASE(every_effect_combination_matches_the_reference) {
+  const int threads = omp_get_max_threads();
+  BOOST_TEST_MESSAGE("optimised backend on " << threads << " thread(s) (OMP_NUM_THREADS)");
+  for (const Case& cs : cases()) {
+    OptimizedBackend opt(threads);  // one backend across all sets: its lists are reused
+    Compared worst;
+    for (unsigned mask = 0; mask < 64; ++mask) {
+      const model::EffectSet eff(static_cast<std::uint8_t>(mask));
+      const Compared c = compare_state(cs, eff, opt);
+      BOOST_TEST(c.pairs_equal, cs.name << ", " << eff.to_string() << ": pair counts differ");
+      BOOST_TEST(opt.last_dispatched_mask() == (mask & 0b101111u), "dispatched loop for " << eff.to_string());
+      worst.worst_a = std::max(worst.worst_a, c.worst_a);
+      worst.worst_rho = std::max(worst.worst_rho, c.worst_rho);
+    }
+    BOOST_TEST_MESSAGE(cs.name << ": worst |a_opt - a_ref| = " << worst.worst_a << " x tolerance, worst rho "
+                               << worst.worst_rho << " x tolerance, over 64 effect sets; lists built "
+                               << opt.pair_finder().builds() << " time(s)");
+    BOOST_TEST(opt.pair_finder().builds() == 1u);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(a_disabled_effect_contributes_exactly_nothing) {
+  // With an effect off, the loop compiled without it gives bit for bit what the loop with it gives
+  // at zero strength (g = 0, s_ff = 0, s_sf = 0, mu = 0, kT = 0): the term is absent, not small.
+  const Case& cs = cases()[1];
+  const model::EffectSet all(0b111111);
+  struct Zero {
+    model::Effect e;
+    std::function<void(model::PairContext&, Vec3&)> zero;
+  };
+  const std::vector<Zero> zs = {{model::Effect::gravity, [](model::PairContext&, Vec3& g) { g.setZero(); }},
+                                {model::Effect::cohesion, [](model::PairContext& c, Vec3&) { c.s_ff = 0.0; }},
+                                {model::Effect::adhesion, [](model::PairContext& c, Vec3&) { c.s_sf = 0.0; }},
+                                {model::Effect::noise, [](model::PairContext& c, Vec3&) { c.kT = 0.0; }}};
+  Simulation sim(cs.cfg, cs.p, std::make_unique<ReferenceBackend>());
+  const model::Eos eos(cs.cfg.params.eos);
+  for (const auto& z : zs) {
+    model::PairContext ctx = sim.pair_context(3, 0.01);
+    ctx.kT = 1e-4;
+    Vec3 g(0.0, 0.0, -1e-3);
+    z.zero(ctx, g);
+    const model::EffectSet off = all.without(z.e);
+    OptimizedBackend b(2);
+    ForceOutput on_zero, absent;
+    b.compute(ForceInput{cs.p.id, cs.p.kind, cs.p.x, cs.p.v, cs.cfg.box, eos, ctx, all, g}, on_zero);
+    b.compute(ForceInput{cs.p.id, cs.p.kind, cs.p.x, cs.p.v, cs.cfg.box, eos, ctx, off, g}, absent);
+    BOOST_TEST(b.last_dispatched_mask() == (off.mask & 0b101111u));
+    BOOST_TEST((absent.a == on_zero.a), model::to_string(z.e)
+                                            << " off differs from " << model::to_string(z.e) << " at zero strength");
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(trajectories)
+
+BOOST_AUTO_TEST_CASE(drop_on_plate_200_steps_both_backends) {
+  // Differences start at round-off (1e-16 of a force) and are amplified by the flow's sensitivity to
+  // its initial state, exp(lambda t). The bound: 1e-9 h in position after 200 steps, seven orders
+  // below the particle spacing (0.3 h) and far below any discretisation error; a wrong pair term
+  // gives differences of order 1e-4 h within a few steps.
+  Case cs = scene_case("drop on plate, 200 steps", "tests/data/wall-drop.toml", {"run.steps=200"});
+  Simulation a(cs.cfg, cs.p, std::make_unique<ReferenceBackend>());
+  Simulation b(cs.cfg, cs.p, std::make_unique<OptimizedBackend>(omp_get_max_threads()));
+  a.initialize();
+  b.initialize();
+  std::ostringstream table;
+  double worst = 0.0;
+  for (int k = 1; k <= 200; ++k) {
+    a.step();
+    b.step();
+    double dx = 0.0, dv = 0.0;
+    for (std::size_t i = 0; i < cs.p.size(); ++i) {
+      dx = std::max(dx, (a.particles().x[i] - b.particles().x[i]).cwiseAbs().maxCoeff());
+      dv = std::max(dv, (a.particles().v[i] - b.particles().v[i]).cwiseAbs().maxCoeff());
+    }
+    worst = std::max(worst, dx);
+    if (k == 1 || k == 10 || k == 50 || k == 100 || k == 150 || k == 200)
+      table << "  step " << std::setw(3) << k << ": max |dx| = " << std::scientific << std::setprecision(2) << dx
+            << " h, max |dv| = " << dv << "\n";
+  }
+  const auto& f = dynamic_cast<const OptimizedBackend&>(b.backend()).pair_finder();
+  BOOST_TEST_MESSAGE("reference vs optimised, " << cs.p.size() << " particles, dt = " << b.dt() << ":\n"
+                                                << table.str() << "  neighbour lists built " << f.builds()
+                                                << " times in 201 force passes");
+  BOOST_TEST(worst < 1e-9);
+  BOOST_TEST(f.builds() < 201u);  // the skin lets lists be reused
+}
+
+BOOST_AUTO_TEST_CASE(bit_identical_for_1_2_and_4_threads) {
+  for (const char* file : {"tests/data/tiny.toml", "tests/data/wall-drop.toml"}) {
+    Case cs = scene_case(file, file,
+                         {"physics.kT=1e-4",
+                          "physics.effects=[\"pressure\", \"viscosity\", "
+                          "\"cohesion\", \"adhesion\", \"gravity\", \"noise\"]"});
+    std::vector<ParticleSet> out;
+    for (int t : {1, 2, 4}) out.push_back(run_steps(cs, std::make_unique<OptimizedBackend>(t), 60));
+    for (std::size_t k = 1; k < out.size(); ++k) {
+      BOOST_TEST((out[k].x == out[0].x), file << ": positions differ between 1 and " << (k == 1 ? 2 : 4) << " threads");
+      BOOST_TEST((out[k].v == out[0].v), file << ": velocities differ");
+      BOOST_TEST((out[k].rho == out[0].rho), file << ": densities differ");
+    }
+    BOOST_TEST((out[0].x != cs.p.x));  // it moved
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
