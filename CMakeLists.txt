@@ -65,9 +65,11 @@ target_link_libraries(pfsph_reference PUBLIC pfsph_core PRIVATE pfsph_warnings)
 # optimized/: cell lists + Verlet skin, half lists, OpenMP colour phases, per-effect-set loops.
 # Built for this machine's vector units (PFSPH_NATIVE): the pair loop is written to vectorise.
 option(PFSPH_NATIVE "Build the optimised backend with -march=native" ON)
+set(PFSPH_NATIVE_FLAGS "-march=native" CACHE STRING "Flags of the optimised backend when PFSPH_NATIVE is on")
 add_library(pfsph_optimized STATIC optimized/pair_finder.cpp optimized/optimized_backend.cpp)
 target_link_libraries(pfsph_optimized PUBLIC pfsph_core OpenMP::OpenMP_CXX PRIVATE pfsph_warnings)
-target_compile_options(pfsph_optimized PRIVATE -fno-math-errno $<$<BOOL:${PFSPH_NATIVE}>:-march=native>)
+separate_arguments(PFSPH_NATIVE_LIST UNIX_COMMAND "${PFSPH_NATIVE_FLAGS}")
+target_compile_options(pfsph_optimized PRIVATE -fno-math-errno $<$<BOOL:${PFSPH_NATIVE}>:${PFSPH_NATIVE_LIST}>)
 
 # io/: scene files, generators, VTU/PVD, CSV, checkpoints, run outputs.
 add_library(pfsph_io STATIC io/scene.cpp io/scene_keys.cpp io/generators.cpp io/csv.cpp io/vtu.cpp io/atomic_file.cpp io/checkpoint.cpp
@@ -80,9 +82,13 @@ target_link_libraries(pfsph_io PUBLIC pfsph_core PRIVATE pfsph_warnings)
 add_library(pfsph_app STATIC app/backend_factory.cpp)
 target_link_libraries(pfsph_app PUBLIC pfsph_reference pfsph_optimized pfsph_io PRIVATE pfsph_warnings)
 
+# bench/: `pfsph bench`, whole-step timings with machine-readable RESULT lines (docs/performance.md).
+add_library(pfsph_bench STATIC bench/bench.cpp)
+target_link_libraries(pfsph_bench PUBLIC pfsph_app PRIVATE pfsph_warnings)
+
 add_executable(pfsph app/main.cpp)
 target_include_directories(pfsph PRIVATE ${CLI11_INCLUDE_DIR})
-target_link_libraries(pfsph PRIVATE pfsph_app pfsph_warnings)
+target_link_libraries(pfsph PRIVATE pfsph_app pfsph_bench pfsph_warnings)
 
 if(PFSPH_TESTS)
   enable_testing()

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "app/backend_factory.hpp"
+#include "bench/bench.hpp"
 #include "core/simulation.hpp"
 #include "io/checkpoint.hpp"
 #include "io/run_output.hpp"
@@ -135,6 +136,25 @@ int main(int argc, char** argv) {
 
   auto* keys = app.add_subcommand("keys", "Print the reference of every scene key (Markdown, docs/scene-keys.md)");
 
+  pfsph::bench::Options bo;
+  std::string bench_backend = "optimized";
+  std::vector<std::string> bench_effects;
+  auto* bench = app.add_subcommand(
+      "bench",
+      "Time whole steps on a bulk liquid at n = 39.2 and print RESULT lines (JSON); with no options: N ~ 1e5, "
+      "pressure+viscosity+cohesion, on every core and then on one");
+  bench->add_option("--n", bo.n, "Fluid particles (the nearest fcc block is used)")->check(CLI::PositiveNumber);
+  bench->add_option("--threads", bo.threads, "Threads (default: OMP_NUM_THREADS, else every core)")
+      ->check(CLI::PositiveNumber);
+  bench->add_option("--reps", bo.reps, "Timed repeats (median, min, max are reported)")->check(CLI::PositiveNumber);
+  bench->add_option("--steps", bo.steps, "Steps per repeat (default: about one second's worth)")
+      ->check(CLI::PositiveNumber);
+  bench->add_option("--backend", bench_backend, "optimized or reference")
+      ->check(CLI::IsMember({"reference", "optimized"}));
+  bench->add_option("--effects", bench_effects, "Effects (default: pressure viscosity cohesion)")->delimiter(',');
+  bench->add_flag("--walls", bo.walls, "A plate under the liquid (periodic x, y; adhesion acts if enabled)");
+  bench->add_option("--label", bo.label, "Label of the RESULT line");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -144,6 +164,17 @@ int main(int argc, char** argv) {
   try {
     if (keys->parsed()) {
       std::cout << pfsph::io::scene_keys_markdown();
+      return 0;
+    }
+    if (bench->parsed()) {
+      bo.backend = pfsph::parse_backend(bench_backend);
+      if (!bench_effects.empty()) bo.effects = pfsph::model::EffectSet::from_names(bench_effects);
+      const auto r = pfsph::bench::run(bo);
+      std::cout << pfsph::bench::result_line(r) << std::endl;
+      if (bench->count("--threads") == 0 && r.threads > 1 && bo.backend == pfsph::BackendKind::optimized) {
+        bo.threads = 1;  // the same case on one core: the parallel efficiency
+        std::cout << pfsph::bench::result_line(pfsph::bench::run(bo)) << std::endl;
+      }
       return 0;
     }
     if (run->parsed()) {  // from here on a signal asks for a checkpoint instead of killing the run

@@ -30,14 +30,18 @@ struct ForceInput {
   const model::PairContext& pair;
   model::EffectSet effects;
   Vec3 gravity = Vec3::Zero();  ///< added to fluid accelerations when effects has gravity
+  /// Whether virial and epot are wanted. They are diagnostics (observables), not dynamics: a
+  /// backend may skip them when false (the time loop asks for them only when it is observed).
+  bool diagnostics = true;
 };
 
 struct ForceOutput {
   std::vector<double> rho, P;
   std::vector<Vec3> a;
-  std::vector<Vec3> virial;  ///< per fluid particle: sum_j (r_ij)_k (f_ij)_k, k = x, y, z (f = m dv/dt)
-  std::vector<double> epot;  ///< per fluid particle: its share of the pair potential energy
-  std::uint64_t pairs = 0;   ///< ordered pairs within h (fluid-fluid twice, fluid-solid once)
+  std::vector<Vec3> virial;      ///< per fluid particle: sum_j (r_ij)_k (f_ij)_k, k = x, y, z (f = m dv/dt)
+  std::vector<double> epot;      ///< per fluid particle: its share of the pair potential energy
+  std::uint64_t pairs = 0;       ///< ordered pairs within h (fluid-fluid twice, fluid-solid once)
+  bool has_diagnostics = false;  ///< virial and epot hold this pass's values
 
   void resize(std::size_t n);
 };

@@ -69,16 +69,34 @@ model::PairContext Simulation::pair_context(std::uint64_t step, double dt) const
 void Simulation::compute_forces(std::uint64_t step, double dt, const std::vector<Vec3>& v) {
   auto& p = state_.particles;
   const model::PairContext ctx = pair_context(step, dt);
-  const ForceInput in{p.id, p.kind, p.x, v, cfg_.box, eos_, ctx, cfg_.effects, gravity()};
+  ForceInput in{p.id, p.kind, p.x, v, cfg_.box, eos_, ctx, cfg_.effects, gravity()};
+  in.diagnostics = false;
   try {
     backend_->compute(in, forces_);
   } catch (const std::runtime_error& e) {  // e.g. two particles at the same position mid-run
     if (!initialized_) throw;
     throw InvariantViolation("step " + std::to_string(step) + ": " + e.what(), step, 0);
   }
+  force_step_ = step;
+  force_dt_ = dt;
   p.a = forces_.a;
   p.rho = forces_.rho;
   p.P = forces_.P;
+}
+
+void Simulation::ensure_diagnostics() const {
+  if (forces_.has_diagnostics) return;
+  const auto& p = state_.particles;
+  const model::PairContext ctx = pair_context(force_step_, force_dt_);
+  // After a restart the predicted velocities of the last pass are not stored: the velocities stand
+  // in for them (this changes only the viscous part of the virial, and only until the next step).
+  const std::vector<Vec3>& v = v_pred_.size() == p.size() ? v_pred_ : p.v;
+  const ForceInput in{p.id, p.kind, p.x, v, cfg_.box, eos_, ctx, cfg_.effects, gravity()};
+  ForceOutput full;
+  backend_->compute(in, full);
+  forces_.virial = std::move(full.virial);
+  forces_.epot = std::move(full.epot);
+  forces_.has_diagnostics = true;
 }
 
 void Simulation::check_initial_state() const {
@@ -170,6 +188,8 @@ void Simulation::restore(RunState s) {
   forces_.rho = state_.particles.rho;
   forces_.P = state_.particles.P;
   forces_.a = state_.particles.a;
+  force_step_ = state_.step;
+  force_dt_ = state_.dt;
   initialized_ = true;
 }
 
@@ -279,6 +299,7 @@ bool Simulation::done() const {
 std::uint64_t Simulation::total_steps() const { return cfg_.end_time ? 0 : cfg_.settle.steps + cfg_.steps; }
 
 Observables Simulation::observe() const {
+  ensure_diagnostics();
   return measure(state_.particles, forces_, cfg_.box, eos_, cfg_.params.mass, gravity(), cfg_.effects.gravity(),
                  sound_speed_);
 }
@@ -304,6 +325,9 @@ Simulation::Outcome Simulation::run(const std::vector<Observer*>& observers, con
       forces_.rho = state_.particles.rho;
       forces_.P = state_.particles.P;
       forces_.a = state_.particles.a;
+      forces_.has_diagnostics = false;  // recomputed for the restored state if it is observed
+      force_step_ = state_.step;
+      force_dt_ = state_.dt;
       for (auto* o : observers) o->on_abort(*this, e.what());
       throw;
     }

@@ -82,7 +82,12 @@ class Simulation {
   const RunConfig& config() const { return cfg_; }
   const ParticleSet& particles() const { return state_.particles; }
   const RunState& state() const { return state_; }
-  const ForceOutput& forces() const { return forces_; }
+  /// The last force pass. Its virial and epot (diagnostics) are computed on first use after a step:
+  /// a step asks the backend for the dynamics only.
+  const ForceOutput& forces() const {
+    ensure_diagnostics();
+    return forces_;
+  }
   const model::Eos& eos() const { return eos_; }
   const Backend& backend() const { return *backend_; }
   /// The pair terms' step constants (schedules applied) that a force pass at `step` with `dt` uses.
@@ -104,6 +109,9 @@ class Simulation {
 
  private:
   void compute_forces(std::uint64_t step, double dt, const std::vector<Vec3>& v_pred);
+  /// Recomputes virial and epot for the state of the last force pass (same step, dt and
+  /// velocities), if that pass skipped them. Densities, pressures and accelerations are untouched.
+  void ensure_diagnostics() const;
   void check_invariants();
   void check_initial_state() const;
   double next_dt() const;
@@ -114,7 +122,9 @@ class Simulation {
   Logger log_;
   model::Eos eos_;
   model::QuinticKernel kernel_;
-  ForceOutput forces_;
+  mutable ForceOutput forces_;  // mutable: diagnostics are filled in lazily by ensure_diagnostics()
+  std::uint64_t force_step_ = 0;
+  double force_dt_ = 0.0;
   std::vector<Vec3> v_pred_;
   double sound_speed_ = 0.0;
   double mach_warned_ = 0.0;

@@ -17,6 +17,14 @@ namespace {
 /// exact and equals model::Box::displacement). half = +inf on an open axis: never shifts.
 inline double min_image(double d, double half, double L) { return d > half ? d - L : (d < -half ? d + L : d); }
 
+/// Raw pointers to the field arrays (what the vectorised loops index).
+struct View {
+  const double *x, *y, *z, *vx, *vy, *vz, *rho, *pf;
+};
+View view(const OptimizedBackend::Fields& f) {
+  return {f.x.data(), f.y.data(), f.z.data(), f.vx.data(), f.vy.data(), f.vz.data(), f.rho.data(), f.pf.data()};
+}
+
 struct Image {
   double half[3], L[3];
   explicit Image(const model::Box& box) {
@@ -27,14 +35,16 @@ struct Image {
   }
 };
 
-/// Thread-local scratch for one particle's list: the pair loop writes per-pair values here with
-/// a vectorisable loop, then a serial loop sums them in list order (fixed order, no atomics).
+/// Thread-local scratch for one particle's list: the vectorised pair loop writes each pair's force,
+/// virial and energy here, and a serial loop hands them to the neighbours in list order.
 struct Scratch {
   std::vector<double> dx, dy, dz, fx, fy, fz, pot;
   void resize(std::size_t n) {
-    for (auto* v : {&dx, &dy, &dz, &fx, &fy, &fz, &pot}) v->resize(n);
+    for (auto* v : {&dx, &dy, &dz, &fx, &fy, &fz, &pot}) v->assign(n, 0.0);
   }
 };
+
+constexpr double kFar = 1e30;
 
 constexpr std::uint8_t kPairTermBits = static_cast<std::uint8_t>(
     static_cast<unsigned>(model::Effect::pressure) | static_cast<unsigned>(model::Effect::viscosity) |
@@ -48,22 +58,26 @@ OptimizedBackend::OptimizedBackend(int threads, double skin)
   if (!(skin >= 0.0)) throw std::invalid_argument("optimised backend: the Verlet skin must be >= 0");
 }
 
+void OptimizedBackend::Fields::resize(std::size_t n) {
+  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &rho, &pf}) v->resize(n);
+}
+
 std::size_t OptimizedBackend::bytes() const {
-  return finder_.bytes() + (fluid_.capacity() + solid_.capacity()) * sizeof(Neighbour) +
+  return finder_.bytes() + (fluid_.capacity() + solid_.capacity()) * sizeof(double) +
          acc_.capacity() * sizeof(Accumulator) + P_.capacity() * sizeof(double) +
          (fluid_id_.capacity() + solid_id_.capacity()) * sizeof(std::uint32_t);
 }
 
 void OptimizedBackend::density_pass(const ForceInput& in) {
+  constexpr std::size_t B = opt::PairFinder::kBlock;
   const std::size_t nf = finder_.fluid_count();
   const double h = in.pair.kernel.h(), h2 = h * h, m = in.pair.mass;
   const double self = m * in.pair.kernel.W(0.0);
   const Image im(in.box);
-  const auto& kernel = in.pair.kernel;
+  const model::QuinticKernel kernel = in.pair.kernel;
   const std::uint32_t* ff = finder_.ff_list().data();
   const std::uint32_t* fs = finder_.fs_list().data();
-  const Neighbour* F = fluid_.data();
-  const Neighbour* S = solid_.data();
+  const View F = view(fluid_), S = view(solid_);
   Accumulator* acc = acc_.data();
 
 #pragma omp parallel for schedule(static) num_threads(threads_)
@@ -75,51 +89,61 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
   std::uint64_t ff_pairs = 0, fs_pairs = 0;
 #pragma omp parallel num_threads(threads_) reduction(+ : ff_pairs, fs_pairs)
   {
-    std::vector<double> w(finder_.max_list_length());
+    // Private copies of the loop's constants: shared variables reach an OpenMP region through
+    // pointers, and loads through pointers keep the compiler from vectorising the loop.
+    const model::QuinticKernel kern = kernel;
+    const Image img = im;
+    const double h2_ = h2, m_ = m;
+    std::vector<double> wbuf(finder_.max_list_length() + B);
+    double* w = wbuf.data();
     for (const auto& phase : finder_.phases()) {
 #pragma omp for schedule(dynamic, 1)
       for (std::size_t c = 0; c < phase.size(); ++c) {
         for (std::size_t i = phase[c][0]; i < phase[c][1]; ++i) {
-          const Neighbour& p = F[i];
+          const double px = F.x[i], py = F.y[i], pz = F.z[i];
           double own = 0.0;
           for (int side = 0; side < 2; ++side) {
             const std::uint64_t b = side ? finder_.fs_begin(i) : finder_.ff_begin(i);
-            const std::size_t len = (side ? finder_.fs_begin(i + 1) : finder_.ff_begin(i + 1)) - b;
+            const std::size_t padded = (side ? finder_.fs_begin(i + 1) : finder_.ff_begin(i + 1)) - b;
+            const std::size_t len = (side ? finder_.fs_end(i) : finder_.ff_end(i)) - b;
+            if (len == 0) continue;
             const std::uint32_t* L = (side ? fs : ff) + b;
-            const Neighbour* Q = side ? S : F;
+            const View Q = side ? S : F;
+            // Whole blocks (the padding's dummy neighbour is far away: W = 0), each lane summed on
+            // its own and the lanes added in a fixed order: vectorised, and still deterministic.
+            double lane[B] = {};
             int zero = 0;
             std::uint64_t hits = 0;
+            for (std::size_t k0 = 0; k0 < padded; k0 += B) {
 #pragma omp simd reduction(| : zero) reduction(+ : hits)
-            for (std::size_t k = 0; k < len; ++k) {
-              const Neighbour& q = Q[L[k]];
-              const double dx = min_image(p.x - q.x, im.half[0], im.L[0]);
-              const double dy = min_image(p.y - q.y, im.half[1], im.L[1]);
-              const double dz = min_image(p.z - q.z, im.half[2], im.L[2]);
-              const double r2 = dx * dx + dy * dy + dz * dz;
-              w[k] = r2 < h2 ? m * kernel.W(std::sqrt(r2)) : 0.0;  // eq. (4)
-              zero |= r2 == 0.0;
-              hits += r2 < h2;
+              for (std::size_t l = 0; l < B; ++l) {
+                const std::uint32_t j = L[k0 + l];
+                const double dx = min_image(px - Q.x[j], img.half[0], img.L[0]);
+                const double dy = min_image(py - Q.y[j], img.half[1], img.L[1]);
+                const double dz = min_image(pz - Q.z[j], img.half[2], img.L[2]);
+                const double r2 = dx * dx + dy * dy + dz * dz;
+                const double wk = r2 < h2_ ? m_ * kern.W(std::sqrt(r2)) : 0.0;  // eq. (4)
+                w[k0 + l] = wk;
+                lane[l] += wk;
+                zero |= r2 == 0.0;
+                hits += r2 < h2_;
+              }
             }
             (side ? fs_pairs : ff_pairs) += hits;
+            own += ((lane[0] + lane[1]) + (lane[2] + lane[3])) + ((lane[4] + lane[5]) + (lane[6] + lane[7]));
             if (zero) {
 #pragma omp critical(pfsph_zero_pair)
               if (i < bad_i) {
                 bad_i = i;
                 bad_solid = side;
                 for (std::size_t k = 0; k < len; ++k) {
-                  const Neighbour& q = Q[L[k]];
-                  if (p.x == q.x && p.y == q.y && p.z == q.z) bad_j = L[k];
+                  const std::uint32_t j = L[k];
+                  if (px == Q.x[j] && py == Q.y[j] && pz == Q.z[j]) bad_j = j;
                 }
               }
             }
-            if (side) {
-              for (std::size_t k = 0; k < len; ++k) own += w[k];
-            } else {
-              for (std::size_t k = 0; k < len; ++k) {
-                own += w[k];
-                acc[L[k]].rho += w[k];  // Newton pair: the same W for both sides
-              }
-            }
+            if (!side)
+              for (std::size_t k = 0; k < len; ++k) acc[L[k]].rho += w[k];  // Newton pair: the same W
           }
           acc[i].rho += own;
         }
@@ -130,122 +154,151 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
   if (bad_i < nf) {
     std::ostringstream msg;
     const std::uint32_t a = fluid_id_[bad_i], b = bad_solid ? solid_id_[bad_j] : fluid_id_[bad_j];
-    msg << "particles " << a << " and " << b << " are at the same position (" << F[bad_i].x << " " << F[bad_i].y << " "
-        << F[bad_i].z << "): a pair at r = 0 has no direction";
+    msg << "particles " << a << " and " << b << " are at the same position (" << F.x[bad_i] << " " << F.y[bad_i] << " "
+        << F.z[bad_i] << "): a pair at r = 0 has no direction";
     throw std::runtime_error(msg.str());
   }
 }
 
-template <std::uint8_t Mask>
+template <std::uint8_t Mask, bool Diagnostics>
 void OptimizedBackend::force_pass(const ForceInput& in) {
+  constexpr std::size_t B = opt::PairFinder::kBlock;
   constexpr model::StaticEffects<Mask> eff{};
-  const model::PairContext& ctx = in.pair;
-  const double h = ctx.kernel.h(), h2 = h * h, m = ctx.mass;
+  const model::PairContext& ctx_ref = in.pair;
+  const double h = ctx_ref.kernel.h(), h2 = h * h, m = ctx_ref.mass;
   const Image im(in.box);
   const std::uint32_t* ff = finder_.ff_list().data();
   const std::uint32_t* fs = finder_.fs_list().data();
-  const Neighbour* F = fluid_.data();
-  const Neighbour* S = solid_.data();
+  const View F = view(fluid_), S = view(solid_);
   Accumulator* acc = acc_.data();
+  constexpr bool any_solid_term = eff.pressure() || eff.viscosity() || eff.adhesion() || eff.noise();
 
 #pragma omp parallel num_threads(threads_)
   {
+    // Private copies of the loop's constants (see density_pass).
+    const model::PairContext ctx = ctx_ref;
+    const Image img = im;
+    const double h2_ = h2, m_ = m;
+    (void)m_;  // used by the diagnostics only
     Scratch t;
-    t.resize(finder_.max_list_length());
-    double *dxs = t.dx.data(), *dys = t.dy.data(), *dzs = t.dz.data();
+    t.resize(finder_.max_list_length() + B);
     double *fxs = t.fx.data(), *fys = t.fy.data(), *fzs = t.fz.data(), *pots = t.pot.data();
+    double *vxs = t.dx.data(), *vys = t.dy.data(), *vzs = t.dz.data();
+    std::vector<double> nx, ny, nz;
+    if constexpr (eff.noise()) {
+      nx.assign(finder_.max_list_length() + B, 0.0);
+      ny = nx;
+      nz = nx;
+    }
     for (const auto& phase : finder_.phases()) {
 #pragma omp for schedule(dynamic, 1)
       for (std::size_t c = 0; c < phase.size(); ++c) {
         for (std::size_t i = phase[c][0]; i < phase[c][1]; ++i) {
-          const Neighbour& p = F[i];
-          Accumulator own{0, 0, 0, 0, 0, 0, 0, 0};
-          for (int side = 0; side < 2; ++side) {
-            const bool solid = side == 1;
-            if constexpr (!(eff.pressure() || eff.viscosity() || eff.adhesion() || eff.noise()))
-              if (solid) break;  // no term acts between fluid and solid
-            const std::uint64_t b = solid ? finder_.fs_begin(i) : finder_.ff_begin(i);
-            const std::size_t len = (solid ? finder_.fs_begin(i + 1) : finder_.ff_begin(i + 1)) - b;
-            const std::uint32_t* L = (solid ? fs : ff) + b;
-            const Neighbour* Q = solid ? S : F;
-            // The pair terms of model/pair.hpp, vectorised over the list (eq. 1-3).
-            auto pair_loop = [&](auto solid_tag) {
-              constexpr bool js = decltype(solid_tag)::value;
-#pragma omp simd
-              for (std::size_t k = 0; k < len; ++k) {
-                const Neighbour& q = Q[L[k]];
-                const double dx = min_image(p.x - q.x, im.half[0], im.L[0]);
-                const double dy = min_image(p.y - q.y, im.half[1], im.L[1]);
-                const double dz = min_image(p.z - q.z, im.half[2], im.L[2]);
-                const double r2 = dx * dx + dy * dy + dz * dz;
-                const bool inside = r2 < h2;
-                const double r = std::sqrt(r2);
-                const model::PairCoefficients cf = model::pair_coefficients(eff, ctx, r, p.rho, p.pf, q.rho, q.pf, js);
-                const double cr = inside ? cf.radial : 0.0, cv = inside ? cf.velocity : 0.0;
-                dxs[k] = dx;
-                dys[k] = dy;
-                dzs[k] = dz;
-                fxs[k] = cr * dx + cv * (p.vx - q.vx);
-                fys[k] = cr * dy + cv * (p.vy - q.vy);
-                fzs[k] = cr * dz + cv * (p.vz - q.vz);
-                if constexpr (js ? eff.adhesion() : eff.cohesion())
-                  pots[k] = inside ? model::pair_potential(eff, ctx, r, js) : 0.0;
-              }
-            };
-            if (solid)
-              pair_loop(std::true_type{});
-            else
-              pair_loop(std::false_type{});
-            if constexpr (eff.noise()) {  // eq. (15)-(16): counter-based, so serial per pair
+          const double px = F.x[i], py = F.y[i], pz = F.z[i], pvx = F.vx[i], pvy = F.vy[i], pvz = F.vz[i];
+          const double prho = F.rho[i], ppf = F.pf[i];
+          // Lanes of i's own sums: a (3), virial (3), energy.
+          double la[B] = {}, lb[B] = {}, lc[B] = {}, lvx[B] = {}, lvy[B] = {}, lvz[B] = {}, le[B] = {};
+          auto side_pass = [&](auto solid_tag) {
+            constexpr bool js = decltype(solid_tag)::value;
+            const std::uint64_t b = js ? finder_.fs_begin(i) : finder_.ff_begin(i);
+            const std::size_t padded = (js ? finder_.fs_begin(i + 1) : finder_.ff_begin(i + 1)) - b;
+            const std::size_t len = (js ? finder_.fs_end(i) : finder_.ff_end(i)) - b;
+            if (len == 0) return;
+            const std::uint32_t* L = (js ? fs : ff) + b;
+            const View Q = js ? S : F;
+            if constexpr (eff.noise()) {  // eq. (15)-(16): counter-based, so one pair at a time
               const std::uint32_t id_i = fluid_id_[i];
-              for (std::size_t k = 0; k < len; ++k) {
-                const Vec3 rij(dxs[k], dys[k], dzs[k]);
-                const double r2 = rij.squaredNorm();
-                if (!(r2 < h2)) continue;
+              for (std::size_t k = 0; k < padded; ++k) {
+                nx[k] = ny[k] = nz[k] = 0.0;
+                if (k >= len) continue;
                 const std::uint32_t j = L[k];
-                const Vec3 f = model::pair_noise(ctx, rij, std::sqrt(r2), p.rho, Q[j].rho, id_i,
-                                                 solid ? solid_id_[j] : fluid_id_[j], solid);
-                fxs[k] += f[0];
-                fys[k] += f[1];
-                fzs[k] += f[2];
+                const Vec3 rij(min_image(px - Q.x[j], img.half[0], img.L[0]),
+                               min_image(py - Q.y[j], img.half[1], img.L[1]),
+                               min_image(pz - Q.z[j], img.half[2], img.L[2]));
+                const double r2 = rij.squaredNorm();
+                if (!(r2 < h2_)) continue;
+                const Vec3 f = model::pair_noise(ctx, rij, std::sqrt(r2), prho, Q.rho[j], id_i,
+                                                 js ? solid_id_[L[k]] : fluid_id_[L[k]], js);
+                nx[k] = f[0];
+                ny[k] = f[1];
+                nz[k] = f[2];
               }
             }
-            // Sums in list order. Fluid j gets -f (Newton's third law, exact: every pair term is
-            // antisymmetric), the same virial r_ij (x) m f_ij, and half of the pair energy.
-            const bool with_pot = solid ? eff.adhesion() : eff.cohesion();
-            for (std::size_t k = 0; k < len; ++k) {
-              const double vx = dxs[k] * (m * fxs[k]), vy = dys[k] * (m * fys[k]), vz = dzs[k] * (m * fzs[k]);
-              own.ax += fxs[k];
-              own.ay += fys[k];
-              own.az += fzs[k];
-              own.vxx += vx;
-              own.vyy += vy;
-              own.vzz += vz;
-              if (solid) {
-                if (with_pot) own.epot += pots[k];
-              } else {
+            constexpr double share = js ? 1.0 : 0.5;  // a fluid pair's energy is split between the two
+            for (std::size_t k0 = 0; k0 < padded; k0 += B) {
+              // The pair terms of model/pair.hpp (eq. 1-3), vectorised over a block of the list.
+#pragma omp simd
+              for (std::size_t l = 0; l < B; ++l) {
+                const std::size_t k = k0 + l;
+                const std::uint32_t j = L[k];
+                const double dx = min_image(px - Q.x[j], img.half[0], img.L[0]);
+                const double dy = min_image(py - Q.y[j], img.half[1], img.L[1]);
+                const double dz = min_image(pz - Q.z[j], img.half[2], img.L[2]);
+                const double r2 = dx * dx + dy * dy + dz * dz;
+                const bool inside = r2 < h2_;
+                const double r = std::sqrt(r2);
+                const model::PairCoefficients cf =
+                    model::pair_coefficients(eff, ctx, r, prho, ppf, js ? 0.0 : Q.rho[j], js ? 0.0 : Q.pf[j], js);
+                const double cr = inside ? cf.radial : 0.0, cv = inside ? cf.velocity : 0.0;
+                double fx = cr * dx + cv * (pvx - Q.vx[j]);
+                double fy = cr * dy + cv * (pvy - Q.vy[j]);
+                double fz = cr * dz + cv * (pvz - Q.vz[j]);
+                if constexpr (eff.noise()) {
+                  fx += nx[k];
+                  fy += ny[k];
+                  fz += nz[k];
+                }
+                fxs[k] = fx;
+                fys[k] = fy;
+                fzs[k] = fz;
+                la[l] += fx;
+                lb[l] += fy;
+                lc[l] += fz;
+                if constexpr (Diagnostics) {
+                  const double vx = dx * (m_ * fx), vy = dy * (m_ * fy), vz = dz * (m_ * fz);  // r_ij (x) f_ij
+                  vxs[k] = vx;
+                  vys[k] = vy;
+                  vzs[k] = vz;
+                  lvx[l] += vx;
+                  lvy[l] += vy;
+                  lvz[l] += vz;
+                }
+                if constexpr (Diagnostics && (js ? eff.adhesion() : eff.cohesion())) {
+                  const double e = inside ? share * model::pair_potential(eff, ctx, r, js) : 0.0;
+                  pots[k] = e;
+                  le[l] += e;
+                }
+              }
+            }
+            if constexpr (!js) {
+              // Fluid j gets -f (Newton's third law, exact: every pair term is antisymmetric), the
+              // same virial r_ij (x) m f_ij, and the other half of the pair energy; serial, in list
+              // order (the colour phases guarantee no other thread writes these particles now).
+              for (std::size_t k = 0; k < len; ++k) {
                 Accumulator& o = acc[L[k]];
                 o.ax -= fxs[k];
                 o.ay -= fys[k];
                 o.az -= fzs[k];
-                o.vxx += vx;
-                o.vyy += vy;
-                o.vzz += vz;
-                if (with_pot) {
-                  own.epot += 0.5 * pots[k];
-                  o.epot += 0.5 * pots[k];
+                if constexpr (Diagnostics) {
+                  o.vxx += vxs[k];
+                  o.vyy += vys[k];
+                  o.vzz += vzs[k];
+                  if constexpr (eff.cohesion()) o.epot += pots[k];
                 }
               }
             }
-          }
+          };
+          side_pass(std::false_type{});
+          if constexpr (any_solid_term) side_pass(std::true_type{});
+          auto sum = [](const double* v) { return ((v[0] + v[1]) + (v[2] + v[3])) + ((v[4] + v[5]) + (v[6] + v[7])); };
           Accumulator& a = acc[i];
-          a.ax += own.ax;
-          a.ay += own.ay;
-          a.az += own.az;
-          a.vxx += own.vxx;
-          a.vyy += own.vyy;
-          a.vzz += own.vzz;
-          a.epot += own.epot;
+          a.ax += sum(la);
+          a.ay += sum(lb);
+          a.az += sum(lc);
+          a.vxx += sum(lvx);
+          a.vyy += sum(lvy);
+          a.vzz += sum(lvz);
+          a.epot += sum(le);
         }
       }
     }
@@ -261,58 +314,86 @@ using ForcePass = void (OptimizedBackend::*)(const ForceInput&);
 void OptimizedBackend::compute(const ForceInput& in, ForceOutput& out) {
   const std::size_t n = in.x.size();
   const double h = in.pair.kernel.h();
+  const double t0 = omp_get_wtime();
   if (finder_.stale(in.box, h, in.x, in.kind, threads_))
     finder_.build(in.box, h, skin_ * h, in.x, in.kind, in.id, threads_);
+  const double t1 = omp_get_wtime();
   const std::size_t nf = finder_.fluid_count(), ns = finder_.solid_count();
   const auto& fi = finder_.fluid_input();
   const auto& si = finder_.solid_input();
-  fluid_.resize(nf);
-  solid_.resize(ns);
+  // One dummy particle past the end of each array: the padding entries of the lists point at it.
+  // It is far outside any box (also after a minimum-image shift), so every pair term with it is 0.
+  fluid_.resize(nf + 1);
+  solid_.resize(ns + 1);
   fluid_id_.resize(nf);
   solid_id_.resize(ns);
   acc_.resize(nf);
   P_.resize(nf);
-
-  auto load = [&](std::size_t k, Neighbour& q) {
+  auto load = [&](Fields& f, std::size_t s, std::size_t k) {
     Vec3 x = in.x[k];
     std::array<int, 3> image{0, 0, 0};
     in.box.wrap(x, image);
-    q = Neighbour{x[0], x[1], x[2], 0.0, in.v[k][0], in.v[k][1], in.v[k][2], 0.0};
+    f.x[s] = x[0];
+    f.y[s] = x[1];
+    f.z[s] = x[2];
+    f.vx[s] = in.v[k][0];
+    f.vy[s] = in.v[k][1];
+    f.vz[s] = in.v[k][2];
+    f.rho[s] = f.pf[s] = 0.0;
   };
+  for (Fields* f : {&fluid_, &solid_}) {
+    const std::size_t d = f->x.size() - 1;
+    f->x[d] = f->y[d] = f->z[d] = kFar;
+    f->vx[d] = f->vy[d] = f->vz[d] = f->pf[d] = 0.0;
+    f->rho[d] = 1.0;
+  }
 #pragma omp parallel num_threads(threads_)
   {
 #pragma omp for schedule(static) nowait
     for (std::size_t s = 0; s < nf; ++s) {
-      load(fi[s], fluid_[s]);
+      load(fluid_, s, fi[s]);
       fluid_id_[s] = in.id[fi[s]];
     }
 #pragma omp for schedule(static)
     for (std::size_t s = 0; s < ns; ++s) {
-      load(si[s], solid_[s]);
+      load(solid_, s, si[s]);
       solid_id_[s] = in.id[si[s]];
     }
   }
 
+  const double t2 = omp_get_wtime();
   density_pass(in);
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::size_t s = 0; s < nf; ++s) {
     const double rho = acc_[s].rho;
     P_[s] = in.eos.pressure(rho);  // eq. (5)
-    fluid_[s].rho = rho;
-    fluid_[s].pf = model::pressure_factor(P_[s], rho);
+    fluid_.rho[s] = rho;
+    fluid_.pf[s] = model::pressure_factor(P_[s], rho);
   }
 
-  // One dispatch per call from the run-time set to the loop compiled for it.
+  // One dispatch per call from the run-time set to the loop compiled for it. Index: 2 * mask +
+  // diagnostics; masks that differ only in gravity (added per particle) share one loop.
   static constexpr auto table = []<std::size_t... M>(std::index_sequence<M...>) {
     return std::array<ForcePass, sizeof...(M)>{
-        &OptimizedBackend::force_pass<static_cast<std::uint8_t>(M & kPairTermBits)>...};
+        &OptimizedBackend::force_pass<static_cast<std::uint8_t>((M / 2) & kPairTermBits), (M % 2) == 1>...};
   }
-  (std::make_index_sequence<64>{});
+  (std::make_index_sequence<128>{});
   last_mask_ = in.effects.mask & kPairTermBits;
-  (this->*table[last_mask_])(in);
+  const double t3 = omp_get_wtime();
+  (this->*table[2 * last_mask_ + (in.diagnostics ? 1 : 0)])(in);
+  const double t4 = omp_get_wtime();
 
-  out.resize(n);
+  if (out.rho.size() != n || out.epot.size() != n) {
+    out.resize(n);
+  } else {
+    for (std::size_t s = 0; s < ns; ++s) {  // fluid entries are all overwritten below
+      const std::size_t k = si[s];
+      out.rho[k] = out.P[k] = out.epot[k] = 0.0;
+      out.a[k] = out.virial[k] = Vec3::Zero();
+    }
+  }
   out.pairs = pairs_;
+  out.has_diagnostics = in.diagnostics;
   const Vec3 g = in.effects.gravity() ? in.gravity : Vec3::Zero();
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::size_t s = 0; s < nf; ++s) {
@@ -324,6 +405,13 @@ void OptimizedBackend::compute(const ForceInput& in, ForceOutput& out) {
     out.virial[k] = Vec3(a.vxx, a.vyy, a.vzz);
     out.epot[k] = a.epot;
   }
+  const double t5 = omp_get_wtime();
+  timings_.lists += t1 - t0;
+  timings_.load += t2 - t1;
+  timings_.density += t3 - t2;
+  timings_.force += t4 - t3;
+  timings_.store += t5 - t4;
+  ++timings_.calls;
 }
 
 }  // namespace pfsph

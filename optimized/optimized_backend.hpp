@@ -31,9 +31,23 @@ class OptimizedBackend final : public Backend {
   /// Bytes held by the backend (lists, grid, sorted copies), for the memory report.
   std::size_t bytes() const;
 
-  /// Per-particle data of a neighbour j, one cache line: what the pair loop gathers.
-  struct alignas(64) Neighbour {
-    double x, y, z, pf, vx, vy, vz, rho;
+  /// Wall seconds spent so far in each stage of compute(), for the benchmark's breakdown.
+  struct Timings {
+    double lists = 0.0;    ///< staleness check and list rebuilds
+    double load = 0.0;     ///< copying the state into sorted order
+    double density = 0.0;  ///< density pass and EOS
+    double force = 0.0;    ///< force pass
+    double store = 0.0;    ///< copying results back to input order
+    std::uint64_t calls = 0;
+  };
+  const Timings& timings() const { return timings_; }
+
+  /// Per-particle data the pair loop gathers for a neighbour j, one array per field (the vector
+  /// gathers need plain double arrays), in sorted slot order with the dummy at the end.
+  struct Fields {
+    std::vector<double> x, y, z, vx, vy, vz, rho, pf;
+    void resize(std::size_t n);
+    std::size_t capacity() const { return 8 * x.capacity(); }
   };
   /// Per-particle accumulators, one cache line: what the pair loop scatters into.
   struct alignas(64) Accumulator {
@@ -41,18 +55,19 @@ class OptimizedBackend final : public Backend {
   };
 
  private:
-  template <std::uint8_t Mask>
+  template <std::uint8_t Mask, bool Diagnostics>
   void force_pass(const ForceInput& in);
   void density_pass(const ForceInput& in);
 
   int threads_;
   double skin_;
   opt::PairFinder finder_;
-  std::vector<Neighbour> fluid_, solid_;  // sorted slots
+  Fields fluid_, solid_;  // sorted slots
   std::vector<std::uint32_t> fluid_id_, solid_id_;
   std::vector<Accumulator> acc_;
   std::vector<double> P_;
   std::uint64_t pairs_ = 0;
+  Timings timings_;
   std::uint8_t last_mask_ = 0;
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
@@ -130,11 +131,22 @@ void PairFinder::build(const model::Box& box, double h, double skin, std::span<c
   };
   sort_kind(Kind::fluid, nf, fluid_cell_start_, fluid_input_);
   sort_kind(Kind::solid, n - nf, solid_cell_start_, solid_input_);
-  std::vector<Vec3> xf(nf), xs(n - nf);
-  for (std::size_t s = 0; s < nf; ++s) xf[s] = xw[fluid_input_[s]];
-  for (std::size_t s = 0; s < xs.size(); ++s) xs[s] = xw[solid_input_[s]];
+  // Sorted, wrapped positions as separate arrays, so that the candidate scans vectorise.
+  std::vector<double> fx(nf), fy(nf), fz(nf), sx(n - nf), sy(n - nf), sz(n - nf);
   std::vector<std::array<int, 3>> cf(nf);
-  for (std::size_t s = 0; s < nf; ++s) cf[s] = cell_coords(xf[s]);
+  for (std::size_t s = 0; s < nf; ++s) {
+    const Vec3& p = xw[fluid_input_[s]];
+    fx[s] = p[0];
+    fy[s] = p[1];
+    fz[s] = p[2];
+    cf[s] = cell_coords(p);
+  }
+  for (std::size_t s = 0; s < sx.size(); ++s) {
+    const Vec3& p = xw[solid_input_[s]];
+    sx[s] = p[0];
+    sy[s] = p[1];
+    sz[s] = p[2];
+  }
   std::vector<std::uint64_t>().swap(key);
   std::vector<Vec3>().swap(xw);
 
@@ -165,57 +177,104 @@ void PairFinder::build(const model::Box& box, double h, double skin, std::span<c
     return true;
   };
   const double cut2 = cut * cut;
+  double half_len[3], len[3];
+  for (int d = 0; d < 3; ++d) {
+    len[d] = box.hi[d] - box.lo[d];
+    half_len[d] = box.periodic[d] ? 0.5 * len[d] : std::numeric_limits<double>::infinity();
+  }
+  // Minimum image of a difference of wrapped coordinates (|d| < L: one shift is exact and equals
+  // model::Box::displacement).
+  auto mi = [](double d, double hl, double L) { return d > hl ? d - L : (d < -hl ? d + L : d); };
+  // Candidates j in [b, e) of (X, Y, Z) within the cut of (xi, yi, zi): counted, or appended to out.
+  // The constants are captured by value: inside an OpenMP region a by-reference capture is a load
+  // through a pointer, which keeps the loop from vectorising.
+  const double hl0 = half_len[0], hl1 = half_len[1], hl2 = half_len[2], L0 = len[0], L1 = len[1], L2 = len[2];
+  auto count = [=](double xi, double yi, double zi, const double* X, const double* Y, const double* Z, std::uint64_t b,
+                   std::uint64_t e) {
+    std::uint64_t c = 0;
+#pragma omp simd reduction(+ : c)
+    for (std::uint64_t j = b; j < e; ++j) {
+      const double dx = mi(xi - X[j], hl0, L0), dy = mi(yi - Y[j], hl1, L1), dz = mi(zi - Z[j], hl2, L2);
+      c += dx * dx + dy * dy + dz * dz < cut2;
+    }
+    return c;
+  };
+  auto append = [=](double xi, double yi, double zi, const double* X, const double* Y, const double* Z, std::uint64_t b,
+                    std::uint64_t e, std::vector<std::uint32_t>& out, std::size_t c) {
+    if (out.size() < c + (e - b)) out.resize(2 * (c + (e - b)));
+    std::uint32_t* o = out.data();
+    for (std::uint64_t j = b; j < e; ++j) {
+      const double dx = mi(xi - X[j], hl0, L0), dy = mi(yi - Y[j], hl1, L1), dz = mi(zi - Z[j], hl2, L2);
+      o[c] = static_cast<std::uint32_t>(j);
+      c += dx * dx + dy * dy + dz * dz < cut2;  // branch-free compaction
+    }
+    return c;
+  };
 
   // Two passes over the candidates, count then fill, so the lists are built in place (no copy).
   ff_offset_.assign(nf + 1, 0);
   fs_offset_.assign(nf + 1, 0);
+  ff_count_.assign(nf, 0);
+  fs_count_.assign(nf, 0);
+  const auto pad = [](std::uint64_t c) { return (c + kBlock - 1) / kBlock * kBlock; };
+  const std::uint32_t fluid_sentinel = static_cast<std::uint32_t>(nf);
+  const std::uint32_t solid_sentinel = static_cast<std::uint32_t>(n - nf);
   for (int pass = 0; pass < 2; ++pass) {
-#pragma omp parallel for schedule(dynamic, 256) num_threads(threads)
-    for (std::size_t i = 0; i < nf; ++i) {
-      const Vec3& xi = xf[i];
-      std::uint64_t nff = 0, nfs = 0;
-      std::uint32_t* ff = pass ? ff_list_.data() + ff_offset_[i] : nullptr;
-      std::uint32_t* fs = pass ? fs_list_.data() + fs_offset_[i] : nullptr;
-      const std::uint64_t own = cell_key(cf[i]);
-      for (std::uint64_t j = i + 1; j < fluid_cell_start_[own + 1]; ++j) {
-        if (box.displacement(xi, xf[j]).squaredNorm() < cut2) {
-          if (pass) ff[nff] = static_cast<std::uint32_t>(j);
-          ++nff;
+#pragma omp parallel num_threads(threads)
+    {
+      std::vector<std::uint32_t> buf(1024);
+#pragma omp for schedule(dynamic, 256)
+      for (std::size_t i = 0; i < nf; ++i) {
+        const double xi = fx[i], yi = fy[i], zi = fz[i];
+        const std::uint64_t own = cell_key(cf[i]);
+        std::uint64_t cell = 0;
+        std::size_t nff = 0, nfs = 0;
+        if (pass == 0) {
+          nff = count(xi, yi, zi, fx.data(), fy.data(), fz.data(), i + 1, fluid_cell_start_[own + 1]);
+          for (const auto& o : half)
+            if (neighbour(cf[i], o, cell))
+              nff += count(xi, yi, zi, fx.data(), fy.data(), fz.data(), fluid_cell_start_[cell],
+                           fluid_cell_start_[cell + 1]);
+          if (!sx.empty())
+            for (const auto& o : full)
+              if (neighbour(cf[i], o, cell))
+                nfs += count(xi, yi, zi, sx.data(), sy.data(), sz.data(), solid_cell_start_[cell],
+                             solid_cell_start_[cell + 1]);
+          ff_count_[i] = static_cast<std::uint32_t>(nff);
+          fs_count_[i] = static_cast<std::uint32_t>(nfs);
+          ff_offset_[i + 1] = pad(nff);
+          fs_offset_[i + 1] = pad(nfs);
+          continue;
         }
-      }
-      std::uint64_t cell = 0;
-      for (const auto& o : half) {
-        if (!neighbour(cf[i], o, cell)) continue;
-        for (std::uint64_t j = fluid_cell_start_[cell]; j < fluid_cell_start_[cell + 1]; ++j) {
-          if (box.displacement(xi, xf[j]).squaredNorm() < cut2) {
-            if (pass) ff[nff] = static_cast<std::uint32_t>(j);
-            ++nff;
-          }
+        nff = append(xi, yi, zi, fx.data(), fy.data(), fz.data(), i + 1, fluid_cell_start_[own + 1], buf, 0);
+        for (const auto& o : half)
+          if (neighbour(cf[i], o, cell))
+            nff = append(xi, yi, zi, fx.data(), fy.data(), fz.data(), fluid_cell_start_[cell],
+                         fluid_cell_start_[cell + 1], buf, nff);
+        std::copy(buf.begin(), buf.begin() + nff, ff_list_.begin() + ff_offset_[i]);
+        std::fill(ff_list_.begin() + ff_offset_[i] + nff, ff_list_.begin() + ff_offset_[i + 1], fluid_sentinel);
+        if (!sx.empty()) {
+          for (const auto& o : full)
+            if (neighbour(cf[i], o, cell))
+              nfs = append(xi, yi, zi, sx.data(), sy.data(), sz.data(), solid_cell_start_[cell],
+                           solid_cell_start_[cell + 1], buf, nfs);
+          std::copy(buf.begin(), buf.begin() + nfs, fs_list_.begin() + fs_offset_[i]);
+          std::fill(fs_list_.begin() + fs_offset_[i] + nfs, fs_list_.begin() + fs_offset_[i + 1], solid_sentinel);
         }
-      }
-      if (!xs.empty()) {
-        for (const auto& o : full) {
-          if (!neighbour(cf[i], o, cell)) continue;
-          for (std::uint64_t j = solid_cell_start_[cell]; j < solid_cell_start_[cell + 1]; ++j) {
-            if (box.displacement(xi, xs[j]).squaredNorm() < cut2) {
-              if (pass) fs[nfs] = static_cast<std::uint32_t>(j);
-              ++nfs;
-            }
-          }
-        }
-      }
-      if (!pass) {
-        ff_offset_[i + 1] = nff;
-        fs_offset_[i + 1] = nfs;
       }
     }
     if (!pass) {
       std::partial_sum(ff_offset_.begin(), ff_offset_.end(), ff_offset_.begin());
       std::partial_sum(fs_offset_.begin(), fs_offset_.end(), fs_offset_.begin());
-      ff_list_.assign(ff_offset_[nf], 0);
-      fs_list_.assign(fs_offset_[nf], 0);
-      ff_list_.shrink_to_fit();
-      fs_list_.shrink_to_fit();
+      // Reuse the old lists' memory (no page faults on every rebuild); when a list must grow, free
+      // the old one first and leave 10 % headroom, so old and new never coexist.
+      for (auto [list, size] : {std::pair{&ff_list_, ff_offset_[nf]}, std::pair{&fs_list_, fs_offset_[nf]}}) {
+        if (size > list->capacity()) {
+          std::vector<std::uint32_t>().swap(*list);
+          list->reserve(size + size / 10);
+        }
+        list->resize(size);
+      }
     }
   }
   max_list_ = 0;

@@ -55,13 +55,21 @@ class PairFinder {
   const std::vector<std::uint32_t>& fluid_input() const { return fluid_input_; }
   const std::vector<std::uint32_t>& solid_input() const { return solid_input_; }
 
-  /// Fluid-fluid half list of sorted fluid slot i: ff_list()[ff_begin(i) .. ff_begin(i+1)).
+  /// Lists are padded to a multiple of kBlock entries with a sentinel slot (fluid_count() or
+  /// solid_count()), so that the pair loops run in whole vector blocks with no remainder loop; the
+  /// backends keep a far-away dummy particle in that slot, whose terms are exactly zero.
+  static constexpr std::size_t kBlock = 8;
+
+  /// Fluid-fluid half list of sorted fluid slot i: ff_list()[ff_begin(i) .. ff_end(i)) holds the
+  /// real entries, ff_begin(i + 1) ends the padding.
   std::uint64_t ff_begin(std::size_t i) const { return ff_offset_[i]; }
+  std::uint64_t ff_end(std::size_t i) const { return ff_offset_[i] + ff_count_[i]; }
   const std::vector<std::uint32_t>& ff_list() const { return ff_list_; }
-  /// Fluid-solid list of sorted fluid slot i (entries are sorted solid slots).
+  /// Fluid-solid list of sorted fluid slot i (entries are sorted solid slots), padded likewise.
   std::uint64_t fs_begin(std::size_t i) const { return fs_offset_[i]; }
+  std::uint64_t fs_end(std::size_t i) const { return fs_offset_[i] + fs_count_[i]; }
   const std::vector<std::uint32_t>& fs_list() const { return fs_list_; }
-  std::size_t max_list_length() const { return max_list_; }
+  std::size_t max_list_length() const { return max_list_; }  ///< padded
 
   /// Colour phases: each is a list of columns [begin, end) of sorted fluid slots. Columns within a
   /// phase may run concurrently; phases run in order.
@@ -89,6 +97,7 @@ class PairFinder {
   std::vector<Vec3> x_at_build_;  // input order
   std::vector<std::uint64_t> fluid_cell_start_, solid_cell_start_;
   std::vector<std::uint64_t> ff_offset_, fs_offset_;
+  std::vector<std::uint32_t> ff_count_, fs_count_;
   std::vector<std::uint32_t> ff_list_, fs_list_;
   std::vector<std::vector<Column>> phases_;
   std::size_t max_list_ = 0;

@@ -59,6 +59,7 @@ void ReferenceBackend::compute(const ForceInput& in, ForceOutput& out) {
     out.virial[i] = vir;
     out.epot[i] = epot;
   }
+  out.has_diagnostics = true;  // the reference always computes them
 }
 
 }  // namespace pfsph

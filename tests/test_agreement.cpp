@@ -54,12 +54,12 @@ PairSet finder_pairs(const opt::PairFinder& f, const model::Box& box, double h, 
   const auto& si = f.solid_input();
   std::size_t duplicates = 0;
   for (std::size_t i = 0; i < f.fluid_count(); ++i) {
-    for (auto k = f.ff_begin(i); k < f.ff_begin(i + 1); ++k) {
+    for (auto k = f.ff_begin(i); k < f.ff_end(i); ++k) {
       const std::uint32_t a = fi[i], b = fi[f.ff_list()[k]];
       if (box.displacement(x[a], x[b]).squaredNorm() < h * h)
         duplicates += !s.insert({std::min(a, b), std::max(a, b)}).second;
     }
-    for (auto k = f.fs_begin(i); k < f.fs_begin(i + 1); ++k) {
+    for (auto k = f.fs_begin(i); k < f.fs_end(i); ++k) {
       const std::uint32_t a = fi[i], b = si[f.fs_list()[k]];
       if (box.displacement(x[a], x[b]).squaredNorm() < h * h)
         duplicates += !s.insert({std::min(a, b), std::max(a, b)}).second;
@@ -408,6 +408,53 @@ BOOST_AUTO_TEST_CASE(a_disabled_effect_contributes_exactly_nothing) {
     BOOST_TEST((absent.a == on_zero.a), model::to_string(z.e)
                                             << " off differs from " << model::to_string(z.e) << " at zero strength");
   }
+}
+
+BOOST_AUTO_TEST_CASE(skipping_the_diagnostics_leaves_the_dynamics_bit_identical) {
+  // A step asks for accelerations only; virial and energy are computed when observed
+  // (Simulation::ensure_diagnostics). Both ways give the same dynamics, bit for bit, and the lazily
+  // filled diagnostics equal those of a pass that computed them directly.
+  for (const Case& cs : cases()) {
+    Simulation sim(cs.cfg, cs.p, std::make_unique<ReferenceBackend>());
+    const model::PairContext ctx = sim.pair_context(5, 0.01);
+    const model::Eos eos(cs.cfg.params.eos);
+    ForceInput in{cs.p.id, cs.p.kind, cs.p.x, cs.p.v, cs.cfg.box, eos, ctx, cs.cfg.effects, Vec3(0, 0, -1e-3)};
+    OptimizedBackend b(2);
+    ForceOutput with, without;
+    b.compute(in, with);
+    in.diagnostics = false;
+    b.compute(in, without);
+    BOOST_TEST(with.has_diagnostics);
+    BOOST_TEST(!without.has_diagnostics);
+    BOOST_TEST((with.a == without.a), cs.name);
+    BOOST_TEST((with.rho == without.rho), cs.name);
+    BOOST_TEST((with.P == without.P), cs.name);
+  }
+  // The lazy diagnostics after 3 steps against the reference, which computes them in the step: the
+  // states differ by round-off only (see the trajectory test), so 1e-9 of the largest term is ample.
+  const Case& cs = cases()[1];
+  Simulation lazy(cs.cfg, cs.p, std::make_unique<OptimizedBackend>(2));
+  Simulation eager(cs.cfg, cs.p, std::make_unique<ReferenceBackend>());
+  lazy.initialize();
+  eager.initialize();
+  for (int k = 0; k < 3; ++k) {
+    lazy.step();
+    eager.step();
+  }
+  const ForceOutput& f = lazy.forces();  // fills the diagnostics now
+  const ForceOutput& g = eager.forces();
+  BOOST_TEST(f.has_diagnostics);
+  double scale = 0.0, worst = 0.0, escale = 0.0, eworst = 0.0;
+  for (std::size_t i = 0; i < cs.p.size(); ++i) {
+    scale = std::max(scale, g.virial[i].cwiseAbs().maxCoeff());
+    worst = std::max(worst, (f.virial[i] - g.virial[i]).cwiseAbs().maxCoeff());
+    escale = std::max(escale, std::abs(g.epot[i]));
+    eworst = std::max(eworst, std::abs(f.epot[i] - g.epot[i]));
+  }
+  BOOST_TEST(scale > 0.0);
+  BOOST_TEST(worst <= 1e-9 * scale);
+  BOOST_TEST(eworst <= 1e-9 * escale);
+  BOOST_TEST(std::abs(lazy.observe().total - eager.observe().total) <= 1e-9 * std::abs(eager.observe().total));
 }
 
 BOOST_AUTO_TEST_SUITE_END()
