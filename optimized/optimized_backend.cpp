@@ -1,5 +1,7 @@
 #include "optimized/optimized_backend.hpp"
 
+#include "optimized/gather.hpp"
+
 #include <omp.h>
 
 #include <array>
@@ -17,13 +19,8 @@ namespace {
 /// exact and equals model::Box::displacement). half = +inf on an open axis: never shifts.
 inline double min_image(double d, double half, double L) { return d > half ? d - L : (d < -half ? d + L : d); }
 
-/// Raw pointers to the field arrays (what the vectorised loops index).
-struct View {
-  const double *x, *y, *z, *vx, *vy, *vz, *rho, *pf;
-};
-View view(const OptimizedBackend::Fields& f) {
-  return {f.x.data(), f.y.data(), f.z.data(), f.vx.data(), f.vy.data(), f.vz.data(), f.rho.data(), f.pf.data()};
-}
+static_assert(sizeof(OptimizedBackend::Neighbour) == 64, "a neighbour record is one cache line of 8 doubles");
+enum Field { kX = 0, kY, kZ, kPf, kVx, kVy, kVz, kRho };  // the record's layout, as gather_transpose8 sees it
 
 struct Image {
   double half[3], L[3];
@@ -58,12 +55,8 @@ OptimizedBackend::OptimizedBackend(int threads, double skin)
   if (!(skin >= 0.0)) throw std::invalid_argument("optimised backend: the Verlet skin must be >= 0");
 }
 
-void OptimizedBackend::Fields::resize(std::size_t n) {
-  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &rho, &pf}) v->resize(n);
-}
-
 std::size_t OptimizedBackend::bytes() const {
-  return finder_.bytes() + (fluid_.capacity() + solid_.capacity()) * sizeof(double) +
+  return finder_.bytes() + (fluid_.capacity() + solid_.capacity()) * sizeof(Neighbour) +
          acc_.capacity() * sizeof(Accumulator) + P_.capacity() * sizeof(double) +
          (fluid_id_.capacity() + solid_id_.capacity()) * sizeof(std::uint32_t);
 }
@@ -77,7 +70,8 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
   const model::QuinticKernel kernel = in.pair.kernel;
   const std::uint32_t* ff = finder_.ff_list().data();
   const std::uint32_t* fs = finder_.fs_list().data();
-  const View F = view(fluid_), S = view(solid_);
+  const OptimizedBackend::Neighbour* F = fluid_.data();
+  const OptimizedBackend::Neighbour* S = solid_.data();
   Accumulator* acc = acc_.data();
 
 #pragma omp parallel for schedule(static) num_threads(threads_)
@@ -100,7 +94,7 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
 #pragma omp for schedule(dynamic, 1)
       for (std::size_t c = 0; c < phase.size(); ++c) {
         for (std::size_t i = phase[c][0]; i < phase[c][1]; ++i) {
-          const double px = F.x[i], py = F.y[i], pz = F.z[i];
+          const double px = F[i].x, py = F[i].y, pz = F[i].z;
           double own = 0.0;
           for (int side = 0; side < 2; ++side) {
             const std::uint64_t b = side ? finder_.fs_begin(i) : finder_.ff_begin(i);
@@ -108,19 +102,20 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
             const std::size_t len = (side ? finder_.fs_end(i) : finder_.ff_end(i)) - b;
             if (len == 0) continue;
             const std::uint32_t* L = (side ? fs : ff) + b;
-            const View Q = side ? S : F;
+            const double* Q = reinterpret_cast<const double*>(side ? S : F);
             // Whole blocks (the padding's dummy neighbour is far away: W = 0), each lane summed on
             // its own and the lanes added in a fixed order: vectorised, and still deterministic.
             double lane[B] = {};
             int zero = 0;
             std::uint64_t hits = 0;
+            alignas(64) double T[3][8];
             for (std::size_t k0 = 0; k0 < padded; k0 += B) {
+              opt::gather_transpose3(Q, L + k0, T);
 #pragma omp simd reduction(| : zero) reduction(+ : hits)
               for (std::size_t l = 0; l < B; ++l) {
-                const std::uint32_t j = L[k0 + l];
-                const double dx = min_image(px - Q.x[j], img.half[0], img.L[0]);
-                const double dy = min_image(py - Q.y[j], img.half[1], img.L[1]);
-                const double dz = min_image(pz - Q.z[j], img.half[2], img.L[2]);
+                const double dx = min_image(px - T[kX][l], img.half[0], img.L[0]);
+                const double dy = min_image(py - T[kY][l], img.half[1], img.L[1]);
+                const double dz = min_image(pz - T[kZ][l], img.half[2], img.L[2]);
                 const double r2 = dx * dx + dy * dy + dz * dz;
                 const double wk = r2 < h2_ ? m_ * kern.W(std::sqrt(r2)) : 0.0;  // eq. (4)
                 w[k0 + l] = wk;
@@ -137,8 +132,8 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
                 bad_i = i;
                 bad_solid = side;
                 for (std::size_t k = 0; k < len; ++k) {
-                  const std::uint32_t j = L[k];
-                  if (px == Q.x[j] && py == Q.y[j] && pz == Q.z[j]) bad_j = j;
+                  const double* q = Q + 8 * static_cast<std::size_t>(L[k]);
+                  if (px == q[kX] && py == q[kY] && pz == q[kZ]) bad_j = L[k];
                 }
               }
             }
@@ -154,8 +149,8 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
   if (bad_i < nf) {
     std::ostringstream msg;
     const std::uint32_t a = fluid_id_[bad_i], b = bad_solid ? solid_id_[bad_j] : fluid_id_[bad_j];
-    msg << "particles " << a << " and " << b << " are at the same position (" << F.x[bad_i] << " " << F.y[bad_i] << " "
-        << F.z[bad_i] << "): a pair at r = 0 has no direction";
+    msg << "particles " << a << " and " << b << " are at the same position (" << F[bad_i].x << " " << F[bad_i].y << " "
+        << F[bad_i].z << "): a pair at r = 0 has no direction";
     throw std::runtime_error(msg.str());
   }
 }
@@ -169,7 +164,8 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
   const Image im(in.box);
   const std::uint32_t* ff = finder_.ff_list().data();
   const std::uint32_t* fs = finder_.fs_list().data();
-  const View F = view(fluid_), S = view(solid_);
+  const OptimizedBackend::Neighbour* F = fluid_.data();
+  const OptimizedBackend::Neighbour* S = solid_.data();
   Accumulator* acc = acc_.data();
   constexpr bool any_solid_term = eff.pressure() || eff.viscosity() || eff.adhesion() || eff.noise();
 
@@ -194,8 +190,8 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
 #pragma omp for schedule(dynamic, 1)
       for (std::size_t c = 0; c < phase.size(); ++c) {
         for (std::size_t i = phase[c][0]; i < phase[c][1]; ++i) {
-          const double px = F.x[i], py = F.y[i], pz = F.z[i], pvx = F.vx[i], pvy = F.vy[i], pvz = F.vz[i];
-          const double prho = F.rho[i], ppf = F.pf[i];
+          const double px = F[i].x, py = F[i].y, pz = F[i].z, pvx = F[i].vx, pvy = F[i].vy, pvz = F[i].vz;
+          const double prho = F[i].rho, ppf = F[i].pf;
           // Lanes of i's own sums: a (3), virial (3), energy.
           double la[B] = {}, lb[B] = {}, lc[B] = {}, lvx[B] = {}, lvy[B] = {}, lvz[B] = {}, le[B] = {};
           auto side_pass = [&](auto solid_tag) {
@@ -205,19 +201,19 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
             const std::size_t len = (js ? finder_.fs_end(i) : finder_.ff_end(i)) - b;
             if (len == 0) return;
             const std::uint32_t* L = (js ? fs : ff) + b;
-            const View Q = js ? S : F;
+            const double* Q = reinterpret_cast<const double*>(js ? S : F);
             if constexpr (eff.noise()) {  // eq. (15)-(16): counter-based, so one pair at a time
               const std::uint32_t id_i = fluid_id_[i];
               for (std::size_t k = 0; k < padded; ++k) {
                 nx[k] = ny[k] = nz[k] = 0.0;
                 if (k >= len) continue;
-                const std::uint32_t j = L[k];
-                const Vec3 rij(min_image(px - Q.x[j], img.half[0], img.L[0]),
-                               min_image(py - Q.y[j], img.half[1], img.L[1]),
-                               min_image(pz - Q.z[j], img.half[2], img.L[2]));
+                const double* q = Q + 8 * static_cast<std::size_t>(L[k]);
+                const Vec3 rij(min_image(px - q[kX], img.half[0], img.L[0]),
+                               min_image(py - q[kY], img.half[1], img.L[1]),
+                               min_image(pz - q[kZ], img.half[2], img.L[2]));
                 const double r2 = rij.squaredNorm();
                 if (!(r2 < h2_)) continue;
-                const Vec3 f = model::pair_noise(ctx, rij, std::sqrt(r2), prho, Q.rho[j], id_i,
+                const Vec3 f = model::pair_noise(ctx, rij, std::sqrt(r2), prho, q[kRho], id_i,
                                                  js ? solid_id_[L[k]] : fluid_id_[L[k]], js);
                 nx[k] = f[0];
                 ny[k] = f[1];
@@ -225,24 +221,25 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
               }
             }
             constexpr double share = js ? 1.0 : 0.5;  // a fluid pair's energy is split between the two
+            alignas(64) double T[8][8];
             for (std::size_t k0 = 0; k0 < padded; k0 += B) {
+              opt::gather_transpose8(Q, L + k0, T);
               // The pair terms of model/pair.hpp (eq. 1-3), vectorised over a block of the list.
 #pragma omp simd
               for (std::size_t l = 0; l < B; ++l) {
                 const std::size_t k = k0 + l;
-                const std::uint32_t j = L[k];
-                const double dx = min_image(px - Q.x[j], img.half[0], img.L[0]);
-                const double dy = min_image(py - Q.y[j], img.half[1], img.L[1]);
-                const double dz = min_image(pz - Q.z[j], img.half[2], img.L[2]);
+                const double dx = min_image(px - T[kX][l], img.half[0], img.L[0]);
+                const double dy = min_image(py - T[kY][l], img.half[1], img.L[1]);
+                const double dz = min_image(pz - T[kZ][l], img.half[2], img.L[2]);
                 const double r2 = dx * dx + dy * dy + dz * dz;
                 const bool inside = r2 < h2_;
                 const double r = std::sqrt(r2);
                 const model::PairCoefficients cf =
-                    model::pair_coefficients(eff, ctx, r, prho, ppf, js ? 0.0 : Q.rho[j], js ? 0.0 : Q.pf[j], js);
+                    model::pair_coefficients(eff, ctx, r, prho, ppf, T[kRho][l], T[kPf][l], js);
                 const double cr = inside ? cf.radial : 0.0, cv = inside ? cf.velocity : 0.0;
-                double fx = cr * dx + cv * (pvx - Q.vx[j]);
-                double fy = cr * dy + cv * (pvy - Q.vy[j]);
-                double fz = cr * dz + cv * (pvz - Q.vz[j]);
+                double fx = cr * dx + cv * (pvx - T[kVx][l]);
+                double fy = cr * dy + cv * (pvy - T[kVy][l]);
+                double fz = cr * dz + cv * (pvz - T[kVz][l]);
                 if constexpr (eff.noise()) {
                   fx += nx[k];
                   fy += ny[k];
@@ -329,34 +326,23 @@ void OptimizedBackend::compute(const ForceInput& in, ForceOutput& out) {
   solid_id_.resize(ns);
   acc_.resize(nf);
   P_.resize(nf);
-  auto load = [&](Fields& f, std::size_t s, std::size_t k) {
+  auto load = [&](Neighbour& q, std::size_t k) {
     Vec3 x = in.x[k];
     std::array<int, 3> image{0, 0, 0};
     in.box.wrap(x, image);
-    f.x[s] = x[0];
-    f.y[s] = x[1];
-    f.z[s] = x[2];
-    f.vx[s] = in.v[k][0];
-    f.vy[s] = in.v[k][1];
-    f.vz[s] = in.v[k][2];
-    f.rho[s] = f.pf[s] = 0.0;
+    q = Neighbour{x[0], x[1], x[2], 0.0, in.v[k][0], in.v[k][1], in.v[k][2], 0.0};
   };
-  for (Fields* f : {&fluid_, &solid_}) {
-    const std::size_t d = f->x.size() - 1;
-    f->x[d] = f->y[d] = f->z[d] = kFar;
-    f->vx[d] = f->vy[d] = f->vz[d] = f->pf[d] = 0.0;
-    f->rho[d] = 1.0;
-  }
+  fluid_[nf] = solid_[ns] = Neighbour{kFar, kFar, kFar, 0.0, 0.0, 0.0, 0.0, 1.0};
 #pragma omp parallel num_threads(threads_)
   {
 #pragma omp for schedule(static) nowait
     for (std::size_t s = 0; s < nf; ++s) {
-      load(fluid_, s, fi[s]);
+      load(fluid_[s], fi[s]);
       fluid_id_[s] = in.id[fi[s]];
     }
 #pragma omp for schedule(static)
     for (std::size_t s = 0; s < ns; ++s) {
-      load(solid_, s, si[s]);
+      load(solid_[s], si[s]);
       solid_id_[s] = in.id[si[s]];
     }
   }
@@ -367,8 +353,8 @@ void OptimizedBackend::compute(const ForceInput& in, ForceOutput& out) {
   for (std::size_t s = 0; s < nf; ++s) {
     const double rho = acc_[s].rho;
     P_[s] = in.eos.pressure(rho);  // eq. (5)
-    fluid_.rho[s] = rho;
-    fluid_.pf[s] = model::pressure_factor(P_[s], rho);
+    fluid_[s].rho = rho;
+    fluid_[s].pf = model::pressure_factor(P_[s], rho);
   }
 
   // One dispatch per call from the run-time set to the loop compiled for it. Index: 2 * mask +

@@ -42,12 +42,10 @@ class OptimizedBackend final : public Backend {
   };
   const Timings& timings() const { return timings_; }
 
-  /// Per-particle data the pair loop gathers for a neighbour j, one array per field (the vector
-  /// gathers need plain double arrays), in sorted slot order with the dummy at the end.
-  struct Fields {
-    std::vector<double> x, y, z, vx, vy, vz, rho, pf;
-    void resize(std::size_t n);
-    std::size_t capacity() const { return 8 * x.capacity(); }
+  /// Per-particle data the pair loop gathers for a neighbour j: one 64-byte record, loaded whole
+  /// and transposed per block of 8 neighbours (optimized/gather.hpp).
+  struct alignas(64) Neighbour {
+    double x, y, z, pf, vx, vy, vz, rho;
   };
   /// Per-particle accumulators, one cache line: what the pair loop scatters into.
   struct alignas(64) Accumulator {
@@ -62,7 +60,7 @@ class OptimizedBackend final : public Backend {
   int threads_;
   double skin_;
   opt::PairFinder finder_;
-  Fields fluid_, solid_;  // sorted slots
+  std::vector<Neighbour> fluid_, solid_;  // sorted slots, then one far-away dummy (list padding)
   std::vector<std::uint32_t> fluid_id_, solid_id_;
   std::vector<Accumulator> acc_;
   std::vector<double> P_;
