@@ -94,7 +94,9 @@ Result run(const Options& o) {
   build(o, cfg, p);
   r.fluid = p.count(Kind::fluid);
   r.solid = p.count(Kind::solid);
-  auto engine = make_backend(o.backend, o.threads);
+  std::unique_ptr<Backend> engine = o.backend == BackendKind::optimized
+                                        ? std::make_unique<OptimizedBackend>(o.threads, o.skin)
+                                        : make_backend(o.backend, o.threads);
   r.threads = engine->threads();
   Simulation sim(cfg, std::move(p), std::move(engine));
   sim.initialize();

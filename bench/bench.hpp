@@ -24,6 +24,7 @@ struct Options {
   double dt = 0.04;      ///< the shipped scenes' step
   double jitter = 0.15;  ///< lattice jitter in lattice constants (0.15: nn = 164 as in the continuum)
   std::uint64_t seed = 1;
+  double skin = 0.1;  ///< Verlet skin of the optimised backend, in h
   std::string label;  ///< default: from the configuration
 };
 

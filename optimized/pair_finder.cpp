@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 #include <limits>
 #include <numeric>
 #include <sstream>
@@ -31,6 +34,56 @@ int axis_colour(int c, int n, int period, bool wrap) {
   const int full = (n / period) * period;
   if (wrap && n % period != 0 && c >= full) return period + (c - full);
   return c % period;
+}
+
+/// The cut of a list build: minimum-image half lengths (+inf on open axes), box lengths, (h+skin)^2.
+struct Cut {
+  double hl[3], L[3], cut2;
+};
+
+inline double min_image(double d, double hl, double L) { return d > hl ? d - L : (d < -hl ? d + L : d); }
+
+/// The candidates j in [b, e) of (X, Y, Z) within the cut of (xi, yi, zi): appended to out[c...]
+/// when out is given, and the new count returned. Counting and filling call this one function, so
+/// both passes decide every candidate identically (the fill writes exactly the counted entries).
+/// AVX-512: 8 candidates at a time, kept ones compress-stored; otherwise branch-free compaction.
+inline std::size_t scan(const Cut& k, double xi, double yi, double zi, const double* X, const double* Y,
+                        const double* Z, std::uint64_t b, std::uint64_t e, std::uint32_t* out, std::size_t c) {
+#if defined(__AVX512F__)
+  const __m512d px = _mm512_set1_pd(xi), py = _mm512_set1_pd(yi), pz = _mm512_set1_pd(zi);
+  const __m512d cut2 = _mm512_set1_pd(k.cut2);
+  const __m256i step = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  auto axis = [](__m512d p, const double* src, __mmask8 valid, double hl, double L) {
+    const __m512d d = _mm512_sub_pd(p, _mm512_maskz_loadu_pd(valid, src));
+    const __mmask8 up = _mm512_cmp_pd_mask(d, _mm512_set1_pd(hl), _CMP_GT_OQ);
+    const __mmask8 down = _mm512_cmp_pd_mask(d, _mm512_set1_pd(-hl), _CMP_LT_OQ);
+    const __m512d Lv = _mm512_set1_pd(L);
+    return _mm512_mask_add_pd(_mm512_mask_sub_pd(d, up, d, Lv), down, d, Lv);
+  };
+  for (std::uint64_t j = b; j < e; j += 8) {
+    const __mmask8 valid = e - j >= 8 ? __mmask8(0xFF) : static_cast<__mmask8>((1u << (e - j)) - 1u);
+    const __m512d dx = axis(px, X + j, valid, k.hl[0], k.L[0]);
+    const __m512d dy = axis(py, Y + j, valid, k.hl[1], k.L[1]);
+    const __m512d dz = axis(pz, Z + j, valid, k.hl[2], k.L[2]);
+    const __m512d r2 =
+        _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
+    const __mmask8 in = _mm512_cmp_pd_mask(r2, cut2, _CMP_LT_OQ) & valid;
+    if (out) {
+      const __m256i idx = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(j)), step);
+      _mm256_mask_compressstoreu_epi32(out + c, in, idx);
+    }
+    c += static_cast<std::size_t>(__builtin_popcount(in));
+  }
+#else
+  for (std::uint64_t j = b; j < e; ++j) {
+    const double dx = min_image(xi - X[j], k.hl[0], k.L[0]), dy = min_image(yi - Y[j], k.hl[1], k.L[1]),
+                 dz = min_image(zi - Z[j], k.hl[2], k.L[2]);
+    const bool in = (dx * dx + dy * dy) + dz * dz < k.cut2;
+    if (out && in) out[c] = static_cast<std::uint32_t>(j);
+    c += in;
+  }
+#endif
+  return c;
 }
 
 }  // namespace
@@ -182,34 +235,7 @@ void PairFinder::build(const model::Box& box, double h, double skin, std::span<c
     len[d] = box.hi[d] - box.lo[d];
     half_len[d] = box.periodic[d] ? 0.5 * len[d] : std::numeric_limits<double>::infinity();
   }
-  // Minimum image of a difference of wrapped coordinates (|d| < L: one shift is exact and equals
-  // model::Box::displacement).
-  auto mi = [](double d, double hl, double L) { return d > hl ? d - L : (d < -hl ? d + L : d); };
-  // Candidates j in [b, e) of (X, Y, Z) within the cut of (xi, yi, zi): counted, or appended to out.
-  // The constants are captured by value: inside an OpenMP region a by-reference capture is a load
-  // through a pointer, which keeps the loop from vectorising.
-  const double hl0 = half_len[0], hl1 = half_len[1], hl2 = half_len[2], L0 = len[0], L1 = len[1], L2 = len[2];
-  auto count = [=](double xi, double yi, double zi, const double* X, const double* Y, const double* Z, std::uint64_t b,
-                   std::uint64_t e) {
-    std::uint64_t c = 0;
-#pragma omp simd reduction(+ : c)
-    for (std::uint64_t j = b; j < e; ++j) {
-      const double dx = mi(xi - X[j], hl0, L0), dy = mi(yi - Y[j], hl1, L1), dz = mi(zi - Z[j], hl2, L2);
-      c += dx * dx + dy * dy + dz * dz < cut2;
-    }
-    return c;
-  };
-  auto append = [=](double xi, double yi, double zi, const double* X, const double* Y, const double* Z, std::uint64_t b,
-                    std::uint64_t e, std::vector<std::uint32_t>& out, std::size_t c) {
-    if (out.size() < c + (e - b)) out.resize(2 * (c + (e - b)));
-    std::uint32_t* o = out.data();
-    for (std::uint64_t j = b; j < e; ++j) {
-      const double dx = mi(xi - X[j], hl0, L0), dy = mi(yi - Y[j], hl1, L1), dz = mi(zi - Z[j], hl2, L2);
-      o[c] = static_cast<std::uint32_t>(j);
-      c += dx * dx + dy * dy + dz * dz < cut2;  // branch-free compaction
-    }
-    return c;
-  };
+  const Cut cutoff{{half_len[0], half_len[1], half_len[2]}, {len[0], len[1], len[2]}, cut2};
 
   // Two passes over the candidates, count then fill, so the lists are built in place (no copy).
   ff_offset_.assign(nf + 1, 0);
@@ -219,10 +245,10 @@ void PairFinder::build(const model::Box& box, double h, double skin, std::span<c
   const auto pad = [](std::uint64_t c) { return (c + kBlock - 1) / kBlock * kBlock; };
   const std::uint32_t fluid_sentinel = static_cast<std::uint32_t>(nf);
   const std::uint32_t solid_sentinel = static_cast<std::uint32_t>(n - nf);
+  bool mismatch = false;  // the fill found other entries than the count: would be a bug in scan()
   for (int pass = 0; pass < 2; ++pass) {
-#pragma omp parallel num_threads(threads)
+#pragma omp parallel num_threads(threads) reduction(|| : mismatch)
     {
-      std::vector<std::uint32_t> buf(1024);
 #pragma omp for schedule(dynamic, 256)
       for (std::size_t i = 0; i < nf; ++i) {
         const double xi = fx[i], yi = fy[i], zi = fz[i];
@@ -230,35 +256,39 @@ void PairFinder::build(const model::Box& box, double h, double skin, std::span<c
         std::uint64_t cell = 0;
         std::size_t nff = 0, nfs = 0;
         if (pass == 0) {
-          nff = count(xi, yi, zi, fx.data(), fy.data(), fz.data(), i + 1, fluid_cell_start_[own + 1]);
+          nff =
+              scan(cutoff, xi, yi, zi, fx.data(), fy.data(), fz.data(), i + 1, fluid_cell_start_[own + 1], nullptr, 0);
           for (const auto& o : half)
             if (neighbour(cf[i], o, cell))
-              nff += count(xi, yi, zi, fx.data(), fy.data(), fz.data(), fluid_cell_start_[cell],
-                           fluid_cell_start_[cell + 1]);
+              nff = scan(cutoff, xi, yi, zi, fx.data(), fy.data(), fz.data(), fluid_cell_start_[cell],
+                         fluid_cell_start_[cell + 1], nullptr, nff);
           if (!sx.empty())
             for (const auto& o : full)
               if (neighbour(cf[i], o, cell))
-                nfs += count(xi, yi, zi, sx.data(), sy.data(), sz.data(), solid_cell_start_[cell],
-                             solid_cell_start_[cell + 1]);
+                nfs = scan(cutoff, xi, yi, zi, sx.data(), sy.data(), sz.data(), solid_cell_start_[cell],
+                           solid_cell_start_[cell + 1], nullptr, nfs);
           ff_count_[i] = static_cast<std::uint32_t>(nff);
           fs_count_[i] = static_cast<std::uint32_t>(nfs);
           ff_offset_[i + 1] = pad(nff);
           fs_offset_[i + 1] = pad(nfs);
           continue;
         }
-        nff = append(xi, yi, zi, fx.data(), fy.data(), fz.data(), i + 1, fluid_cell_start_[own + 1], buf, 0);
+        // The fill pass writes into the list itself (its segment was sized by the count pass, with
+        // the same decisions) and pads the rest with the sentinel.
+        std::uint32_t* ffl = ff_list_.data() + ff_offset_[i];
+        nff = scan(cutoff, xi, yi, zi, fx.data(), fy.data(), fz.data(), i + 1, fluid_cell_start_[own + 1], ffl, 0);
         for (const auto& o : half)
           if (neighbour(cf[i], o, cell))
-            nff = append(xi, yi, zi, fx.data(), fy.data(), fz.data(), fluid_cell_start_[cell],
-                         fluid_cell_start_[cell + 1], buf, nff);
-        std::copy(buf.begin(), buf.begin() + nff, ff_list_.begin() + ff_offset_[i]);
+            nff = scan(cutoff, xi, yi, zi, fx.data(), fy.data(), fz.data(), fluid_cell_start_[cell],
+                       fluid_cell_start_[cell + 1], ffl, nff);
+        if (nff != ff_count_[i]) mismatch = true;
         std::fill(ff_list_.begin() + ff_offset_[i] + nff, ff_list_.begin() + ff_offset_[i + 1], fluid_sentinel);
         if (!sx.empty()) {
           for (const auto& o : full)
             if (neighbour(cf[i], o, cell))
-              nfs = append(xi, yi, zi, sx.data(), sy.data(), sz.data(), solid_cell_start_[cell],
-                           solid_cell_start_[cell + 1], buf, nfs);
-          std::copy(buf.begin(), buf.begin() + nfs, fs_list_.begin() + fs_offset_[i]);
+              nfs = scan(cutoff, xi, yi, zi, sx.data(), sy.data(), sz.data(), solid_cell_start_[cell],
+                         solid_cell_start_[cell + 1], fs_list_.data() + fs_offset_[i], nfs);
+          if (nfs != fs_count_[i]) mismatch = true;
           std::fill(fs_list_.begin() + fs_offset_[i] + nfs, fs_list_.begin() + fs_offset_[i + 1], solid_sentinel);
         }
       }
@@ -277,6 +307,7 @@ void PairFinder::build(const model::Box& box, double h, double skin, std::span<c
       }
     }
   }
+  if (mismatch) throw std::logic_error("pair finder: the fill pass disagrees with the count pass");
   max_list_ = 0;
   for (std::size_t i = 0; i < nf; ++i)
     max_list_ = std::max<std::size_t>(max_list_,
