@@ -235,6 +235,27 @@ void Simulation::step() {
   state_.dt = next_dt();
 }
 
+std::string Simulation::invariant_problem(std::size_t i) const {
+  const auto& p = state_.particles;
+  if (!finite(p.x[i])) return "has a non-finite position";
+  if (!finite(p.v[i])) return "has a non-finite velocity";
+  if (!finite(p.a[i])) return "has a non-finite acceleration";
+  if (!std::isfinite(p.rho[i]) || !(p.rho[i] > 0.0))
+    return "has density " + std::to_string(p.rho[i]) + " (must be > 0)";
+  if (!eos_.valid(p.rho[i]))
+    return "has density " + std::to_string(p.rho[i]) + " outside the equation of state's range " + eos_.valid_range();
+  for (const auto& w : cfg_.walls) {
+    const double z0 = w.z_lo + w.velocity[2] * state_.time, z1 = w.z_hi + w.velocity[2] * state_.time;
+    const Vec3& xi = p.x[i];
+    if (xi[2] > z0 && xi[2] < z1 && xi[0] >= w.x_lo && xi[0] < w.x_hi && xi[1] >= w.y_lo && xi[1] < w.y_hi) {
+      std::ostringstream m;
+      m << "entered wall '" << w.name << "' (z = " << p.x[i][2] << ", the solid spans " << z0 << " .. " << z1 << ")";
+      return m.str();
+    }
+  }
+  return {};
+}
+
 void Simulation::check_invariants() {
   const auto& p = state_.particles;
   const auto fail = [&](std::size_t i, const std::string& what) {
@@ -242,33 +263,25 @@ void Simulation::check_invariants() {
     m << "step " << state_.step << " (t = " << state_.time << "): particle " << p.id[i] << " " << what;
     throw InvariantViolation(m.str(), state_.step, p.id[i]);
   };
+  // In parallel: the first (lowest-slot) particle with a problem, and the top speed (both exact
+  // whatever the thread count: min and max do not depend on the order).
+  const std::size_t n = p.size();
+  std::size_t first_bad = n;
   double vmax = 0.0;
-  std::size_t imax = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+#pragma omp parallel for schedule(static) reduction(min                        \
+                                                    : first_bad) reduction(max \
+                                                                           : vmax) num_threads(backend_->threads())
+  for (std::size_t i = 0; i < n; ++i) {
     if (!p.is_fluid(i)) continue;
-    if (!finite(p.x[i])) fail(i, "has a non-finite position");
-    if (!finite(p.v[i])) fail(i, "has a non-finite velocity");
-    if (!finite(p.a[i])) fail(i, "has a non-finite acceleration");
-    if (!std::isfinite(p.rho[i]) || !(p.rho[i] > 0.0))
-      fail(i, "has density " + std::to_string(p.rho[i]) + " (must be > 0)");
-    if (!eos_.valid(p.rho[i]))
-      fail(i,
-           "has density " + std::to_string(p.rho[i]) + " outside the equation of state's range " + eos_.valid_range());
-    for (const auto& w : cfg_.walls) {
-      const double z0 = w.z_lo + w.velocity[2] * state_.time, z1 = w.z_hi + w.velocity[2] * state_.time;
-      const Vec3& xi = p.x[i];
-      if (xi[2] > z0 && xi[2] < z1 && xi[0] >= w.x_lo && xi[0] < w.x_hi && xi[1] >= w.y_lo && xi[1] < w.y_hi) {
-        std::ostringstream m;
-        m << "entered wall '" << w.name << "' (z = " << p.x[i][2] << ", the solid spans " << z0 << " .. " << z1 << ")";
-        fail(i, m.str());
-      }
-    }
-    const double s = p.v[i].norm();
-    if (s > vmax) {
-      vmax = s;
-      imax = i;
-    }
+    if (i < first_bad && !invariant_problem(i).empty()) first_bad = i;
+    vmax = std::max(vmax, p.v[i].norm());
   }
+  if (first_bad < n) fail(first_bad, invariant_problem(first_bad));
+  const auto fastest = [&] {  // needed only for a message
+    for (std::size_t i = 0; i < n; ++i)
+      if (p.is_fluid(i) && p.v[i].norm() == vmax) return i;
+    return std::size_t{0};
+  };
   const double mach = sound_speed_ > 0.0 ? vmax / sound_speed_ : 0.0;
   if (mach > cfg_.mach_limit) {
     std::ostringstream m;
@@ -276,13 +289,13 @@ void Simulation::check_invariants() {
       << "), beyond run.mach_limit = " << cfg_.mach_limit
       << ": the weakly compressible model no longer holds; the usual cause is a time step beyond the "
       << "stability bound (" << dt_bounds().limiting() << ", dt = " << state_.dt << ")";
-    fail(imax, m.str());
+    fail(fastest(), m.str());
   }
   if (mach > cfg_.mach_warning && mach > 1.25 * mach_warned_) {
     mach_warned_ = mach;
     if (log_) {
       std::ostringstream m;
-      m << "warning: step " << state_.step << ": Mach number max|v|/c = " << mach << " (particle " << p.id[imax]
+      m << "warning: step " << state_.step << ": Mach number max|v|/c = " << mach << " (particle " << p.id[fastest()]
         << ") exceeds " << cfg_.mach_warning << "; weak compressibility no longer holds";
       log_(m.str());
     }

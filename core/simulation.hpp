@@ -112,6 +112,8 @@ class Simulation {
   /// Recomputes virial and epot for the state of the last force pass (same step, dt and
   /// velocities), if that pass skipped them. Densities, pressures and accelerations are untouched.
   void ensure_diagnostics() const;
+  /// What is wrong with fluid particle slot i (non-finite state, density, wall entry), or "".
+  std::string invariant_problem(std::size_t i) const;
   void check_invariants();
   void check_initial_state() const;
   double next_dt() const;

@@ -88,10 +88,11 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
     const model::QuinticKernel kern = kernel;
     const Image img = im;
     const double h2_ = h2, m_ = m;
+    const double self_ = self;
     std::vector<double> wbuf(finder_.max_list_length() + B);
     double* w = wbuf.data();
     for (const auto& phase : finder_.phases()) {
-#pragma omp for schedule(dynamic, 1)
+#pragma omp for schedule(static, 1)
       for (std::size_t c = 0; c < phase.size(); ++c) {
         for (std::size_t i = phase[c][0]; i < phase[c][1]; ++i) {
           const double px = F[i].x, py = F[i].y, pz = F[i].z;
@@ -106,12 +107,10 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
             // Whole blocks (the padding's dummy neighbour is far away: W = 0), each lane summed on
             // its own and the lanes added in a fixed order: vectorised, and still deterministic.
             double lane[B] = {};
-            int zero = 0;
-            std::uint64_t hits = 0;
             alignas(64) double T[3][8];
             for (std::size_t k0 = 0; k0 < padded; k0 += B) {
               opt::gather_transpose3(Q, L + k0, T);
-#pragma omp simd reduction(| : zero) reduction(+ : hits)
+#pragma omp simd
               for (std::size_t l = 0; l < B; ++l) {
                 const double dx = min_image(px - T[kX][l], img.half[0], img.L[0]);
                 const double dy = min_image(py - T[kY][l], img.half[1], img.L[1]);
@@ -120,20 +119,28 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
                 const double wk = r2 < h2_ ? m_ * kern.W(std::sqrt(r2)) : 0.0;  // eq. (4)
                 w[k0 + l] = wk;
                 lane[l] += wk;
-                zero |= r2 == 0.0;
-                hits += r2 < h2_;
               }
             }
-            (side ? fs_pairs : ff_pairs) += hits;
             own += ((lane[0] + lane[1]) + (lane[2] + lane[3])) + ((lane[4] + lane[5]) + (lane[6] + lane[7]));
-            if (zero) {
+            // W > 0 exactly for r < h, and W = W(0) (the largest value) at r = 0 or a hair above it:
+            // count the pairs, and look closer at any pair that weighs like one at r = 0.
+            std::uint64_t hits = 0;
+            bool suspect = false;
+            for (std::size_t k = 0; k < len; ++k) {
+              hits += w[k] > 0.0;
+              suspect |= w[k] == self_;
+            }
+            (side ? fs_pairs : ff_pairs) += hits;
+            if (suspect) {
+              for (std::size_t k = 0; k < len; ++k) {
+                const double* q = Q + 8 * static_cast<std::size_t>(L[k]);
+                if (px == q[kX] && py == q[kY] && pz == q[kZ]) {
 #pragma omp critical(pfsph_zero_pair)
-              if (i < bad_i) {
-                bad_i = i;
-                bad_solid = side;
-                for (std::size_t k = 0; k < len; ++k) {
-                  const double* q = Q + 8 * static_cast<std::size_t>(L[k]);
-                  if (px == q[kX] && py == q[kY] && pz == q[kZ]) bad_j = L[k];
+                  if (i < bad_i) {
+                    bad_i = i;
+                    bad_solid = side;
+                    bad_j = L[k];
+                  }
                 }
               }
             }
@@ -187,7 +194,7 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
       nz = nx;
     }
     for (const auto& phase : finder_.phases()) {
-#pragma omp for schedule(dynamic, 1)
+#pragma omp for schedule(static, 1)
       for (std::size_t c = 0; c < phase.size(); ++c) {
         for (std::size_t i = phase[c][0]; i < phase[c][1]; ++i) {
           const double px = F[i].x, py = F[i].y, pz = F[i].z, pvx = F[i].vx, pvy = F[i].vy, pvz = F[i].vz;
