@@ -154,6 +154,8 @@ int main(int argc, char** argv) {
   bench->add_option("--effects", bench_effects, "Effects (default: pressure viscosity cohesion)")->delimiter(',');
   bench->add_flag("--walls", bo.walls, "A plate under the liquid (periodic x, y; adhesion acts if enabled)");
   bench->add_option("--label", bo.label, "Label of the RESULT line");
+  bench->add_option("--kT", bo.kT, "Thermal energy when noise is on (default 1e-4; 0 runs the noise loop at zero amplitude)")
+      ->check(CLI::NonNegativeNumber);
   bench->add_option("--skin", bo.skin, "Verlet skin of the optimised backend, in h (default 0.1)")
       ->check(CLI::NonNegativeNumber);
 

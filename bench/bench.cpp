@@ -101,7 +101,8 @@ Result run(const Options& o) {
   Simulation sim(cfg, std::move(p), std::move(engine));
   sim.initialize();
   r.nn = static_cast<double>(sim.forces().pairs) / static_cast<double>(r.fluid);
-  r.unique_pairs_per_step = 0.5 * static_cast<double>(sim.forces().pairs);
+  // unique pairs: each fluid-fluid pair once (counted twice in pairs), each fluid-solid pair once
+  r.unique_pairs_per_step = 0.5 * static_cast<double>(sim.forces().pairs + sim.forces().solid_pairs);
 
   // Steps per repeat: about a second's worth, from one timed warm-up step.
   auto t0 = std::chrono::steady_clock::now();
@@ -165,6 +166,7 @@ std::string result_line(const Result& r) {
     << ", \"others_cores\": " << r.others_cores << ", \"backend\": \"" << to_string(r.options.backend)
     << "\", \"effects\": \"" << r.options.effects.to_string()
     << "\", \"walls\": " << (r.options.walls ? "true" : "false") << ", \"solid\": " << r.solid
+    << ", \"kT\": " << (r.options.effects.noise() ? r.options.kT : 0.0) << ", \"skin\": " << r.options.skin
     << ", \"steps\": " << r.steps << ", \"pairs_per_s_per_core\": " << pairs_per_s_core
     << ", \"list_builds_per_step\": " << r.list_builds_per_step << ", \"peak_rss_bytes\": " << r.peak_rss_bytes
     << ", \"rss_bytes_per_particle\": " << r.peak_rss_bytes / static_cast<double>(r.fluid + r.solid)

@@ -11,6 +11,7 @@ void ForceOutput::resize(std::size_t n) {
   virial.assign(n, Vec3::Zero());
   epot.assign(n, 0.0);
   pairs = 0;
+  solid_pairs = 0;
   has_diagnostics = false;
 }
 

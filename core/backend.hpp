@@ -41,6 +41,7 @@ struct ForceOutput {
   std::vector<Vec3> virial;      ///< per fluid particle: sum_j (r_ij)_k (f_ij)_k, k = x, y, z (f = m dv/dt)
   std::vector<double> epot;      ///< per fluid particle: its share of the pair potential energy
   std::uint64_t pairs = 0;       ///< ordered pairs within h (fluid-fluid twice, fluid-solid once)
+  std::uint64_t solid_pairs = 0;  ///< of which fluid-solid
   bool has_diagnostics = false;  ///< virial and epot hold this pass's values
 
   void resize(std::size_t n);

@@ -39,14 +39,17 @@ inline double spline_w_tail_integral(double q) {
   return 12.0 / 32.0 - head;
 }
 
-/// phi(r) for the default shape (eq. 3 without s).
+/// phi(r) for the default shape (eq. 3 without s). Written r * (1/h1): the reciprocals do not depend
+/// on the pair, so a pair loop computes them once and multiplies (a division per pair costs as much
+/// as ~16 multiplications); the value differs from r / h1 by at most one rounding.
 inline double phi(double r, const InteractionShape& p = {}) {
-  return p.A * spline_w(r / p.h1) + p.B * spline_w(r / p.h2);
+  return p.A * spline_w(r * (1.0 / p.h1)) + p.B * spline_w(r * (1.0 / p.h2));
 }
 
 /// Phi(r) = integral_r^inf phi(r') dr': the pair's potential energy per unit s (Phi(h) = 0, -dPhi/dr = phi).
 inline double phi_potential(double r, const InteractionShape& p = {}) {
-  return p.A * p.h1 * spline_w_tail_integral(r / p.h1) + p.B * p.h2 * spline_w_tail_integral(r / p.h2);
+  return p.A * p.h1 * spline_w_tail_integral(r * (1.0 / p.h1)) +
+         p.B * p.h2 * spline_w_tail_integral(r * (1.0 / p.h2));
 }
 
 /// Pairwise-force pressure per unit s at number density n, from the virial integral

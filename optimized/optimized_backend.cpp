@@ -153,6 +153,7 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
     }
   }
   pairs_ = 2 * ff_pairs + fs_pairs;  // ordered pairs within h, as the reference counts them
+  solid_pairs_ = fs_pairs;
   if (bad_i < nf) {
     std::ostringstream msg;
     const std::uint32_t a = fluid_id_[bad_i], b = bad_solid ? solid_id_[bad_j] : fluid_id_[bad_j];
@@ -386,6 +387,7 @@ void OptimizedBackend::compute(const ForceInput& in, ForceOutput& out) {
     }
   }
   out.pairs = pairs_;
+  out.solid_pairs = solid_pairs_;
   out.has_diagnostics = in.diagnostics;
   const Vec3 g = in.effects.gravity() ? in.gravity : Vec3::Zero();
 #pragma omp parallel for schedule(static) num_threads(threads_)

@@ -64,7 +64,7 @@ class OptimizedBackend final : public Backend {
   std::vector<std::uint32_t> fluid_id_, solid_id_;
   std::vector<Accumulator> acc_;
   std::vector<double> P_;
-  std::uint64_t pairs_ = 0;
+  std::uint64_t pairs_ = 0, solid_pairs_ = 0;
   Timings timings_;
   std::uint8_t last_mask_ = 0;
 };

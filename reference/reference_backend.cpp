@@ -53,6 +53,7 @@ void ReferenceBackend::compute(const ForceInput& in, ForceOutput& out) {
       // A fluid-fluid pair is visited from both sides: each keeps half of its energy.
       epot += (j_solid ? 1.0 : 0.5) * model::pair_potential(in.effects, in.pair, r, j_solid);
       ++out.pairs;
+      out.solid_pairs += j_solid;
     }
     if (in.effects.gravity()) acc += in.gravity;
     out.a[i] = acc;

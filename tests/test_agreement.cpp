@@ -216,7 +216,7 @@ Compared compare_state(const Case& cs, model::EffectSet eff, OptimizedBackend& o
   opt.compute(in, oo);
   const Magnitude mag = magnitudes(in, ro);
   Compared r;
-  r.pairs_equal = ro.pairs == oo.pairs;
+  r.pairs_equal = ro.pairs == oo.pairs && ro.solid_pairs == oo.solid_pairs;
   for (std::size_t i = 0; i < cs.p.size(); ++i) {
     if (!cs.p.is_fluid(i)) {
       BOOST_TEST_REQUIRE(oo.a[i].isZero(0.0));
