@@ -154,7 +154,9 @@ int main(int argc, char** argv) {
   bench->add_option("--effects", bench_effects, "Effects (default: pressure viscosity cohesion)")->delimiter(',');
   bench->add_flag("--walls", bo.walls, "A plate under the liquid (periodic x, y; adhesion acts if enabled)");
   bench->add_option("--label", bo.label, "Label of the RESULT line");
-  bench->add_option("--kT", bo.kT, "Thermal energy when noise is on (default 1e-4; 0 runs the noise loop at zero amplitude)")
+  bench
+      ->add_option("--kT", bo.kT,
+                   "Thermal energy when noise is on (default 1e-4; 0 runs the noise loop at zero amplitude)")
       ->check(CLI::NonNegativeNumber);
   bench->add_option("--skin", bo.skin, "Verlet skin of the optimised backend, in h (default 0.1)")
       ->check(CLI::NonNegativeNumber);
@@ -215,7 +217,7 @@ int main(int argc, char** argv) {
       if (c.seed != scene.run.seed)
         throw std::invalid_argument("checkpoint " + restart + " was written with seed " + std::to_string(c.seed) +
                                     ", the scene has seed " + std::to_string(scene.run.seed));
-      sim.restore(std::move(c.state));
+      sim.restore(std::move(c.state), std::move(c.list_anchor));
       log("restarted from " + restart + " at step " + std::to_string(sim.step_index()));
     }
     pfsph::io::RunOutput out(outdir, scene, prov, !restart.empty());

@@ -132,6 +132,9 @@ Result run(const Options& o) {
     r.list_builds_per_step =
         static_cast<double>(opt->pair_finder().builds() - builds0) / static_cast<double>(o.reps * r.steps);
     r.backend_bytes = static_cast<double>(opt->bytes());
+    const auto& f = opt->pair_finder();
+    r.list_entries_per_pair =
+        static_cast<double>(f.ff_list().size() + f.fs_list().size()) / std::max(1.0, r.unique_pairs_per_step);
     const auto& tm = opt->timings();
     const double calls = static_cast<double>(tm.calls - tm0.calls);
     r.t_lists = (tm.lists - tm0.lists) / calls;
@@ -173,7 +176,7 @@ std::string result_line(const Result& r) {
     << ", \"backend_bytes_per_particle\": " << r.backend_bytes / static_cast<double>(r.fluid + r.solid)
     << ", \"simulation_bytes_per_particle\": " << r.simulation_bytes / static_cast<double>(r.fluid + r.solid)
     << ", \"t_lists_s\": " << r.t_lists << ", \"t_density_s\": " << r.t_density << ", \"t_force_s\": " << r.t_force
-    << ", \"t_copy_s\": " << r.t_copy << "}";
+    << ", \"t_copy_s\": " << r.t_copy << ", \"list_entries_per_pair\": " << r.list_entries_per_pair << "}";
   return s.str();
 }
 

@@ -41,6 +41,7 @@ struct Result {
   double backend_bytes = 0.0;     ///< what the backend itself holds (lists, grid, sorted copies)
   double simulation_bytes = 0.0;  ///< particle state, forces, predicted velocities
   double unique_pairs_per_step = 0.0;
+  double list_entries_per_pair = 0.0;  ///< list entries (with skin and padding) per unique pair within h
   /// Optimised backend only: seconds per step in lists (check + rebuilds), density, force, and
   /// the copies in and out; the rest of a step is the integrator and the guards.
   double t_lists = 0.0, t_density = 0.0, t_force = 0.0, t_copy = 0.0;

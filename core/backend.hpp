@@ -38,11 +38,11 @@ struct ForceInput {
 struct ForceOutput {
   std::vector<double> rho, P;
   std::vector<Vec3> a;
-  std::vector<Vec3> virial;      ///< per fluid particle: sum_j (r_ij)_k (f_ij)_k, k = x, y, z (f = m dv/dt)
-  std::vector<double> epot;      ///< per fluid particle: its share of the pair potential energy
-  std::uint64_t pairs = 0;       ///< ordered pairs within h (fluid-fluid twice, fluid-solid once)
+  std::vector<Vec3> virial;       ///< per fluid particle: sum_j (r_ij)_k (f_ij)_k, k = x, y, z (f = m dv/dt)
+  std::vector<double> epot;       ///< per fluid particle: its share of the pair potential energy
+  std::uint64_t pairs = 0;        ///< ordered pairs within h (fluid-fluid twice, fluid-solid once)
   std::uint64_t solid_pairs = 0;  ///< of which fluid-solid
-  bool has_diagnostics = false;  ///< virial and epot hold this pass's values
+  bool has_diagnostics = false;   ///< virial and epot hold this pass's values
 
   void resize(std::size_t n);
 };
@@ -56,6 +56,13 @@ class Backend {
   /// Density, EOS and force pass for the given state. Throws on an invalid state (for example two
   /// particles at the same position), naming the particles.
   virtual void compute(const ForceInput& in, ForceOutput& out) = 0;
+
+  /// Positions (in input order) the backend's neighbour lists were last built from; empty for a
+  /// backend that keeps no lists. A checkpoint stores them: set_list_anchor() makes the next
+  /// compute() build its lists from them, so that a restarted run sums every pair in the same order
+  /// as the run that wrote the checkpoint and continues it bit for bit.
+  virtual std::vector<Vec3> list_anchor() const { return {}; }
+  virtual void set_list_anchor(std::vector<Vec3> /*anchor*/) {}
 };
 
 enum class BackendKind { reference, optimized };

@@ -177,7 +177,7 @@ void Simulation::initialize() {
   initialized_ = true;
 }
 
-void Simulation::restore(RunState s) {
+void Simulation::restore(RunState s, std::vector<Vec3> list_anchor) {
   if (s.particles.size() != state_.particles.size())
     throw std::invalid_argument("checkpoint holds " + std::to_string(s.particles.size()) + " particles, the scene " +
                                 std::to_string(state_.particles.size()));
@@ -190,6 +190,7 @@ void Simulation::restore(RunState s) {
   forces_.a = state_.particles.a;
   force_step_ = state_.step;
   force_dt_ = state_.dt;
+  if (!list_anchor.empty()) backend_->set_list_anchor(std::move(list_anchor));
   initialized_ = true;
 }
 

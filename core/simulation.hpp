@@ -64,7 +64,8 @@ class Simulation {
   /// dt against the stability bounds. Called by run(); public for tests and `pfsph check`.
   void initialize();
   /// Continues from a checkpointed state instead of initialising (no force recomputation).
-  void restore(RunState s);
+  /// list_anchor: the backend's list positions stored with the checkpoint (Backend::list_anchor).
+  void restore(RunState s, std::vector<Vec3> list_anchor = {});
 
   /// One step of model.md §9. Throws InvariantViolation (state is then the broken one).
   void step();

@@ -13,7 +13,7 @@ namespace pfsph::io {
 namespace {
 
 constexpr char kMagic[8] = {'P', 'F', 'S', 'P', 'H', 'C', 'K', 'P'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: + the list anchor; version 1 files are still read
 
 std::uint64_t fnv1a(const char* data, std::size_t n) {
   std::uint64_t h = 1469598103934665603ull;
@@ -91,6 +91,9 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
     w.put(p.P[i]);
     for (int d = 0; d < 3; ++d) w.put<std::int32_t>(p.image[i][d]);
   }
+  w.put<std::uint64_t>(c.list_anchor.size());
+  for (const Vec3& x : c.list_anchor)
+    for (int d = 0; d < 3; ++d) w.put(x[d]);
   const std::uint64_t sum = fnv1a(w.buf.data(), w.buf.size());
   w.put(sum);
   write_atomically(path,
@@ -110,7 +113,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
   Reader r(buf, name);
   for (std::size_t i = 0; i < sizeof kMagic; ++i) r.get<char>();
   const auto version = r.get<std::uint32_t>();
-  if (version != kVersion)
+  if (version != kVersion && version != 1)
     throw std::runtime_error(name + ": checkpoint format version " + std::to_string(version) +
                              " is not supported (expected " + std::to_string(kVersion) + ")");
   if (fnv1a(buf.data(), buf.size() - sizeof stored) != stored)
@@ -143,6 +146,14 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
     std::array<int, 3> im{};
     for (int d = 0; d < 3; ++d) im[d] = r.get<std::int32_t>();
     p.image.push_back(im);
+  }
+  if (version >= 2) {
+    const auto na = r.get<std::uint64_t>();
+    if (na != 0 && na != n) throw std::runtime_error(name + ": checkpoint's list anchor does not match its particles");
+    r.need(na * 24);
+    c.list_anchor.resize(na);
+    for (auto& x : c.list_anchor)
+      for (int d = 0; d < 3; ++d) x[d] = r.get<double>();
   }
   if (r.pos() + sizeof stored != buf.size()) throw std::runtime_error(name + ": checkpoint has trailing bytes");
   return c;

@@ -136,6 +136,7 @@ void RunOutput::write_frame(const Simulation& sim) {
 void RunOutput::write_checkpoint_now(const Simulation& sim, const fs::path& path) const {
   Checkpoint c;
   c.state = sim.state();
+  c.list_anchor = sim.backend().list_anchor();
   c.seed = sim.config().seed;
   c.scene = header() + resolved_toml(scene_);
   write_checkpoint(path, c);

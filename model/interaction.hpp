@@ -48,8 +48,7 @@ inline double phi(double r, const InteractionShape& p = {}) {
 
 /// Phi(r) = integral_r^inf phi(r') dr': the pair's potential energy per unit s (Phi(h) = 0, -dPhi/dr = phi).
 inline double phi_potential(double r, const InteractionShape& p = {}) {
-  return p.A * p.h1 * spline_w_tail_integral(r * (1.0 / p.h1)) +
-         p.B * p.h2 * spline_w_tail_integral(r * (1.0 / p.h2));
+  return p.A * p.h1 * spline_w_tail_integral(r * (1.0 / p.h1)) + p.B * p.h2 * spline_w_tail_integral(r * (1.0 / p.h2));
 }
 
 /// Pairwise-force pressure per unit s at number density n, from the virial integral

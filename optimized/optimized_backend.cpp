@@ -320,6 +320,13 @@ void OptimizedBackend::compute(const ForceInput& in, ForceOutput& out) {
   const std::size_t n = in.x.size();
   const double h = in.pair.kernel.h();
   const double t0 = omp_get_wtime();
+  if (!pending_anchor_.empty()) {  // a restart: the lists of the run that wrote the checkpoint
+    if (pending_anchor_.size() != n)
+      throw std::invalid_argument("optimised backend: the list anchor holds " + std::to_string(pending_anchor_.size()) +
+                                  " positions, the state " + std::to_string(n));
+    finder_.build(in.box, h, skin_ * h, pending_anchor_, in.kind, in.id, threads_);
+    pending_anchor_.clear();
+  }
   if (finder_.stale(in.box, h, in.x, in.kind, threads_))
     finder_.build(in.box, h, skin_ * h, in.x, in.kind, in.id, threads_);
   const double t1 = omp_get_wtime();

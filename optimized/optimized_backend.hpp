@@ -23,6 +23,8 @@ class OptimizedBackend final : public Backend {
   std::string name() const override { return "optimized"; }
   int threads() const override { return threads_; }
   void compute(const ForceInput& in, ForceOutput& out) override;
+  std::vector<Vec3> list_anchor() const override { return finder_.anchor(); }
+  void set_list_anchor(std::vector<Vec3> anchor) override { pending_anchor_ = std::move(anchor); }
 
   /// The pair-term mask (effects without gravity) of the force loop the last compute() ran, and how
   /// many times each mask was dispatched: tests use it to show a disabled term is not dispatched.
@@ -66,6 +68,7 @@ class OptimizedBackend final : public Backend {
   std::vector<double> P_;
   std::uint64_t pairs_ = 0, solid_pairs_ = 0;
   Timings timings_;
+  std::vector<Vec3> pending_anchor_;  // from a checkpoint: the next build uses these positions
   std::uint8_t last_mask_ = 0;
 };
 

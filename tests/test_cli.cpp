@@ -78,8 +78,8 @@ BOOST_AUTO_TEST_CASE(a_run_writes_its_files_with_provenance) {
     if (!l.empty() && std::isdigit(static_cast<unsigned char>(l[0]))) ++rows;
   BOOST_TEST(rows == 5u);  // steps 0, 5, 10, 15, 20
   const std::string toml = slurp(d / "run.toml");
-  BOOST_TEST(toml.find("# backend: reference") != std::string::npos);
-  BOOST_TEST(toml.find("rho0 = 37.7") != std::string::npos);  // resolved, not the default text
+  BOOST_TEST(toml.find("# backend: optimized") != std::string::npos);  // the default
+  BOOST_TEST(toml.find("rho0 = 37.7") != std::string::npos);           // resolved, not the default text
   BOOST_TEST(slurp(d / "particles.pvd").find("frame_000000020.vtu") != std::string::npos);
   // the CSV state reads back as a scene's particles
   const fs::path d2 = fresh("csvback");
@@ -133,6 +133,52 @@ BOOST_AUTO_TEST_CASE(restart_through_the_checkpoint_file_is_exact) {
   BOOST_TEST(out.find("seed") != std::string::npos);
   fs::remove_all(full);
   fs::remove_all(half);
+}
+
+BOOST_AUTO_TEST_CASE(restart_is_exact_on_both_backends_and_for_a_drop_on_a_plate) {
+  // The optimised backend's lists are part of the checkpoint (their anchor positions), so a restart
+  // sums every pair in the same order as the uninterrupted run, whatever step the lists were built at.
+  for (const char* backend : {"reference", "optimized"}) {
+    const fs::path full = fresh(std::string("full_") + backend), half = fresh(std::string("half_") + backend);
+    const std::string common = " --quiet --backend " + std::string(backend) + " --set run.steps=40";
+    std::string out;
+    BOOST_TEST_REQUIRE(run("run " + data("wall-drop.toml") + common + " --output " + full.string(), &out) == 0, out);
+    BOOST_TEST_REQUIRE(run("run " + data("wall-drop.toml") + " --quiet --backend " + backend +
+                               " --set run.steps=17 --output " + half.string(),
+                           &out) == 0,
+                       out);
+    BOOST_TEST_REQUIRE(run("run " + data("wall-drop.toml") + common + " --restart " +
+                               (half / "checkpoint.pfc").string() + " --output " + half.string(),
+                           &out) == 0,
+                       out);
+    const auto a = io::read_checkpoint(full / "checkpoint.pfc"), b = io::read_checkpoint(half / "checkpoint.pfc");
+    BOOST_TEST(b.state.step == 40u);
+    BOOST_TEST(same_particles(a.state.particles, b.state.particles), backend);
+    BOOST_TEST((std::string(backend) == "reference") == b.list_anchor.empty());
+    fs::remove_all(full);
+    fs::remove_all(half);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(bench_prints_result_lines) {
+  // `pfsph bench` is a contract with ../shared/peers: one RESULT {json} line per configuration.
+  std::string out;
+  BOOST_TEST_REQUIRE(run("bench --n 500 --threads 1 --reps 2 --steps 2", &out) == 0, out);
+  BOOST_TEST(out.rfind("RESULT {", 0) == 0u, out);
+  for (const char* key : {"\"code\": \"pfsph\"", "\"label\": \"bulk pressure+viscosity+cohesion\"",
+                          "\"par\": \"serial\"", "\"cores\": 1", "\"N\": 500", "\"nn\": ", "\"t_step_med_s\": ",
+                          "\"t_step_min_s\": ", "\"t_step_max_s\": ", "\"passes\": 2", "\"reps\": 2"})
+    BOOST_TEST(out.find(key) != std::string::npos, key);
+  BOOST_TEST(std::count(out.begin(), out.end(), '\n') == 1);
+  BOOST_TEST_REQUIRE(run("bench --n 500 --backend reference --reps 1 --steps 2 --walls --effects "
+                         "pressure,adhesion --label mine",
+                         &out) == 0,
+                     out);
+  BOOST_TEST(out.find("\"label\": \"mine\"") != std::string::npos, out);
+  BOOST_TEST(out.find("\"backend\": \"reference\"") != std::string::npos, out);
+  BOOST_TEST(out.find("\"walls\": true") != std::string::npos, out);
+  BOOST_TEST(run("bench --effects pressure,magnetism", &out) == 2, out);
+  BOOST_TEST(out.find("magnetism") != std::string::npos, out);
 }
 
 BOOST_AUTO_TEST_CASE(sigterm_writes_a_checkpoint) {
