@@ -65,7 +65,8 @@ target_link_libraries(pfsph_reference PUBLIC pfsph_core PRIVATE pfsph_warnings)
 # optimized/: cell lists + Verlet skin, half lists, OpenMP colour phases, per-effect-set loops.
 # Built for this machine's vector units (PFSPH_NATIVE): the pair loop is written to vectorise.
 option(PFSPH_NATIVE "Build the optimised backend with -march=native" ON)
-set(PFSPH_NATIVE_FLAGS "-march=native" CACHE STRING "Flags of the optimised backend when PFSPH_NATIVE is on")
+set(PFSPH_NATIVE_FLAGS "-march=native -mprefer-vector-width=512" CACHE STRING
+    "Flags of the optimised backend when PFSPH_NATIVE is on (512-bit vectors measured faster here)")
 add_library(pfsph_optimized STATIC optimized/pair_finder.cpp optimized/optimized_backend.cpp)
 target_link_libraries(pfsph_optimized PUBLIC pfsph_core OpenMP::OpenMP_CXX PRIVATE pfsph_warnings)
 separate_arguments(PFSPH_NATIVE_LIST UNIX_COMMAND "${PFSPH_NATIVE_FLAGS}")

@@ -23,6 +23,7 @@
 #include <set>
 
 #include "io/scene.hpp"
+#include "optimized/gather.hpp"
 #include "optimized/optimized_backend.hpp"
 #include "reference/reference_backend.hpp"
 #include "tests/helpers.hpp"
@@ -87,6 +88,31 @@ void check_neighbours(const std::string& what, const model::Box& box, const std:
       for (const auto& c : ph)
         for (auto s = c[0]; s < c[1]; ++s) ++seen[s];
     BOOST_TEST(std::count(seen.begin(), seen.end(), 1) == static_cast<long>(f.fluid_count()));
+    // The colouring's promise: within a phase, no two columns write into the same particle (a
+    // column writes its own slots and the fluid j of its lists).
+    std::size_t clashes = 0;
+    for (const auto& ph : f.phases()) {
+      std::vector<int> writer(f.fluid_count(), -1);
+      for (std::size_t c = 0; c < ph.size(); ++c) {
+        auto claim = [&](std::size_t s) {
+          if (writer[s] != -1 && writer[s] != static_cast<int>(c)) ++clashes;
+          writer[s] = static_cast<int>(c);
+        };
+        for (auto s = ph[c][0]; s < ph[c][1]; ++s) {
+          claim(s);
+          for (auto k = f.ff_begin(s); k < f.ff_end(s); ++k) claim(f.ff_list()[k]);
+        }
+      }
+    }
+    BOOST_TEST(clashes == 0u);
+    // The padding points at the sentinel slot only.
+    std::size_t bad_padding = 0;
+    for (std::size_t i = 0; i < f.fluid_count(); ++i) {
+      BOOST_TEST_REQUIRE((f.ff_begin(i + 1) - f.ff_begin(i)) % opt::PairFinder::kBlock == 0u);
+      for (auto k = f.ff_end(i); k < f.ff_begin(i + 1); ++k) bad_padding += f.ff_list()[k] != f.fluid_count();
+      for (auto k = f.fs_end(i); k < f.fs_begin(i + 1); ++k) bad_padding += f.fs_list()[k] != f.solid_count();
+    }
+    BOOST_TEST(bad_padding == 0u);
   }
 }
 
@@ -252,6 +278,25 @@ ParticleSet run_steps(const Case& cs, std::unique_ptr<Backend> b, int steps) {
 }  // namespace
 
 BOOST_AUTO_TEST_SUITE(neighbours)
+
+BOOST_AUTO_TEST_CASE(record_gather_transposes_exactly) {
+  // optimized/gather.hpp: the AVX-512 shuffles (or the plain loop) against the definition.
+  std::vector<OptimizedBackend::Neighbour> rec(40);
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-5.0, 5.0);
+  for (auto& r : rec) r = {u(rng), u(rng), u(rng), u(rng), u(rng), u(rng), u(rng), u(rng)};
+  const std::uint32_t idx[8] = {39, 0, 17, 17, 5, 38, 1, 22};
+  alignas(64) double T[8][8];
+  alignas(64) double T3[3][8];
+  const double* base = reinterpret_cast<const double*>(rec.data());
+  opt::gather_transpose8(base, idx, T);
+  opt::gather_transpose3(base, idx, T3);
+  for (int l = 0; l < 8; ++l) {
+    const double* r = base + 8 * idx[l];
+    for (int f = 0; f < 8; ++f) BOOST_TEST(T[f][l] == r[f]);
+    for (int f = 0; f < 3; ++f) BOOST_TEST(T3[f][l] == r[f]);
+  }
+}
 
 BOOST_AUTO_TEST_CASE(random_open_box_with_solids) {
   const auto box = make_box(Vec3(-1, 0, 0), Vec3(5, 4.5, 3.5), {false, false, false});
