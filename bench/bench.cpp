@@ -49,6 +49,9 @@ double peak_rss_bytes() {
 void build(const Options& o, RunConfig& cfg, ParticleSet& p) {
   const int k = std::max(3, static_cast<int>(std::lround(std::cbrt(static_cast<double>(o.n) / 4.0))));
   const double L = k * kLattice;
+  if (L < 2.0)
+    throw std::invalid_argument("bench: --n " + std::to_string(o.n) + " gives a periodic box of side " +
+                                std::to_string(L) + " h, below the 2 h a periodic axis needs; use --n 500 or more");
   cfg.box.lo = Vec3::Zero();
   cfg.box.hi = Vec3::Constant(L);
   cfg.box.periodic = {true, true, !o.walls};
