@@ -363,6 +363,19 @@ def main():
     w("")
     w("What limits it, from profiles (perf) of the serial N ≈ 1e5 step:")
     w("")
+    if opt1:
+        small = max(opt1[:3], key=lambda r: r["pairs_per_s_per_core"])
+        w("- Cache misses, growing with N. Serial, the step runs at %s pairs/s per core at N = %d but"
+          % (mpairs(small), small["N"]))
+        w("  %s at N ≈ 1e5 (throughput plot): the per-pair work is the same, the data is not in L2 any more."
+          % (mpairs(d1) if d1 else "less"))
+        w("  A column's neighbourhood (itself and 4 neighbouring columns, records and accumulators,")
+        w("  ≈ 400 KB at N ≈ 1e5) would fit in the 1 MiB L2, but the colour phases make the columns a")
+        w("  thread processes one after another spatially distant (3 columns apart), so each column")
+        w("  fetches its neighbourhood afresh. Processing columns in spatial order would reuse it, but")
+        w("  would make each particle's summation order depend on the thread count; keeping results")
+        w("  bit-identical across thread counts was preferred. Prefetching the next column's records is")
+        w("  the obvious next step.")
     w("- The gathers. Neighbours j are scattered through memory, so every block of 8 list entries loads")
     w("  8 records; element-wise gathers (what the compiler emits for a field of a struct) cost 8 loads")
     w("  and 8 inserts per field. Loading whole 64-byte records and transposing them with 24 shuffles")
@@ -416,6 +429,33 @@ def main():
         w(peers)
         w("```")
         w("")
+        rates = {}
+        for line in peers.splitlines():
+            m = re.match(r"^(\S.*?)\s+(serial|omp x2|mpi x2|omp)\s+(\d+)\s+([\d.]+)\s+([\d.]+)\s+\[.*?\]\s+\S+\s+([\d.]+)([kMG])", line)
+            if m:
+                scale = {"k": 1e3, "M": 1e6, "G": 1e9}[m.group(7)]
+                cores = 1 if m.group(2) == "serial" else 2
+                rates[(m.group(1).strip(), m.group(2))] = float(m.group(6)) * scale / cores
+        lmp = rates.get(("lammps lj/cut/opt", "serial"))
+        lmp2 = rates.get(("lammps lj/cut/opt", "mpi x2"))
+        pys = rates.get(("pysph pf/box nnps=cache", "serial"))
+        pys2 = rates.get(("pysph pf/box nnps=cache", "omp x2"))
+        ours = {k[1]: v for k, v in rates.items() if k[0].startswith("pfsph")}
+        ratio_rows = []
+        for par, ref_l, ref_p in (("serial", lmp, pys), ("omp", lmp2, pys2)):
+            if par in ours and ref_l and ref_p:
+                ratio_rows.append([par, "%.1f M" % (ours[par] / 1e6), "%.2f" % (ours[par] / ref_l),
+                                   "%.1f" % (ours[par] / ref_p)])
+        if ratio_rows:
+            w("Ratios of unique pairs per second per core, from the table above (same run; pfsph at N ≈ 1e5,")
+            w("the peers at N ≈ 1e4, where their rate is the same as at 5e4 per their README):")
+            w("")
+            w(table(["pfsph", "pairs/s/core", "÷ LAMMPS lj/cut/opt (same core count)", "÷ PySPH pf/box (same core count)"],
+                    ratio_rows))
+            w("")
+            w("LAMMPS's loop is lighter (≈ 25 flops and a division per pair, one pass per step); ours is two")
+            w("passes and ≈ 107 flops, 2 square roots and 2 divisions per unique pair (above).")
+            w("")
     w("## Reproducing one figure")
     w("")
     w("```sh")
