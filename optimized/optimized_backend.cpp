@@ -68,8 +68,6 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
   const double self = m * in.pair.kernel.W(0.0);
   const Image im(in.box);
   const model::QuinticKernel kernel = in.pair.kernel;
-  const std::uint32_t* ff = finder_.ff_list().data();
-  const std::uint32_t* fs = finder_.fs_list().data();
   const OptimizedBackend::Neighbour* F = fluid_.data();
   const OptimizedBackend::Neighbour* S = solid_.data();
   Accumulator* acc = acc_.data();
@@ -98,11 +96,10 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
           const double px = F[i].x, py = F[i].y, pz = F[i].z;
           double own = 0.0;
           for (int side = 0; side < 2; ++side) {
-            const std::uint64_t b = side ? finder_.fs_begin(i) : finder_.ff_begin(i);
-            const std::size_t padded = (side ? finder_.fs_begin(i + 1) : finder_.ff_begin(i + 1)) - b;
-            const std::size_t len = (side ? finder_.fs_end(i) : finder_.ff_end(i)) - b;
+            const opt::PairFinder::Span list = side ? finder_.solid_neighbours(i) : finder_.fluid_neighbours(i);
+            const std::size_t len = list.len, padded = list.padded;
             if (len == 0) continue;
-            const std::uint32_t* L = (side ? fs : ff) + b;
+            const std::uint32_t* L = list.entries;
             const double* Q = reinterpret_cast<const double*>(side ? S : F);
             // Whole blocks (the padding's dummy neighbour is far away: W = 0), each lane summed on
             // its own and the lanes added in a fixed order: vectorised, and still deterministic.
@@ -170,8 +167,6 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
   const model::PairContext& ctx_ref = in.pair;
   const double h = ctx_ref.kernel.h(), h2 = h * h, m = ctx_ref.mass;
   const Image im(in.box);
-  const std::uint32_t* ff = finder_.ff_list().data();
-  const std::uint32_t* fs = finder_.fs_list().data();
   const OptimizedBackend::Neighbour* F = fluid_.data();
   const OptimizedBackend::Neighbour* S = solid_.data();
   Accumulator* acc = acc_.data();
@@ -204,11 +199,10 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
           double la[B] = {}, lb[B] = {}, lc[B] = {}, lvx[B] = {}, lvy[B] = {}, lvz[B] = {}, le[B] = {};
           auto side_pass = [&](auto solid_tag) {
             constexpr bool js = decltype(solid_tag)::value;
-            const std::uint64_t b = js ? finder_.fs_begin(i) : finder_.ff_begin(i);
-            const std::size_t padded = (js ? finder_.fs_begin(i + 1) : finder_.ff_begin(i + 1)) - b;
-            const std::size_t len = (js ? finder_.fs_end(i) : finder_.ff_end(i)) - b;
+            const opt::PairFinder::Span list = js ? finder_.solid_neighbours(i) : finder_.fluid_neighbours(i);
+            const std::size_t len = list.len, padded = list.padded;
             if (len == 0) return;
-            const std::uint32_t* L = (js ? fs : ff) + b;
+            const std::uint32_t* L = list.entries;
             const double* Q = reinterpret_cast<const double*>(js ? S : F);
             if constexpr (eff.noise()) {  // eq. (15)-(16): counter-based, so one pair at a time
               const std::uint32_t id_i = fluid_id_[i];

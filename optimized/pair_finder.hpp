@@ -71,6 +71,18 @@ class PairFinder {
   const std::vector<std::uint32_t>& fs_list() const { return fs_list_; }
   std::size_t max_list_length() const { return max_list_; }  ///< padded
 
+  /// One particle's list: its entries, how many are real, how many with the padding.
+  struct Span {
+    const std::uint32_t* entries;
+    std::size_t len, padded;
+  };
+  Span fluid_neighbours(std::size_t i) const {
+    return {ff_list_.data() + ff_offset_[i], ff_count_[i], ff_offset_[i + 1] - ff_offset_[i]};
+  }
+  Span solid_neighbours(std::size_t i) const {
+    return {fs_list_.data() + fs_offset_[i], fs_count_[i], fs_offset_[i + 1] - fs_offset_[i]};
+  }
+
   /// Colour phases: each is a list of columns [begin, end) of sorted fluid slots. Columns within a
   /// phase may run concurrently; phases run in order.
   using Column = std::array<std::uint32_t, 2>;

@@ -140,6 +140,21 @@ std::vector<Vec3> uniform(const model::Box& box, std::size_t n, unsigned seed) {
   return x;
 }
 
+/// A handful of particles in a box, with what a backend call needs (pressure only).
+struct SmallState {
+  ParticleSet p;
+  RunConfig cfg;
+  model::Eos eos;
+  model::PairContext ctx;
+  SmallState(const model::Box& box, const std::vector<std::pair<Kind, Vec3>>& particles)
+      : cfg(test::config(box, test::effects({model::Effect::pressure}))), eos(cfg.params.eos) {
+    for (const auto& [k, x] : particles) p.add(k, x);
+    p.resize_fields();
+    ctx = Simulation(cfg, p, std::make_unique<ReferenceBackend>()).pair_context(0, 0.01);
+  }
+  ForceInput input() const { return ForceInput{p.id, p.kind, p.x, p.v, cfg.box, eos, ctx, cfg.effects, Vec3::Zero()}; }
+};
+
 // ---------------------------------------------------------------------------------------------
 // One state, both backends.
 
@@ -356,17 +371,12 @@ BOOST_AUTO_TEST_CASE(pairs_at_exactly_h_do_not_interact) {
   f.build(box, 1.0, 0.1, x, k, id, 1);
   BOOST_TEST((finder_pairs(f, box, 1.0, x) == want));
   // ... and the force passes count the same single pair.
-  ParticleSet p;
-  for (const auto& y : x) p.add(Kind::fluid, y);
-  p.resize_fields();
-  RunConfig cfg = test::config(box, test::effects({model::Effect::pressure}));
-  const model::Eos eos(cfg.params.eos);
-  Simulation sim(cfg, p, std::make_unique<ReferenceBackend>());
-  const auto ctx = sim.pair_context(0, 0.01);
-  const ForceInput in{p.id, p.kind, p.x, p.v, box, eos, ctx, cfg.effects, Vec3::Zero()};
+  std::vector<std::pair<Kind, Vec3>> fluid;
+  for (const auto& y : x) fluid.emplace_back(Kind::fluid, y);
+  const SmallState st(box, fluid);
   ForceOutput ro, oo;
-  ReferenceBackend().compute(in, ro);
-  OptimizedBackend(1).compute(in, oo);
+  ReferenceBackend().compute(st.input(), ro);
+  OptimizedBackend(1).compute(st.input(), oo);
   BOOST_TEST(ro.pairs == 2u);
   BOOST_TEST(oo.pairs == 2u);
   BOOST_TEST(oo.rho[0] == ro.rho[0]);  // W(h) = 0 would hide a miscount: pairs are counted above
@@ -374,16 +384,8 @@ BOOST_AUTO_TEST_CASE(pairs_at_exactly_h_do_not_interact) {
 
 BOOST_AUTO_TEST_CASE(identical_positions_are_refused_naming_both) {
   const auto box = make_box(Vec3(0, 0, 0), Vec3(3, 3, 3), {false, false, false});
-  ParticleSet p;
-  p.add(Kind::fluid, Vec3(1, 1, 1));
-  p.add(Kind::fluid, Vec3(1.5, 1, 1));
-  p.add(Kind::solid, Vec3(1.5, 1, 1));
-  p.resize_fields();
-  RunConfig cfg = test::config(box, test::effects({model::Effect::pressure}));
-  const model::Eos eos(cfg.params.eos);
-  Simulation sim(cfg, p, std::make_unique<ReferenceBackend>());
-  const auto ctx = sim.pair_context(0, 0.01);
-  const ForceInput in{p.id, p.kind, p.x, p.v, box, eos, ctx, cfg.effects, Vec3::Zero()};
+  SmallState st(box, {{Kind::fluid, Vec3(1, 1, 1)}, {Kind::fluid, Vec3(1.5, 1, 1)}, {Kind::solid, Vec3(1.5, 1, 1)}});
+  const ForceInput in = st.input();
   ForceOutput o;
   OptimizedBackend b(2);
   try {
@@ -392,8 +394,8 @@ BOOST_AUTO_TEST_CASE(identical_positions_are_refused_naming_both) {
   } catch (const std::runtime_error& e) {
     BOOST_TEST(std::string(e.what()).find("particles 1 and 2 are at the same position") != std::string::npos, e.what());
   }
-  p.x[1] = Vec3(std::nan(""), 1, 1);
-  const ForceInput bad{p.id, p.kind, p.x, p.v, box, eos, ctx, cfg.effects, Vec3::Zero()};
+  st.p.x[1] = Vec3(std::nan(""), 1, 1);
+  const ForceInput bad = st.input();
   BOOST_CHECK_EXCEPTION(OptimizedBackend(1).compute(bad, o), std::runtime_error, [](const std::runtime_error& e) {
     return std::string(e.what()).find("particle 1 has a non-finite position") != std::string::npos;
   });
