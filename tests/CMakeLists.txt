@@ -6,7 +6,8 @@ function(pfsph_test name)
   target_link_libraries(${name} PRIVATE pfsph_app Boost::unit_test_framework pfsph_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK PFSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-                                             PFSPH_BINARY="$<TARGET_FILE:pfsph>")
+                                             PFSPH_BINARY="$<TARGET_FILE:pfsph>"
+                                             $<$<OR:$<BOOL:${PFSPH_COVERAGE}>,$<BOOL:${PFSPH_SANITIZE}>>:PFSPH_INSTRUMENTED=1>)
   add_test(NAME ${name} COMMAND ${name} --log_level=test_suite --report_level=short)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
@@ -27,9 +28,11 @@ pfsph_test(test_cli LABEL cli SOURCES test_cli.cpp)
 pfsph_test(test_walls LABEL physics SOURCES test_walls.cpp)
 
 # Reference against optimised backend, at 1, 2 and 4 threads (the backend's default is OMP_NUM_THREADS).
-pfsph_test(test_agreement LABEL agreement SOURCES test_agreement.cpp)
+# In instrumented builds (coverage, sanitizers: -O0) the tests run a subset of their work
+# (PFSPH_INSTRUMENTED); the Release build runs all of it, at 1, 2 and 4 threads.
+pfsph_test(test_agreement LABEL agreement SOURCES test_agreement.cpp TIMEOUT 1200)
 set_tests_properties(test_agreement PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
 foreach(t 2 4)
   add_test(NAME test_agreement_${t}threads COMMAND test_agreement --log_level=test_suite --report_level=short)
-  set_tests_properties(test_agreement_${t}threads PROPERTIES LABELS agreement TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=${t})
+  set_tests_properties(test_agreement_${t}threads PROPERTIES LABELS agreement TIMEOUT 1200 ENVIRONMENT OMP_NUM_THREADS=${t})
 endforeach()

@@ -34,6 +34,26 @@ namespace {
 
 constexpr double kTol = 1e-12;
 
+// Coverage and sanitizer builds run at -O0: there the tests do a representative subset of the work
+// (fewer particles, effect sets that switch every term on and off, fewer steps). The Release build
+// runs everything, at 1, 2 and 4 threads.
+#ifdef PFSPH_INSTRUMENTED
+constexpr bool kInstrumented = true;
+#else
+constexpr bool kInstrumented = false;
+#endif
+
+/// The effect sets the force comparison runs: all 64, or (instrumented) none, the bulk set, the
+/// wall set, everything but gravity, and everything.
+std::vector<unsigned> effect_masks() {
+  if (!kInstrumented) {
+    std::vector<unsigned> all(64);
+    for (unsigned m = 0; m < 64; ++m) all[m] = m;
+    return all;
+  }
+  return {0, 7, 15, 47, 63};
+}
+
 using PairSet = std::set<std::pair<std::uint32_t, std::uint32_t>>;
 
 /// All interacting pairs (r^2 < h^2) by brute force, as input-index pairs (fluid-fluid and
@@ -315,13 +335,13 @@ BOOST_AUTO_TEST_CASE(record_gather_transposes_exactly) {
 
 BOOST_AUTO_TEST_CASE(random_open_box_with_solids) {
   const auto box = make_box(Vec3(-1, 0, 0), Vec3(5, 4.5, 3.5), {false, false, false});
-  const auto x = uniform(box, 2500, 1);
+  const auto x = uniform(box, kInstrumented ? 600 : 2500, 1);
   check_neighbours("random, open", box, x, kinds(x.size(), 0.3, 2));
 }
 
 BOOST_AUTO_TEST_CASE(perturbed_lattice_periodic) {
   model::Box box;
-  ParticleSet p = test::periodic_fluid(7, 0.3, 3, box);
+  ParticleSet p = test::periodic_fluid(kInstrumented ? 5 : 7, 0.3, 3, box);
   check_neighbours("fcc lattice, jittered, periodic", box, p.x, p.kind);
 }
 
@@ -332,7 +352,7 @@ BOOST_AUTO_TEST_CASE(clustered) {
   std::vector<Vec3> x;
   const Vec3 centres[] = {{0.2, 1, 1}, {3, 3, 5.9}, {5.5, 5.5, 0.1}, {3, 0.5, 3}};
   for (const auto& c : centres)
-    for (int k = 0; k < 400; ++k) {
+    for (int k = 0; k < (kInstrumented ? 100 : 400); ++k) {
       Vec3 y = c + Vec3(nd(rng), nd(rng), nd(rng));
       std::array<int, 3> im{};
       box.wrap(y, im);
@@ -343,12 +363,15 @@ BOOST_AUTO_TEST_CASE(clustered) {
 
 BOOST_AUTO_TEST_CASE(tiny_and_mixed_periodic_boxes) {
   // 2h is the smallest periodic axis allowed; 2.2h and 3.3h give one (minimum-image) cell, 3.4h and
-  // 4.5h three and four wrapping cells (cells >= h + skin = 1.1h). Odd and non-multiple-of-3
-  // column counts exercise the colour remainders.
-  for (double L : {2.0, 2.2, 3.3, 3.4, 4.5, 5.6})
+  // 4.5h three and four wrapping cells (cells >= h + skin = 1.1h), 8h seven. Odd and
+  // non-multiple-of-3 column counts exercise the colour remainders.
+  const std::vector<double> sides =
+      kInstrumented ? std::vector<double>{2.0, 2.2, 3.4, 4.5} : std::vector<double>{2.0, 2.2, 3.3, 3.4, 4.5, 5.6, 8.0};
+  for (double L : sides)
     for (std::array<bool, 3> per : {std::array<bool, 3>{true, true, true}, {true, false, true}, {false, true, false}}) {
       const auto box = make_box(Vec3(0, 0, 0), Vec3(L, L * 1.1, L * 0.95), per);
-      const auto x = uniform(box, static_cast<std::size_t>(30 * L * L * L), static_cast<unsigned>(L * 10));
+      const double per_volume = kInstrumented ? 6.0 : 30.0;
+      const auto x = uniform(box, static_cast<std::size_t>(per_volume * L * L * L), static_cast<unsigned>(L * 10));
       std::ostringstream what;
       what << "L = " << L << ", periodic " << per[0] << per[1] << per[2];
       check_neighbours(what.str(), box, x, kinds(x.size(), 0.25, 6));
@@ -408,10 +431,12 @@ BOOST_AUTO_TEST_SUITE(forces)
 BOOST_AUTO_TEST_CASE(every_effect_combination_matches_the_reference) {
   const int threads = omp_get_max_threads();
   BOOST_TEST_MESSAGE("optimised backend on " << threads << " thread(s) (OMP_NUM_THREADS)");
-  for (const Case& cs : cases()) {
+  const std::size_t ncases = kInstrumented ? 2 : cases().size();
+  for (std::size_t c = 0; c < ncases; ++c) {
+    const Case& cs = cases()[c];
     OptimizedBackend opt(threads);  // one backend across all sets: its lists are reused
     Compared worst;
-    for (unsigned mask = 0; mask < 64; ++mask) {
+    for (unsigned mask : effect_masks()) {
       const model::EffectSet eff(static_cast<std::uint8_t>(mask));
       const Compared c = compare_state(cs, eff, opt);
       BOOST_TEST(c.pairs_equal, cs.name << ", " << eff.to_string() << ": pair counts differ");
@@ -420,8 +445,8 @@ BOOST_AUTO_TEST_CASE(every_effect_combination_matches_the_reference) {
       worst.worst_rho = std::max(worst.worst_rho, c.worst_rho);
     }
     BOOST_TEST_MESSAGE(cs.name << ": worst |a_opt - a_ref| = " << worst.worst_a << " x tolerance, worst rho "
-                               << worst.worst_rho << " x tolerance, over 64 effect sets; lists built "
-                               << opt.pair_finder().builds() << " time(s)");
+                               << worst.worst_rho << " x tolerance, over " << effect_masks().size()
+                               << " effect sets; lists built " << opt.pair_finder().builds() << " time(s)");
     BOOST_TEST(opt.pair_finder().builds() == 1u);
   }
 }
@@ -513,6 +538,7 @@ BOOST_AUTO_TEST_CASE(drop_on_plate_200_steps_both_backends) {
   // its initial state, exp(lambda t). The bound: 1e-9 h in position after 200 steps, seven orders
   // below the particle spacing (0.3 h) and far below any discretisation error; a wrong pair term
   // gives differences of order 1e-4 h within a few steps.
+  const int steps = kInstrumented ? 8 : 200;
   Case cs = scene_case("drop on plate, 200 steps", "tests/data/wall-drop.toml", {"run.steps=200"});
   Simulation a(cs.cfg, cs.p, std::make_unique<ReferenceBackend>());
   Simulation b(cs.cfg, cs.p, std::make_unique<OptimizedBackend>(omp_get_max_threads()));
@@ -520,7 +546,7 @@ BOOST_AUTO_TEST_CASE(drop_on_plate_200_steps_both_backends) {
   b.initialize();
   std::ostringstream table;
   double worst = 0.0;
-  for (int k = 1; k <= 200; ++k) {
+  for (int k = 1; k <= steps; ++k) {
     a.step();
     b.step();
     double dx = 0.0, dv = 0.0;
@@ -536,9 +562,9 @@ BOOST_AUTO_TEST_CASE(drop_on_plate_200_steps_both_backends) {
   const auto& f = dynamic_cast<const OptimizedBackend&>(b.backend()).pair_finder();
   BOOST_TEST_MESSAGE("reference vs optimised, " << cs.p.size() << " particles, dt = " << b.dt() << ":\n"
                                                 << table.str() << "  neighbour lists built " << f.builds()
-                                                << " times in 201 force passes");
+                                                << " times in " << steps + 1 << " force passes");
   BOOST_TEST(worst < 1e-9);
-  BOOST_TEST(f.builds() < 201u);  // the skin lets lists be reused
+  BOOST_TEST(f.builds() < static_cast<std::uint64_t>(steps + 1));  // the skin lets lists be reused
 }
 
 BOOST_AUTO_TEST_CASE(bit_identical_for_1_2_and_4_threads) {
@@ -548,7 +574,8 @@ BOOST_AUTO_TEST_CASE(bit_identical_for_1_2_and_4_threads) {
                           "physics.effects=[\"pressure\", \"viscosity\", "
                           "\"cohesion\", \"adhesion\", \"gravity\", \"noise\"]"});
     std::vector<ParticleSet> out;
-    for (int t : {1, 2, 4}) out.push_back(run_steps(cs, std::make_unique<OptimizedBackend>(t), 60));
+    for (int t : {1, 2, 4})
+      out.push_back(run_steps(cs, std::make_unique<OptimizedBackend>(t), kInstrumented ? 12 : 60));
     for (std::size_t k = 1; k < out.size(); ++k) {
       BOOST_TEST((out[k].x == out[0].x), file << ": positions differ between 1 and " << (k == 1 ? 2 : 4) << " threads");
       BOOST_TEST((out[k].v == out[0].v), file << ": velocities differ");
