@@ -146,9 +146,12 @@ Result run(const Options& o) {
     r.t_copy = (tm.load - tm0.load + tm.store - tm0.store) / calls;
   }
   const std::size_t n = sim.particles().size();
-  // ParticleSet (id 4, kind 1, x v a 72, rho P 16, image 12) + ForceOutput (rho P a virial epot 72)
-  // + predicted velocities (24), per particle.
-  r.simulation_bytes = static_cast<double>(n) * (4 + 1 + 72 + 16 + 12 + 72 + 24);
+  // What the time loop holds per particle: the particle set (id, kind, x, v, a, rho, P, image), the
+  // force output (rho, P, a, virial, epot) and the predicted velocities.
+  constexpr std::size_t particle =
+      sizeof(std::uint32_t) + sizeof(Kind) + 3 * sizeof(Vec3) + 2 * sizeof(double) + sizeof(std::array<int, 3>);
+  constexpr std::size_t forces = 3 * sizeof(double) + 2 * sizeof(Vec3);
+  r.simulation_bytes = static_cast<double>(n * (particle + forces + sizeof(Vec3)));
   r.peak_rss_bytes = peak_rss_bytes();
   std::ostringstream label;
   if (o.label.empty()) {

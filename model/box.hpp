@@ -6,6 +6,7 @@
 #pragma once
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -78,6 +79,21 @@ struct Box {
       if (periodic[k]) u[k] += image[k] * (hi[k] - lo[k]);
     return u;
   }
+};
+
+/// The minimum image of coordinate differences of positions that are wrapped into the box, axis by
+/// axis and branch-free, for vectorised pair loops: |d| < L, so one shift is exact and equals
+/// Box::displacement (half = +inf on an open axis: never shifts). Plain numbers, so a loop can keep
+/// a private copy.
+struct MinimumImage {
+  double half[3], L[3];
+  explicit MinimumImage(const Box& box) {
+    for (int k = 0; k < 3; ++k) {
+      L[k] = box.hi[k] - box.lo[k];
+      half[k] = box.periodic[k] ? 0.5 * L[k] : std::numeric_limits<double>::infinity();
+    }
+  }
+  double operator()(double d, int k) const { return d > half[k] ? d - L[k] : (d < -half[k] ? d + L[k] : d); }
 };
 
 }  // namespace pfsph::model

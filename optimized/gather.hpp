@@ -16,68 +16,73 @@
 
 namespace pfsph::opt {
 
+#if defined(__AVX512F__)
+namespace detail {
+
+/// 128-bit lanes 0,2 (imm 0x88) or 1,3 (imm 0xDD) of a, then of b. (The maskz forms with a full mask
+/// throughout: GCC 12 warns about the undefined source operand of the plain ones.)
+template <int Imm>
+inline __m512d lanes(__m512d a, __m512d b) {
+  return _mm512_maskz_shuffle_f64x2(0xFF, a, b, Imm);
+}
+
+/// The 8 records loaded and interleaved in pairs: t[2k] = (r_2k[0] r_2k+1[0] | r_2k[2] r_2k+1[2] | ...),
+/// t[2k+1] the same with the odd fields; the first stage of both transposes below.
+inline void load_interleaved(const double* records, const std::uint32_t* idx, __m512d (&t)[8]) {
+  for (int k = 0; k < 4; ++k) {
+    const __m512d a = _mm512_load_pd(records + 8 * static_cast<std::size_t>(idx[2 * k]));
+    const __m512d b = _mm512_load_pd(records + 8 * static_cast<std::size_t>(idx[2 * k + 1]));
+    t[2 * k] = _mm512_maskz_unpacklo_pd(0xFF, a, b);
+    t[2 * k + 1] = _mm512_maskz_unpackhi_pd(0xFF, a, b);
+  }
+}
+
+}  // namespace detail
+#endif
+
+/// The plain definition (and the fallback without AVX-512): T[f][l] = records[idx[l] * 8 + f].
+template <int Fields>
+inline void gather_fields(const double* records, const std::uint32_t* idx, double (&T)[Fields][8]) {
+  for (int l = 0; l < 8; ++l)
+    for (int f = 0; f < Fields; ++f) T[f][l] = records[8 * static_cast<std::size_t>(idx[l]) + f];
+}
+
 /// T[f][l] = records[idx[l] * 8 + f] for f, l in 0..7. records must be 64-byte aligned.
 inline void gather_transpose8(const double* records, const std::uint32_t* idx, double (&T)[8][8]) {
 #if defined(__AVX512F__)
-  const __m512d r0 = _mm512_load_pd(records + 8 * static_cast<std::size_t>(idx[0]));
-  const __m512d r1 = _mm512_load_pd(records + 8 * static_cast<std::size_t>(idx[1]));
-  const __m512d r2 = _mm512_load_pd(records + 8 * static_cast<std::size_t>(idx[2]));
-  const __m512d r3 = _mm512_load_pd(records + 8 * static_cast<std::size_t>(idx[3]));
-  const __m512d r4 = _mm512_load_pd(records + 8 * static_cast<std::size_t>(idx[4]));
-  const __m512d r5 = _mm512_load_pd(records + 8 * static_cast<std::size_t>(idx[5]));
-  const __m512d r6 = _mm512_load_pd(records + 8 * static_cast<std::size_t>(idx[6]));
-  const __m512d r7 = _mm512_load_pd(records + 8 * static_cast<std::size_t>(idx[7]));
-  // Pairs of rows interleaved: t0 = (r0[0] r1[0] | r0[2] r1[2] | r0[4] r1[4] | r0[6] r1[6]), ...
-  // (maskz forms with a full mask throughout: GCC 12 warns about the undefined source of the plain ones)
-  const __m512d t0 = _mm512_maskz_unpacklo_pd(0xFF, r0, r1), t1 = _mm512_maskz_unpackhi_pd(0xFF, r0, r1);
-  const __m512d t2 = _mm512_maskz_unpacklo_pd(0xFF, r2, r3), t3 = _mm512_maskz_unpackhi_pd(0xFF, r2, r3);
-  const __m512d t4 = _mm512_maskz_unpacklo_pd(0xFF, r4, r5), t5 = _mm512_maskz_unpackhi_pd(0xFF, r4, r5);
-  const __m512d t6 = _mm512_maskz_unpacklo_pd(0xFF, r6, r7), t7 = _mm512_maskz_unpackhi_pd(0xFF, r6, r7);
-  // 128-bit lanes 0,2 (0x88) or 1,3 (0xDD) of a, then of b.
-  const __m512d u0 = _mm512_maskz_shuffle_f64x2(0xFF, t0, t2, 0x88),
-                u1 = _mm512_maskz_shuffle_f64x2(0xFF, t0, t2, 0xDD);
-  const __m512d u2 = _mm512_maskz_shuffle_f64x2(0xFF, t1, t3, 0x88),
-                u3 = _mm512_maskz_shuffle_f64x2(0xFF, t1, t3, 0xDD);
-  const __m512d u4 = _mm512_maskz_shuffle_f64x2(0xFF, t4, t6, 0x88),
-                u5 = _mm512_maskz_shuffle_f64x2(0xFF, t4, t6, 0xDD);
-  const __m512d u6 = _mm512_maskz_shuffle_f64x2(0xFF, t5, t7, 0x88),
-                u7 = _mm512_maskz_shuffle_f64x2(0xFF, t5, t7, 0xDD);
-  _mm512_store_pd(T[0], _mm512_maskz_shuffle_f64x2(0xFF, u0, u4, 0x88));
-  _mm512_store_pd(T[4], _mm512_maskz_shuffle_f64x2(0xFF, u0, u4, 0xDD));
-  _mm512_store_pd(T[2], _mm512_maskz_shuffle_f64x2(0xFF, u1, u5, 0x88));
-  _mm512_store_pd(T[6], _mm512_maskz_shuffle_f64x2(0xFF, u1, u5, 0xDD));
-  _mm512_store_pd(T[1], _mm512_maskz_shuffle_f64x2(0xFF, u2, u6, 0x88));
-  _mm512_store_pd(T[5], _mm512_maskz_shuffle_f64x2(0xFF, u2, u6, 0xDD));
-  _mm512_store_pd(T[3], _mm512_maskz_shuffle_f64x2(0xFF, u3, u7, 0x88));
-  _mm512_store_pd(T[7], _mm512_maskz_shuffle_f64x2(0xFF, u3, u7, 0xDD));
+  using detail::lanes;
+  __m512d t[8];
+  detail::load_interleaved(records, idx, t);
+  const __m512d u0 = lanes<0x88>(t[0], t[2]), u1 = lanes<0xDD>(t[0], t[2]);
+  const __m512d u2 = lanes<0x88>(t[1], t[3]), u3 = lanes<0xDD>(t[1], t[3]);
+  const __m512d u4 = lanes<0x88>(t[4], t[6]), u5 = lanes<0xDD>(t[4], t[6]);
+  const __m512d u6 = lanes<0x88>(t[5], t[7]), u7 = lanes<0xDD>(t[5], t[7]);
+  _mm512_store_pd(T[0], lanes<0x88>(u0, u4));
+  _mm512_store_pd(T[4], lanes<0xDD>(u0, u4));
+  _mm512_store_pd(T[2], lanes<0x88>(u1, u5));
+  _mm512_store_pd(T[6], lanes<0xDD>(u1, u5));
+  _mm512_store_pd(T[1], lanes<0x88>(u2, u6));
+  _mm512_store_pd(T[5], lanes<0xDD>(u2, u6));
+  _mm512_store_pd(T[3], lanes<0x88>(u3, u7));
+  _mm512_store_pd(T[7], lanes<0xDD>(u3, u7));
 #else
-  for (int l = 0; l < 8; ++l)
-    for (int f = 0; f < 8; ++f) T[f][l] = records[8 * static_cast<std::size_t>(idx[l]) + f];
+  gather_fields<8>(records, idx, T);
 #endif
 }
 
-/// The first three fields only (positions, for the density pass): T[f][l] = records[idx[l] * 8 + f]
-/// for f in 0..2; 17 shuffles instead of 24.
+/// The first three fields only (positions, for the density pass); 17 shuffles instead of 24.
 inline void gather_transpose3(const double* records, const std::uint32_t* idx, double (&T)[3][8]) {
 #if defined(__AVX512F__)
-  __m512d r[8];
-  for (int l = 0; l < 8; ++l) r[l] = _mm512_load_pd(records + 8 * static_cast<std::size_t>(idx[l]));
-  const __m512d t0 = _mm512_maskz_unpacklo_pd(0xFF, r[0], r[1]), t1 = _mm512_maskz_unpackhi_pd(0xFF, r[0], r[1]);
-  const __m512d t2 = _mm512_maskz_unpacklo_pd(0xFF, r[2], r[3]), t3 = _mm512_maskz_unpackhi_pd(0xFF, r[2], r[3]);
-  const __m512d t4 = _mm512_maskz_unpacklo_pd(0xFF, r[4], r[5]), t5 = _mm512_maskz_unpackhi_pd(0xFF, r[4], r[5]);
-  const __m512d t6 = _mm512_maskz_unpacklo_pd(0xFF, r[6], r[7]), t7 = _mm512_maskz_unpackhi_pd(0xFF, r[6], r[7]);
-  const __m512d u0 = _mm512_maskz_shuffle_f64x2(0xFF, t0, t2, 0x88),
-                u1 = _mm512_maskz_shuffle_f64x2(0xFF, t0, t2, 0xDD);
-  const __m512d u2 = _mm512_maskz_shuffle_f64x2(0xFF, t1, t3, 0x88);
-  const __m512d u4 = _mm512_maskz_shuffle_f64x2(0xFF, t4, t6, 0x88),
-                u5 = _mm512_maskz_shuffle_f64x2(0xFF, t4, t6, 0xDD);
-  const __m512d u6 = _mm512_maskz_shuffle_f64x2(0xFF, t5, t7, 0x88);
-  _mm512_store_pd(T[0], _mm512_maskz_shuffle_f64x2(0xFF, u0, u4, 0x88));
-  _mm512_store_pd(T[1], _mm512_maskz_shuffle_f64x2(0xFF, u2, u6, 0x88));
-  _mm512_store_pd(T[2], _mm512_maskz_shuffle_f64x2(0xFF, u1, u5, 0x88));
+  using detail::lanes;
+  __m512d t[8];
+  detail::load_interleaved(records, idx, t);
+  const __m512d u0 = lanes<0x88>(t[0], t[2]), u1 = lanes<0xDD>(t[0], t[2]), u2 = lanes<0x88>(t[1], t[3]);
+  const __m512d u4 = lanes<0x88>(t[4], t[6]), u5 = lanes<0xDD>(t[4], t[6]), u6 = lanes<0x88>(t[5], t[7]);
+  _mm512_store_pd(T[0], lanes<0x88>(u0, u4));
+  _mm512_store_pd(T[1], lanes<0x88>(u2, u6));
+  _mm512_store_pd(T[2], lanes<0x88>(u1, u5));
 #else
-  for (int l = 0; l < 8; ++l)
-    for (int f = 0; f < 3; ++f) T[f][l] = records[8 * static_cast<std::size_t>(idx[l]) + f];
+  gather_fields<3>(records, idx, T);
 #endif
 }
 

@@ -15,29 +15,15 @@ namespace pfsph {
 
 namespace {
 
-/// Minimum image of one coordinate difference of two wrapped positions (|d| < L, so one shift is
-/// exact and equals model::Box::displacement). half = +inf on an open axis: never shifts.
-inline double min_image(double d, double half, double L) { return d > half ? d - L : (d < -half ? d + L : d); }
-
 static_assert(sizeof(OptimizedBackend::Neighbour) == 64, "a neighbour record is one cache line of 8 doubles");
 enum Field { kX = 0, kY, kZ, kPf, kVx, kVy, kVz, kRho };  // the record's layout, as gather_transpose8 sees it
-
-struct Image {
-  double half[3], L[3];
-  explicit Image(const model::Box& box) {
-    for (int k = 0; k < 3; ++k) {
-      L[k] = box.hi[k] - box.lo[k];
-      half[k] = box.periodic[k] ? 0.5 * L[k] : std::numeric_limits<double>::infinity();
-    }
-  }
-};
 
 /// Thread-local scratch for one particle's list: the vectorised pair loop writes each pair's force,
 /// virial and energy here, and a serial loop hands them to the neighbours in list order.
 struct Scratch {
-  std::vector<double> dx, dy, dz, fx, fy, fz, pot;
+  std::vector<double> fx, fy, fz, vx, vy, vz, pot;  // force, virial r_ij (x) m f_ij, energy
   void resize(std::size_t n) {
-    for (auto* v : {&dx, &dy, &dz, &fx, &fy, &fz, &pot}) v->assign(n, 0.0);
+    for (auto* v : {&fx, &fy, &fz, &vx, &vy, &vz, &pot}) v->assign(n, 0.0);
   }
 };
 
@@ -66,7 +52,7 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
   const std::size_t nf = finder_.fluid_count();
   const double h = in.pair.kernel.h(), h2 = h * h, m = in.pair.mass;
   const double self = m * in.pair.kernel.W(0.0);
-  const Image im(in.box);
+  const model::MinimumImage im(in.box);
   const model::QuinticKernel kernel = in.pair.kernel;
   const OptimizedBackend::Neighbour* F = fluid_.data();
   const OptimizedBackend::Neighbour* S = solid_.data();
@@ -84,7 +70,7 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
     // Private copies of the loop's constants: shared variables reach an OpenMP region through
     // pointers, and loads through pointers keep the compiler from vectorising the loop.
     const model::QuinticKernel kern = kernel;
-    const Image img = im;
+    const model::MinimumImage img = im;
     const double h2_ = h2, m_ = m;
     const double self_ = self;
     std::vector<double> wbuf(finder_.max_list_length() + B);
@@ -109,9 +95,9 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
               opt::gather_transpose3(Q, L + k0, T);
 #pragma omp simd
               for (std::size_t l = 0; l < B; ++l) {
-                const double dx = min_image(px - T[kX][l], img.half[0], img.L[0]);
-                const double dy = min_image(py - T[kY][l], img.half[1], img.L[1]);
-                const double dz = min_image(pz - T[kZ][l], img.half[2], img.L[2]);
+                const double dx = img(px - T[kX][l], 0);
+                const double dy = img(py - T[kY][l], 1);
+                const double dz = img(pz - T[kZ][l], 2);
                 const double r2 = dx * dx + dy * dy + dz * dz;
                 const double wk = r2 < h2_ ? m_ * kern.W(std::sqrt(r2)) : 0.0;  // eq. (4)
                 w[k0 + l] = wk;
@@ -166,7 +152,7 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
   constexpr model::StaticEffects<Mask> eff{};
   const model::PairContext& ctx_ref = in.pair;
   const double h = ctx_ref.kernel.h(), h2 = h * h, m = ctx_ref.mass;
-  const Image im(in.box);
+  const model::MinimumImage im(in.box);
   const OptimizedBackend::Neighbour* F = fluid_.data();
   const OptimizedBackend::Neighbour* S = solid_.data();
   Accumulator* acc = acc_.data();
@@ -176,13 +162,13 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
   {
     // Private copies of the loop's constants (see density_pass).
     const model::PairContext ctx = ctx_ref;
-    const Image img = im;
+    const model::MinimumImage img = im;
     const double h2_ = h2, m_ = m;
     (void)m_;  // used by the diagnostics only
     Scratch t;
     t.resize(finder_.max_list_length() + B);
     double *fxs = t.fx.data(), *fys = t.fy.data(), *fzs = t.fz.data(), *pots = t.pot.data();
-    double *vxs = t.dx.data(), *vys = t.dy.data(), *vzs = t.dz.data();
+    double *vxs = t.vx.data(), *vys = t.vy.data(), *vzs = t.vz.data();
     std::vector<double> nx, ny, nz;
     if constexpr (eff.noise()) {
       nx.assign(finder_.max_list_length() + B, 0.0);
@@ -210,9 +196,7 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
                 nx[k] = ny[k] = nz[k] = 0.0;
                 if (k >= len) continue;
                 const double* q = Q + 8 * static_cast<std::size_t>(L[k]);
-                const Vec3 rij(min_image(px - q[kX], img.half[0], img.L[0]),
-                               min_image(py - q[kY], img.half[1], img.L[1]),
-                               min_image(pz - q[kZ], img.half[2], img.L[2]));
+                const Vec3 rij(img(px - q[kX], 0), img(py - q[kY], 1), img(pz - q[kZ], 2));
                 const double r2 = rij.squaredNorm();
                 if (!(r2 < h2_)) continue;
                 const Vec3 f = model::pair_noise(ctx, rij, std::sqrt(r2), prho, q[kRho], id_i,
@@ -230,9 +214,9 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
 #pragma omp simd
               for (std::size_t l = 0; l < B; ++l) {
                 const std::size_t k = k0 + l;
-                const double dx = min_image(px - T[kX][l], img.half[0], img.L[0]);
-                const double dy = min_image(py - T[kY][l], img.half[1], img.L[1]);
-                const double dz = min_image(pz - T[kZ][l], img.half[2], img.L[2]);
+                const double dx = img(px - T[kX][l], 0);
+                const double dy = img(py - T[kY][l], 1);
+                const double dz = img(pz - T[kZ][l], 2);
                 const double r2 = dx * dx + dy * dy + dz * dz;
                 const bool inside = r2 < h2_;
                 const double r = std::sqrt(r2);

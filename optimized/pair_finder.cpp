@@ -36,12 +36,11 @@ int axis_colour(int c, int n, int period, bool wrap) {
   return c % period;
 }
 
-/// The cut of a list build: minimum-image half lengths (+inf on open axes), box lengths, (h+skin)^2.
+/// The cut of a list build: the minimum image and (h + skin)^2.
 struct Cut {
-  double hl[3], L[3], cut2;
+  model::MinimumImage image;
+  double cut2;
 };
-
-inline double min_image(double d, double hl, double L) { return d > hl ? d - L : (d < -hl ? d + L : d); }
 
 /// The candidates j in [b, e) of (X, Y, Z) within the cut of (xi, yi, zi): appended to out[c...]
 /// when out is given, and the new count returned. Counting and filling call this one function, so
@@ -62,9 +61,9 @@ inline std::size_t scan(const Cut& k, double xi, double yi, double zi, const dou
   };
   for (std::uint64_t j = b; j < e; j += 8) {
     const __mmask8 valid = e - j >= 8 ? __mmask8(0xFF) : static_cast<__mmask8>((1u << (e - j)) - 1u);
-    const __m512d dx = axis(px, X + j, valid, k.hl[0], k.L[0]);
-    const __m512d dy = axis(py, Y + j, valid, k.hl[1], k.L[1]);
-    const __m512d dz = axis(pz, Z + j, valid, k.hl[2], k.L[2]);
+    const __m512d dx = axis(px, X + j, valid, k.image.half[0], k.image.L[0]);
+    const __m512d dy = axis(py, Y + j, valid, k.image.half[1], k.image.L[1]);
+    const __m512d dz = axis(pz, Z + j, valid, k.image.half[2], k.image.L[2]);
     const __m512d r2 =
         _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
     const __mmask8 in = _mm512_cmp_pd_mask(r2, cut2, _CMP_LT_OQ) & valid;
@@ -76,8 +75,7 @@ inline std::size_t scan(const Cut& k, double xi, double yi, double zi, const dou
   }
 #else
   for (std::uint64_t j = b; j < e; ++j) {
-    const double dx = min_image(xi - X[j], k.hl[0], k.L[0]), dy = min_image(yi - Y[j], k.hl[1], k.L[1]),
-                 dz = min_image(zi - Z[j], k.hl[2], k.L[2]);
+    const double dx = k.image(xi - X[j], 0), dy = k.image(yi - Y[j], 1), dz = k.image(zi - Z[j], 2);
     const bool in = (dx * dx + dy * dy) + dz * dz < k.cut2;
     if (out && in) out[c] = static_cast<std::uint32_t>(j);
     c += in;
@@ -230,12 +228,7 @@ void PairFinder::build(const model::Box& box, double h, double skin, std::span<c
     return true;
   };
   const double cut2 = cut * cut;
-  double half_len[3], len[3];
-  for (int d = 0; d < 3; ++d) {
-    len[d] = box.hi[d] - box.lo[d];
-    half_len[d] = box.periodic[d] ? 0.5 * len[d] : std::numeric_limits<double>::infinity();
-  }
-  const Cut cutoff{{half_len[0], half_len[1], half_len[2]}, {len[0], len[1], len[2]}, cut2};
+  const Cut cutoff{model::MinimumImage(box), cut2};
 
   // Two passes over the candidates, count then fill, so the lists are built in place (no copy).
   ff_offset_.assign(nf + 1, 0);

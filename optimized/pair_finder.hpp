@@ -88,13 +88,9 @@ class PairFinder {
   using Column = std::array<std::uint32_t, 2>;
   const std::vector<std::vector<Column>>& phases() const { return phases_; }
 
-  const std::array<GridAxis, 3>& axes() const { return axis_; }
-  /// The axes in key order: order()[0] = A (slowest), [1] = B, [2] = C (fastest).
-  const std::array<int, 3>& order() const { return order_; }
   std::uint64_t builds() const { return builds_; }
   /// The positions (input order) of the last build.
   const std::vector<Vec3>& anchor() const { return x_at_build_; }
-  double skin() const { return skin_; }
   /// Bytes held by the lists, offsets and grid (for the memory report).
   std::size_t bytes() const;
 

@@ -331,6 +331,10 @@ BOOST_AUTO_TEST_CASE(record_gather_transposes_exactly) {
     for (int f = 0; f < 8; ++f) BOOST_TEST(T[f][l] == r[f]);
     for (int f = 0; f < 3; ++f) BOOST_TEST(T3[f][l] == r[f]);
   }
+  alignas(64) double P[8][8];  // the plain definition, which the build without AVX-512 uses
+  opt::gather_fields<8>(base, idx, P);
+  for (int f = 0; f < 8; ++f)
+    for (int l = 0; l < 8; ++l) BOOST_TEST(P[f][l] == T[f][l]);
 }
 
 BOOST_AUTO_TEST_CASE(random_open_box_with_solids) {

@@ -12,7 +12,6 @@ import json
 import math
 import os
 import re
-import statistics
 import sys
 
 import matplotlib
@@ -36,11 +35,6 @@ def load(path):
 def pick(rows, **kw):
     out = [r for r in rows if all(r.get(k) == v for k, v in kw.items())]
     return out
-
-
-def one(rows, **kw):
-    m = pick(rows, **kw)
-    return m[0] if m else None
 
 
 def ms(t):
@@ -375,14 +369,14 @@ def main():
         w("  processes one after another spatially distant (3 columns apart), so each column fetches its")
         w("  neighbourhood afresh from L3 or memory, while at small N everything stays in L2. Grouping")
         w("  pairs of adjacent columns into blocks coloured as a whole (still independent of the thread")
-        w("  count) was tried and changed nothing measurable (3 A/B runs within their noise), which")
+        w("  count) was tried and not kept: it changed nothing beyond the run-to-run noise, which")
         w("  weakens that explanation; prefetching the records of the next list block is the next thing")
         w("  to try.")
     w("- The gathers. Neighbours j are scattered through memory, so every block of 8 list entries loads")
     w("  8 records; element-wise gathers (what the compiler emits for a field of a struct) cost 8 loads")
     w("  and 8 inserts per field. Loading whole 64-byte records and transposing them with 24 shuffles")
-    w("  (optimized/gather.hpp) cut the force pass by a fifth; the density pass needs 3 of the 8 fields")
-    w("  and gains less.")
+    w("  (optimized/gather.hpp) takes a third of those instructions; the density pass needs 3 of the 8")
+    w("  fields (17 shuffles) and gains less.")
     w("- Newton's third law is applied by a serial loop over the list (the −f_ij to each j): it keeps")
     w("  the sums in a fixed order (bit-identical results for any thread count, no atomics) but costs")
     w("  3 loads, 3 adds and 3 stores per entry that the vector units do not share.")
