@@ -15,7 +15,11 @@ Observables measure(const ParticleSet& p, const ForceOutput& f, const model::Box
   o.front = -std::numeric_limits<double>::infinity();
   Vec3 msum = Vec3::Zero();
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!p.is_fluid(i)) continue;
+    if (!p.is_fluid(i)) {
+      // walls with their own density (wall_pressure = summed) hold internal energy too
+      if (f.rho.size() == p.size() && f.rho[i] > 0.0) o.internal += mass * eos.internal_energy(f.rho[i]);
+      continue;
+    }
     ++o.fluid;
     const Vec3 xu = box.unwrapped(p.x[i], p.image[i]);
     const double v2 = p.v[i].squaredNorm();

@@ -13,7 +13,7 @@ namespace pfsph {
 /// One row of the time series.
 struct Observables {
   double kinetic = 0.0;        ///< sum over fluid of m v^2 / 2
-  double internal = 0.0;       ///< sum over fluid of m u(rho) (EOS internal energy)
+  double internal = 0.0;       ///< sum over fluid (and walls with their own density) of m u(rho) (EOS internal energy)
   double interaction = 0.0;    ///< pair potential of the interaction force, s Phi(r) per pair
   double gravitational = 0.0;  ///< -sum m g . x (unwrapped); 0 without gravity
   double total = 0.0;          ///< the sum of the four

@@ -57,9 +57,9 @@ struct PairCoefficients {
   double radial = 0.0, velocity = 0.0;
 };
 
-/// The two scalars for 0 < r < h. pf_i, pf_j: pressure_factor of each side (pf_j, rho_j are ignored
-/// for a solid j, which mirrors i). Plain scalars in and out, no branches but selects, so that the
-/// optimised backend's pair loop vectorises with this very function inlined.
+/// The two scalars for 0 < r < h. pf_i, pf_j: pressure_factor of each side (for a solid j, rho_j
+/// is ignored (the viscous term mirrors i) and pf_j is used only with wall_pressure = summed). Plain scalars in and
+/// out, no branches but selects, so that the optimised backend's pair loop vectorises with this very function inlined.
 template <class E>
 inline PairCoefficients pair_coefficients(const E& eff, const PairContext& c, double r, double rho_i, double pf_i,
                                           double rho_j, double pf_j, bool j_solid) {
@@ -69,7 +69,7 @@ inline PairCoefficients pair_coefficients(const E& eff, const PairContext& c, do
   PairCoefficients k;
   if (j_solid) {  // wall mirror, model.md §8
     rho_j = rho_i;
-    pf_j = c.wall_pressure == WallPressure::conservative ? 0.0 : pf_i;
+    pf_j = c.wall_pressure == WallPressure::conservative ? 0.0 : c.wall_pressure == WallPressure::summed ? pf_j : pf_i;
   }
   if (eff.pressure()) k.radial -= m * (pf_i + pf_j) * dW_r;
   if (eff.viscosity()) k.velocity += m * (2.0 * c.mu) / (rho_i * rho_j) * dW_r;
@@ -107,7 +107,7 @@ template <class E>
 inline Vec3 pair_acceleration(const E& eff, const PairContext& c, const Vec3& rij, double r, const PairSide& i,
                               const PairSide& j, bool j_solid) {
   const PairCoefficients k = pair_coefficients(eff, c, r, i.rho, pressure_factor(i.P, i.rho), j.rho,
-                                               j_solid ? 0.0 : pressure_factor(j.P, j.rho), j_solid);
+                                               j.rho > 0.0 ? pressure_factor(j.P, j.rho) : 0.0, j_solid);
   Vec3 a = k.radial * rij + k.velocity * (i.v - j.v);
   if (eff.noise()) a += pair_noise(c, rij, r, i.rho, j.rho, i.id, j.id, j_solid);
   return a;

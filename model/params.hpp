@@ -27,15 +27,23 @@ inline const char* to_string(NoiseVariant v) { return v == NoiseVariant::consist
 ///  mirror:       P_j/rho_j^2 := P_i/rho_i^2 (the specification's default: the wall pushes back with
 ///                the fluid's own pressure, twice the gradient of the fluid's internal energy);
 ///  conservative: P_j/rho_j^2 := 0, i.e. exactly minus the gradient of sum_i m u(rho_i) with the
-///                walls counted in rho_i: fluid-wall pressure forces then conserve energy.
-enum class WallPressure { mirror, conservative };
+///                walls counted in rho_i: fluid-wall pressure forces then conserve energy;
+///  summed:       the wall particle has its own density, the kernel sum over its fluid and solid
+///                neighbours (eq. 4), and pressure P_j = P(rho_j) from the EOS: the pair term is the
+///                ordinary symmetric one, the gradient of sum over fluid AND wall particles of
+///                m u(rho): energy-conserving with the wall's internal energy counted, and a wall
+///                that pushes back where fluid crowds into it.
+enum class WallPressure { mirror, conservative, summed };
 
 inline WallPressure parse_wall_pressure(const std::string& s) {
   if (s == "mirror") return WallPressure::mirror;
   if (s == "conservative") return WallPressure::conservative;
-  throw std::invalid_argument("unknown wall pressure '" + s + "' (expected 'mirror' or 'conservative')");
+  if (s == "summed") return WallPressure::summed;
+  throw std::invalid_argument("unknown wall pressure '" + s + "' (expected 'mirror', 'conservative' or 'summed')");
 }
-inline const char* to_string(WallPressure w) { return w == WallPressure::mirror ? "mirror" : "conservative"; }
+inline const char* to_string(WallPressure w) {
+  return w == WallPressure::mirror ? "mirror" : w == WallPressure::conservative ? "conservative" : "summed";
+}
 
 struct ModelParams {
   double h = 1.0;     ///< kernel support (fixed at 1 in this model, §1)

@@ -1,5 +1,7 @@
 #include "optimized/optimized_backend.hpp"
 
+#include <algorithm>
+
 #include "optimized/gather.hpp"
 
 #include <omp.h>
@@ -143,6 +145,89 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
     msg << "particles " << a << " and " << b << " are at the same position (" << F[bad_i].x << " " << F[bad_i].y << " "
         << F[bad_i].z << "): a pair at r = 0 has no direction";
     throw std::runtime_error(msg.str());
+  }
+}
+
+void OptimizedBackend::solid_density(const ForceInput& in) {
+  const std::size_t nf = finder_.fluid_count(), ns = finder_.solid_count();
+  const double h = in.pair.kernel.h(), h2 = h * h, m = in.pair.mass;
+  const model::MinimumImage img(in.box);
+  const model::QuinticKernel& kern = in.pair.kernel;
+  // Solid-solid part: walls move rigidly, so it changes only when the sorted order does (a list
+  // build). Found through a grid of cells >= h over the solids; periodic axes wrap, and a cell
+  // reached twice through the wrap of a short axis is visited once.
+  if (static_builds_ != finder_.builds() || solid_static_.size() != ns) {
+    solid_static_.assign(ns, 0.0);
+    Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+    for (std::size_t s = 0; s < ns; ++s) {
+      const Vec3 x(solid_[s].x, solid_[s].y, solid_[s].z);
+      lo = lo.cwiseMin(x);
+      hi = hi.cwiseMax(x);
+    }
+    std::array<long, 3> n{1, 1, 1};
+    std::array<double, 3> org{}, width{};
+    for (int d = 0; d < 3; ++d) {
+      const bool per = in.box.periodic[d];
+      org[d] = per ? in.box.lo[d] : lo[d];
+      const double L = per ? in.box.hi[d] - in.box.lo[d] : hi[d] - lo[d];
+      n[d] = std::max(1L, static_cast<long>(std::floor(L / h)));
+      width[d] = per ? L / static_cast<double>(n[d]) : std::max(h, L / static_cast<double>(n[d]));
+    }
+    auto cell_of = [&](std::size_t s, int d) {
+      const double x = d == 0 ? solid_[s].x : d == 1 ? solid_[s].y : solid_[s].z;
+      return std::clamp(static_cast<long>(std::floor((x - org[d]) / width[d])), 0L, n[d] - 1);
+    };
+    std::vector<std::vector<std::uint32_t>> cells(static_cast<std::size_t>(n[0] * n[1] * n[2]));
+    for (std::size_t s = 0; s < ns; ++s)
+      cells[static_cast<std::size_t>((cell_of(s, 0) * n[1] + cell_of(s, 1)) * n[2] + cell_of(s, 2))].push_back(
+          static_cast<std::uint32_t>(s));
+#pragma omp parallel for schedule(dynamic, 64) num_threads(threads_)
+    for (std::size_t s = 0; s < ns; ++s) {
+      const long c[3] = {cell_of(s, 0), cell_of(s, 1), cell_of(s, 2)};
+      std::vector<long> seen;
+      double rho = 0.0;
+      for (long a = -1; a <= 1; ++a)
+        for (long b = -1; b <= 1; ++b)
+          for (long e = -1; e <= 1; ++e) {
+            long q[3] = {c[0] + a, c[1] + b, c[2] + e};
+            bool out = false;
+            for (int d = 0; d < 3; ++d) {
+              if (in.box.periodic[d])
+                q[d] = ((q[d] % n[d]) + n[d]) % n[d];
+              else
+                out |= q[d] < 0 || q[d] >= n[d];
+            }
+            if (out) continue;
+            const long key = (q[0] * n[1] + q[1]) * n[2] + q[2];
+            if (std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
+            seen.push_back(key);
+            for (std::uint32_t t : cells[static_cast<std::size_t>(key)]) {
+              const double dx = img(solid_[s].x - solid_[t].x, 0), dy = img(solid_[s].y - solid_[t].y, 1),
+                           dz = img(solid_[s].z - solid_[t].z, 2);
+              const double r2 = dx * dx + dy * dy + dz * dz;
+              if (r2 < h2) rho += m * kern.W(std::sqrt(r2));  // includes t = s (self)
+            }
+          }
+      solid_static_[s] = rho;
+    }
+    static_builds_ = finder_.builds();
+  }
+  // Fluid part: every fluid-solid pair of the one-sided lists, serially in slot order (the lists
+  // are one-sided, so a solid's sum gathers from many columns; serial keeps it deterministic).
+  solid_rho_ = solid_static_;
+  for (std::size_t i = 0; i < nf; ++i) {
+    const opt::PairFinder::Span list = finder_.solid_neighbours(i);
+    for (std::size_t k = 0; k < list.len; ++k) {
+      const std::uint32_t s = list.entries[k];
+      const double dx = img(fluid_[i].x - solid_[s].x, 0), dy = img(fluid_[i].y - solid_[s].y, 1),
+                   dz = img(fluid_[i].z - solid_[s].z, 2);
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 < h2) solid_rho_[s] += m * kern.W(std::sqrt(r2));
+    }
+  }
+  for (std::size_t s = 0; s < ns; ++s) {
+    solid_[s].rho = solid_rho_[s];
+    solid_[s].pf = model::pressure_factor(in.eos.pressure(solid_rho_[s]), solid_rho_[s]);
   }
 }
 
@@ -349,6 +434,8 @@ void OptimizedBackend::compute(const ForceInput& in, ForceOutput& out) {
     fluid_[s].rho = rho;
     fluid_[s].pf = model::pressure_factor(P_[s], rho);
   }
+  const bool summed = in.pair.wall_pressure == model::WallPressure::summed;
+  if (summed) solid_density(in);
 
   // One dispatch per call from the run-time set to the loop compiled for it. Index: 2 * mask +
   // diagnostics; masks that differ only in gravity (added per particle) share one loop.
@@ -371,6 +458,11 @@ void OptimizedBackend::compute(const ForceInput& in, ForceOutput& out) {
       out.a[k] = out.virial[k] = Vec3::Zero();
     }
   }
+  if (summed)
+    for (std::size_t s = 0; s < ns; ++s) {
+      out.rho[si[s]] = solid_rho_[s];
+      out.P[si[s]] = in.eos.pressure(solid_rho_[s]);
+    }
   out.pairs = pairs_;
   out.solid_pairs = solid_pairs_;
   out.has_diagnostics = in.diagnostics;

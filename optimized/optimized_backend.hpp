@@ -58,6 +58,8 @@ class OptimizedBackend final : public Backend {
   template <std::uint8_t Mask, bool Diagnostics>
   void force_pass(const ForceInput& in);
   void density_pass(const ForceInput& in);
+  /// wall_pressure = summed: the walls' densities (fluid and solid neighbours, eq. 4) and pressures.
+  void solid_density(const ForceInput& in);
 
   int threads_;
   double skin_;
@@ -66,6 +68,8 @@ class OptimizedBackend final : public Backend {
   std::vector<std::uint32_t> fluid_id_, solid_id_;
   std::vector<Accumulator> acc_;
   std::vector<double> P_;
+  std::vector<double> solid_rho_, solid_static_;  // summed walls: density; its solid-solid part
+  std::uint64_t static_builds_ = ~0ull;           // finder build the static part belongs to
   std::uint64_t pairs_ = 0, solid_pairs_ = 0;
   Timings timings_;
   std::vector<Vec3> pending_anchor_;  // from a checkpoint: the next build uses these positions

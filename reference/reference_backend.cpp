@@ -12,9 +12,14 @@ void ReferenceBackend::compute(const ForceInput& in, ForceOutput& out) {
   const double m = in.pair.mass;
   out.resize(n);
 
-  // Density, eq. (4): rho_i = sum_j m W(r_ij), self and solid neighbours included.
+  // Density, eq. (4): rho_i = sum_j m W(r_ij), self and solid neighbours included. Wall particles
+  // get one too when the wall pressure is summed from their own neighbours (model/params.hpp).
+  const bool solid_density = in.pair.wall_pressure == model::WallPressure::summed;
   for (std::size_t i = 0; i < n; ++i) {
-    if (in.kind[i] != Kind::fluid) continue;
+    if (in.kind[i] != Kind::fluid && !solid_density) {
+      out.rho[i] = out.P[i] = 0.0;
+      continue;
+    }
     double rho = 0.0;
     for (std::size_t j = 0; j < n; ++j) {
       const Vec3 rij = in.box.displacement(in.x[i], in.x[j]);

@@ -215,6 +215,11 @@ std::vector<Case>& cases() {
       if (!m.p.is_fluid(i)) m.p.v[i] = Vec3(0.01, -0.005, 0.0);
     m.name = "drop on a moving plate";
     v.push_back(std::move(m));
+    // walls with their own summed density and pressure (wall_pressure = summed)
+    v.push_back(scene_case("drop on plate, periodic x y, summed wall", "tests/data/wall-drop.toml",
+                           {"physics.wall_pressure=\"summed\""}));
+    v.push_back(scene_case("drop on plate, periodic x only, summed wall", "tests/data/wall-drop.toml",
+                           {"domain.periodic=[true, false, false]", "physics.wall_pressure=\"summed\""}));
     return v;
   }();
   return all;
@@ -241,7 +246,8 @@ Magnitude magnitudes(const ForceInput& in, const ForceOutput& ref) {
       const double r = rij.norm();
       if (!(r * r < h * h)) continue;
       const bool js = in.kind[j] != Kind::fluid;
-      const double rho_j = js ? ref.rho[i] : ref.rho[j], P_j = js ? ref.P[i] : ref.P[j];
+      const bool own = !js || c.wall_pressure == model::WallPressure::summed;  // the wall's own rho, P
+      const double rho_j = own ? ref.rho[j] : ref.rho[i], P_j = own ? ref.P[j] : ref.P[i];
       const double dW = std::abs(c.kernel.dW(r));
       double t = 0.0;
       if (in.effects.pressure()) t += m * (pscale(ref.P[i], ref.rho[i]) + pscale(P_j, rho_j)) * dW;
@@ -281,6 +287,9 @@ Compared compare_state(const Case& cs, model::EffectSet eff, OptimizedBackend& o
   for (std::size_t i = 0; i < cs.p.size(); ++i) {
     if (!cs.p.is_fluid(i)) {
       BOOST_TEST_REQUIRE(oo.a[i].isZero(0.0));
+      // summed walls: the same density and pressure; otherwise none
+      BOOST_TEST_REQUIRE(std::abs(oo.rho[i] - ro.rho[i]) <= kTol * ro.rho[i] + 1e-300);
+      BOOST_TEST_REQUIRE(std::abs(oo.P[i] - ro.P[i]) <= kTol * (std::abs(ro.P[i]) + ro.rho[i]) + 1e-300);
       continue;
     }
     const double ta = kTol * mag.a[i] + 1e-300, tv = kTol * mag.vir[i] + 1e-300, te = kTol * mag.epot[i] + 1e-300;
@@ -572,21 +581,24 @@ BOOST_AUTO_TEST_CASE(drop_on_plate_200_steps_both_backends) {
 }
 
 BOOST_AUTO_TEST_CASE(bit_identical_for_1_2_and_4_threads) {
-  for (const char* file : {"tests/data/tiny.toml", "tests/data/wall-drop.toml"}) {
-    Case cs = scene_case(file, file,
-                         {"physics.kT=1e-4",
-                          "physics.effects=[\"pressure\", \"viscosity\", "
-                          "\"cohesion\", \"adhesion\", \"gravity\", \"noise\"]"});
-    std::vector<ParticleSet> out;
-    for (int t : {1, 2, 4})
-      out.push_back(run_steps(cs, std::make_unique<OptimizedBackend>(t), kInstrumented ? 12 : 60));
-    for (std::size_t k = 1; k < out.size(); ++k) {
-      BOOST_TEST((out[k].x == out[0].x), file << ": positions differ between 1 and " << (k == 1 ? 2 : 4) << " threads");
-      BOOST_TEST((out[k].v == out[0].v), file << ": velocities differ");
-      BOOST_TEST((out[k].rho == out[0].rho), file << ": densities differ");
+  for (const char* wall : {"mirror", "summed"})
+    for (const char* file : {"tests/data/tiny.toml", "tests/data/wall-drop.toml"}) {
+      if (std::string(wall) == "summed" && std::string(file) == "tests/data/tiny.toml") continue;  // no walls
+      Case cs = scene_case(file, file,
+                           {"physics.kT=1e-4", std::string("physics.wall_pressure=\"") + wall + "\"",
+                            "physics.effects=[\"pressure\", \"viscosity\", "
+                            "\"cohesion\", \"adhesion\", \"gravity\", \"noise\"]"});
+      std::vector<ParticleSet> out;
+      for (int t : {1, 2, 4})
+        out.push_back(run_steps(cs, std::make_unique<OptimizedBackend>(t), kInstrumented ? 12 : 60));
+      for (std::size_t k = 1; k < out.size(); ++k) {
+        BOOST_TEST((out[k].x == out[0].x),
+                   file << ": positions differ between 1 and " << (k == 1 ? 2 : 4) << " threads");
+        BOOST_TEST((out[k].v == out[0].v), file << ": velocities differ");
+        BOOST_TEST((out[k].rho == out[0].rho), file << ": densities differ");
+      }
+      BOOST_TEST((out[0].x != cs.p.x));  // it moved
     }
-    BOOST_TEST((out[0].x != cs.p.x));  // it moved
-  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -2,6 +2,8 @@
 // is conservative except, possibly, the fluid-wall pressure term.
 //  - wall_pressure = conservative: the energy error is a discretisation error: it shrinks ~4x when
 //    dt is halved over the same 4 time units (second order), like the bulk test in test_energy.cpp.
+//  - wall_pressure = summed: the walls carry their own density and pressure; with their internal
+//    energy counted, the error is again second order.
 //  - wall_pressure = mirror (the specification's default): the wall answers with the fluid's own
 //    pressure, twice the gradient of the fluid's internal energy, and injects energy that does not
 //    shrink with dt. The test records this as a measured property of the specified model.
@@ -50,6 +52,17 @@ BOOST_AUTO_TEST_CASE(conservative_wall_pressure_conserves_energy_to_second_order
   const double e1 = energy_error("conservative", 0.04, 100), e2 = energy_error("conservative", 0.02, 200);
   BOOST_TEST_MESSAGE("conservative: |dE| " << e1 << " at dt 0.04, " << e2 << " at dt 0.02 (ratio " << e1 / e2 << ")");
   BOOST_TEST(e1 / e2 > 2.5);
+}
+
+BOOST_AUTO_TEST_CASE(summed_wall_pressure_conserves_energy_to_second_order) {
+  // walls with their own density and EOS pressure: the pair term is the gradient of the internal
+  // energy of fluid and wall particles together (observables count the walls' share)
+  const double e1 = energy_error("summed", 0.04, 100), e2 = energy_error("summed", 0.02, 200);
+  const double m2 = energy_error("mirror", 0.02, 200);
+  BOOST_TEST_MESSAGE("summed: |dE| " << e1 << " at dt 0.04, " << e2 << " at dt 0.02 (ratio " << e1 / e2
+                                     << "); mirror at dt 0.02: " << m2);
+  BOOST_TEST(e1 / e2 > 2.5);
+  BOOST_TEST(m2 > 10.0 * e2);
 }
 
 BOOST_AUTO_TEST_CASE(mirrored_wall_pressure_injects_energy) {
