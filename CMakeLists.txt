@@ -26,6 +26,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
 find_path(TOML11_INCLUDE_DIR toml.hpp REQUIRED)
 find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_library(pfsph_warnings INTERFACE)
 target_compile_options(pfsph_warnings INTERFACE -Wall -Wextra $<$<BOOL:${PFSPH_WERROR}>:-Werror>)
@@ -55,7 +56,7 @@ target_link_libraries(pfsph_model PUBLIC Eigen3::Eigen GSL::gsl PRIVATE pfsph_wa
 
 # core/: particles, backend interface, time loop, guards, observables.
 add_library(pfsph_core STATIC core/particles.cpp core/backend.cpp core/run_config.cpp core/timestep.cpp
-                              core/observables.cpp core/simulation.cpp)
+                              core/observables.cpp core/drop_shape.cpp core/simulation.cpp)
 target_link_libraries(pfsph_core PUBLIC pfsph_model OpenMP::OpenMP_CXX PRIVATE pfsph_warnings)
 
 # reference/: the all-pairs serial backend.
@@ -73,7 +74,16 @@ separate_arguments(PFSPH_NATIVE_LIST UNIX_COMMAND "${PFSPH_NATIVE_FLAGS}")
 target_compile_options(pfsph_optimized PRIVATE -fno-math-errno $<$<BOOL:${PFSPH_NATIVE}>:${PFSPH_NATIVE_LIST}>)
 
 # io/: scene files, generators, VTU/PVD, CSV, checkpoints, run outputs.
-add_library(pfsph_io STATIC io/scene.cpp io/scene_keys.cpp io/generators.cpp io/csv.cpp io/vtu.cpp io/atomic_file.cpp io/checkpoint.cpp
+# The contact-angle calibration table (pfsph verify contact-angle, full mode) compiled into io/.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/data/contact-angle-calibration.csv)
+if(EXISTS ${CMAKE_SOURCE_DIR}/data/contact-angle-calibration.csv)
+  file(READ ${CMAKE_SOURCE_DIR}/data/contact-angle-calibration.csv PFSPH_CALIBRATION_TEXT)
+else()
+  set(PFSPH_CALIBRATION_TEXT "")  # no table: physics.contact_angle is refused with a message
+endif()
+configure_file(cmake/calibration.hpp.in ${CMAKE_BINARY_DIR}/generated/pfsph_calibration.hpp @ONLY)
+
+add_library(pfsph_io STATIC io/scene.cpp io/calibration.cpp io/scene_keys.cpp io/generators.cpp io/csv.cpp io/vtu.cpp io/atomic_file.cpp io/checkpoint.cpp
                             io/run_output.cpp)
 add_dependencies(pfsph_io pfsph_version_header)
 target_include_directories(pfsph_io PUBLIC ${TOML11_INCLUDE_DIR} PRIVATE ${CMAKE_BINARY_DIR}/generated)
@@ -87,9 +97,16 @@ target_link_libraries(pfsph_app PUBLIC pfsph_reference pfsph_optimized pfsph_io 
 add_library(pfsph_bench STATIC bench/bench.cpp)
 target_link_libraries(pfsph_bench PUBLIC pfsph_app PRIVATE pfsph_warnings)
 
+# verification/: `pfsph verify`, the calibration and analytic targets of the paper (docs/verification.md).
+add_library(pfsph_verification STATIC verification/case.cpp verification/statistics.cpp verification/runner.cpp
+            verification/young_laplace.cpp verification/contact_angle.cpp verification/thermostat.cpp
+            verification/critical_angle.cpp verification/backend_agreement.cpp verification/driver.cpp)
+target_link_libraries(pfsph_verification PUBLIC pfsph_app nlohmann_json::nlohmann_json PRIVATE pfsph_warnings)
+
 add_executable(pfsph app/main.cpp)
 target_include_directories(pfsph PRIVATE ${CLI11_INCLUDE_DIR})
-target_link_libraries(pfsph PRIVATE pfsph_app pfsph_bench pfsph_warnings)
+target_compile_definitions(pfsph PRIVATE PFSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(pfsph PRIVATE pfsph_app pfsph_bench pfsph_verification pfsph_warnings)
 
 if(PFSPH_TESTS)
   enable_testing()

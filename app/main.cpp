@@ -17,6 +17,8 @@
 #include "io/checkpoint.hpp"
 #include "io/run_output.hpp"
 #include "io/scene.hpp"
+#include "verification/case.hpp"
+#include "verification/driver.hpp"
 
 namespace {
 
@@ -161,6 +163,26 @@ int main(int argc, char** argv) {
   bench->add_option("--skin", bo.skin, "Verlet skin of the optimised backend, in h (default 0.1)")
       ->check(CLI::NonNegativeNumber);
 
+  pfsph::verify::VerifyOptions vo;
+  std::string verify_backend = "optimized", verify_out;
+  bool verify_no_report = false;
+  auto* verify = app.add_subcommand(
+      "verify",
+      "Run the verification cases (docs/verification.md): CASE.json, CSV and a plot per case; the full mode "
+      "regenerates docs/verification.md. Exits non-zero when a case fails.");
+  verify->add_option("case", vo.cases,
+                     "Cases to run (default: all): young-laplace, contact-angle, thermostat, "
+                     "diffusion, critical-angle, backend-agreement");
+  verify->add_flag("--quick", vo.quick, "Quick variants (small sizes; what the test command runs)");
+  verify->add_option("--output", verify_out, "Output folder (default: verification/results)");
+  verify->add_option("--backend", verify_backend, "Backend of the cases (backend-agreement runs both)")
+      ->check(CLI::IsMember({"reference", "optimized"}));
+  verify->add_option("--threads", vo.threads, "Threads (default: OMP_NUM_THREADS, else every core)")
+      ->check(CLI::PositiveNumber);
+  verify->add_flag("--report-only", vo.report_only,
+                   "Regenerate docs/verification.md from the CASE.json files in the output folder; run nothing");
+  verify->add_flag("--no-report", verify_no_report, "Full mode: do not regenerate docs/verification.md");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -182,6 +204,20 @@ int main(int argc, char** argv) {
         std::cout << pfsph::bench::result_line(pfsph::bench::run(bo)) << std::endl;
       }
       return 0;
+    }
+    if (verify->parsed()) {
+      vo.backend = pfsph::parse_backend(verify_backend);
+      vo.out = verify_out.empty() ? std::filesystem::path("verification/results") : std::filesystem::path(verify_out);
+      for (int i = 0; i < argc; ++i) vo.command += (i ? " " : "") + std::string(argv[i]);
+      for (const auto& c : vo.cases) pfsph::verify::find_case(c);  // unknown names fail before anything runs
+      const std::filesystem::path src = PFSPH_SOURCE_DIR;
+      vo.plot_script = src / "tools" / "verification_plot.py";
+      // the committed report comes from the full mode with every case; quick runs write their folder only
+      if ((!vo.quick && vo.cases.empty() && !verify_no_report) || vo.report_only)
+        vo.report = src / "docs" / "verification.md";
+      const int failed = pfsph::verify::run_verify(vo, std::cerr);
+      if (failed) std::cerr << "verify: " << failed << " case(s) failed" << std::endl;
+      return failed ? 1 : 0;
     }
     if (run->parsed()) {  // from here on a signal asks for a checkpoint instead of killing the run
       std::signal(SIGINT, on_signal);

@@ -1,5 +1,7 @@
 #include "io/scene.hpp"
 
+#include "io/calibration.hpp"
+
 #include <toml.hpp>
 
 #include <algorithm>
@@ -430,6 +432,24 @@ Scene parse_root(Value& root, const std::string& file, const std::filesystem::pa
     if (P.s_ff < 0.0) t.error("s_ff", "must be >= 0");
     if (t.has("s_sf") && t.has("s_sf_ratio")) t.error("s_sf_ratio", "give s_sf or s_sf_ratio, not both");
     s.s_sf_ratio = t.opt_number("s_sf_ratio");
+    if (t.has("contact_angle")) {  // wettability as a target angle, through the shipped calibration
+      if (t.has("s_sf") || t.has("s_sf_ratio"))
+        t.error("contact_angle", "give one of s_sf, s_sf_ratio and contact_angle");
+      const double th = t.number("contact_angle", 90.0);
+      try {
+        const auto& cal = angle_calibration();
+        const RatioForAngle r = ratio_for_angle(cal, th);
+        s.s_sf_ratio = r.ratio;
+        std::ostringstream m;
+        m << "contact_angle = " << th << " degrees gives s_sf/s_ff = " << r.ratio << " +- " << r.error
+          << " from the calibration table (data/contact-angle-calibration.csv: "
+          << cal.comment.substr(0, cal.comment.find('\n')) << ")";
+        if (std::abs(P.s_ff - 0.18) > 1e-12) m << "; the table was measured at s_ff = 0.18, this scene has " << P.s_ff;
+        s.warnings.push_back(m.str());
+      } catch (const std::invalid_argument& e) {
+        t.error("contact_angle", e.what());
+      }
+    }
     P.s_sf = s.s_sf_ratio ? *s.s_sf_ratio * P.s_ff : t.number("s_sf", 0.0);
     if (P.s_sf < 0.0) t.error(s.s_sf_ratio ? "s_sf_ratio" : "s_sf", "must be >= 0");
     P.mu = t.number("viscosity", 0.1);
@@ -442,6 +462,10 @@ Scene parse_root(Value& root, const std::string& file, const std::filesystem::pa
     if (P.kT < 0.0) t.error("kT", "must be >= 0");
     P.noise = t.parse_enum("noise", "consistent", pfsph::model::parse_noise_variant);
     P.wall_pressure = t.parse_enum("wall_pressure", "mirror", pfsph::model::parse_wall_pressure);
+    if (t.has("contact_angle") && P.wall_pressure != pfsph::model::WallPressure::summed)
+      s.warnings.push_back(std::string("the contact-angle calibration was measured with wall_pressure = summed; this "
+                                       "scene has ") +
+                           pfsph::model::to_string(P.wall_pressure));
     if (const std::string why = pfsph::model::noise_viscosity_problem(rc.effects, P.mu); !why.empty())
       t.error(rc.effects.viscosity() ? "viscosity" : "effects", why);
     if (rc.effects.viscosity() && P.mu == 0.0) s.warnings.push_back("viscosity is enabled with viscosity = 0");

@@ -29,14 +29,18 @@ const std::vector<KeyDoc>& scene_keys() {
       {"physics", "s_sf", "number", "m h/t^2", "0", "model.md §6, §13", "Fluid-solid interaction strength (eq. 3)."},
       {"physics", "s_sf_ratio", "number", "-", "unset", "model.md §13",
        "s_sf as a ratio to s_ff (exclusive with s_sf)."},
+      {"physics", "contact_angle", "number", "degree", "unset", "docs/verification.md (contact-angle)",
+       "Wettability as a target static angle: s_sf/s_ff from the shipped calibration table (exclusive with s_sf, "
+       "s_sf_ratio; the uncertainty is reported)."},
       {"physics", "viscosity", "number", "m/(h t)", "0.1", "model.md §5, §13", "Dynamic viscosity mu (eq. 2), >= 0."},
       {"physics", "gravity", "number", "h/t^2", "0", "model.md §8, §13", "Magnitude of g."},
       {"physics", "alpha", "number", "degree", "0", "model.md §8",
        "Plate inclination: g = |g| (sin a, 0, -cos a), +x downhill."},
       {"physics", "kT", "number", "m h^2/t^2", "0", "model.md §7", "Thermal energy kT* of the noise (eq. 16)."},
       {"physics", "wall_pressure", "string", "-", "\"mirror\"", "model.md §8",
-       "Fluid-wall pressure: mirror (wall takes P_i, rho_i) or conservative (wall adds no P_j/rho_j^2 term; "
-       "energy-conserving)."},
+       "Fluid-wall pressure: mirror (wall takes P_i, rho_i), conservative (wall adds no P_j/rho_j^2 term; "
+       "energy-conserving) or summed (wall has its own density and EOS pressure; energy-conserving, used by the "
+       "verification cases)."},
       {"physics", "noise", "string", "-", "\"consistent\"", "model.md §7",
        "Noise variant: consistent (FDT with Morris) or paper (eq. 15-16 as printed)."},
 

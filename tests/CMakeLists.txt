@@ -36,3 +36,15 @@ foreach(t 2 4)
   add_test(NAME test_agreement_${t}threads COMMAND test_agreement --log_level=test_suite --report_level=short)
   set_tests_properties(test_agreement_${t}threads PROPERTIES LABELS agreement TIMEOUT 1200 ENVIRONMENT OMP_NUM_THREADS=${t})
 endforeach()
+
+# The verification suite's statistics, drop-shape observables and checkers (unit), and its quick
+# cases (verification: `pfsph verify --quick CASE`, Release only; the full mode is a separate command).
+pfsph_test(test_verification LABEL unit SOURCES test_verification.cpp)
+target_link_libraries(test_verification PRIVATE pfsph_verification)
+# thermostat and diffusion share their runs, so they run in one process
+foreach(c young-laplace contact-angle "thermostat diffusion" critical-angle backend-agreement)
+  separate_arguments(names UNIX_COMMAND "${c}")
+  string(REPLACE " " "_" tname "${c}")
+  add_test(NAME verify_${tname} COMMAND pfsph verify --quick --output ${CMAKE_BINARY_DIR}/verification-quick ${names})
+  set_tests_properties(verify_${tname} PROPERTIES LABELS verification TIMEOUT 1200)
+endforeach()

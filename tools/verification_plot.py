@@ -1,0 +1,183 @@
+#!/usr/bin/python3
+"""Plot of one verification case: verification_plot.py CASE.json OUT.png.
+
+Reads the case's CSV files (listed in CASE.json, next to it) and draws the figure the report shows.
+Run by `pfsph verify` with Debian's /usr/bin/python3 (python3-matplotlib, python3-numpy).
+"""
+import csv
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def table(folder, name):
+    with open(os.path.join(folder, name)) as f:
+        rows = [r for r in csv.reader(line for line in f if not line.startswith("#"))]
+    head, body = rows[0], rows[1:]
+    return {h: [float(r[i]) for r in body] for i, h in enumerate(head)}
+
+
+def groups(t, key):
+    out = {}
+    for i, k in enumerate(t[key]):
+        out.setdefault(k, []).append(i)
+    return out
+
+
+def young_laplace(folder, ax):
+    d = table(folder, "young-laplace-drops.csv")
+    x = [1.0 / r for r in d["R_eq"]]
+    ax[0].errorbar(x, d["P0"], yerr=d["P0_err"], fmt="o", label="drops: virial P0")
+    c = table(folder, "young-laplace-calibration.csv")
+    i = c["s_ff"].index(0.18) if 0.18 in c["s_ff"] else 0
+    s = c["sigma"][i]
+    xs = [0.0, max(x) * 1.1]
+    ax[0].plot(xs, [2 * s * v for v in xs], "k--", label="2σ/R, σ from the slab = %.4f" % s)
+    ax[0].set_xlabel("1/R_eq [1/h]")
+    ax[0].set_ylabel("ΔP [m/(h t²)]")
+    ax[0].set_xlim(left=0)
+    ax[0].set_ylim(bottom=0)
+    ax[0].legend()
+    ax[0].set_title("Young–Laplace")
+    ax[1].errorbar(c["s_ff"], c["sigma"], yerr=c["sigma_err"], fmt="o-", label="slab σ")
+    ax[1].plot(c["s_ff"], [1.46 * v for v in c["s_ff"]], "k:", label="Kirkwood–Buff 1.46 s_ff")
+    ax[1].axhline(0.25, color="grey", lw=0.8, label="paper σ = 0.25")
+    ax[1].set_xlabel("s_ff")
+    ax[1].set_ylabel("σ [m/t²]")
+    ax[1].legend()
+    ax[1].set_title("calibration σ(s_ff)")
+
+
+def contact_angle(folder, ax):
+    d = table(folder, "contact-angle-points.csv")
+    for R, idx in groups(d, "R").items():
+        ax[0].errorbar([d["ratio"][i] for i in idx], [d["theta"][i] for i in idx],
+                       yerr=[d["u"][i] for i in idx], fmt="o-", label="sphere fit, R = %g h" % R)
+        ax[0].plot([d["ratio"][i] for i in idx], [d["theta_cap"][i] for i in idx], "x:", label="cap, R = %g h" % R)
+    ax[0].axhspan(25, 110, color="grey", alpha=0.1, label="paper's 25°–110°")
+    ax[0].set_xlabel("s_sf / s_ff")
+    ax[0].set_ylabel("θ [deg]")
+    ax[0].legend(fontsize=7)
+    ax[0].set_title("static contact angle, Bo = 1")
+    s = table(folder, "contact-angle-series.csv")
+    for key, idx in groups(s, "ratio").items():
+        for R, jdx in groups({"R": [s["R"][i] for i in idx]}, "R").items():
+            sel = [idx[j] for j in jdx]
+            ax[1].plot([s["time"][i] for i in sel], [s["theta_fit"][i] for i in sel], lw=0.8,
+                       label="%g, R = %g" % (key, R))
+    ax[1].set_xlabel("t")
+    ax[1].set_ylabel("θ (sphere fit) [deg]")
+    ax[1].set_title("after release")
+    ax[1].legend(fontsize=6, ncol=2)
+
+
+def thermostat(folder, ax):
+    s = table(folder, "thermostat-series.csv")
+    for run, idx in groups(s, "run").items():
+        i0 = idx[0]
+        lab = "T* = %.0e%s dt = %g" % (s["kT"][i0], " paper" if s["paper"][i0] else "", s["dt"][i0])
+        ax[0].plot([s["time"][i] for i in idx], [s["T_over_Tstar"][i] for i in idx], lw=0.6, label=lab)
+    ax[0].axhline(1.0, color="k", lw=0.8)
+    ax[0].axhline(10 / 9, color="k", ls="--", lw=0.8)
+    ax[0].set_ylim(0.8, 1.4)
+    ax[0].set_xlabel("t")
+    ax[0].set_ylabel("T_kin / T*")
+    ax[0].legend(fontsize=6)
+    ax[0].set_title("kinetic temperature (cf. paper Fig. 7)")
+    m = table(folder, "thermostat-summary.csv")
+    lab = ["%.0e%s\ndt=%g" % (m["kT"][i], " P" if m["paper"][i] else "", m["dt"][i]) for i in range(len(m["kT"]))]
+    ax[1].errorbar(range(len(lab)), m["T_over_Tstar"], yerr=[3 * e for e in m["err"]], fmt="o")
+    ax[1].set_xticks(range(len(lab)))
+    ax[1].set_xticklabels(lab, fontsize=6)
+    ax[1].axhline(1.0, color="k", lw=0.8, label="consistent: 1")
+    ax[1].axhline(10 / 9, color="k", ls="--", lw=0.8, label="paper: 10/9")
+    ax[1].set_ylabel("plateau T_kin / T* (±3 s.e.)")
+    ax[1].legend(fontsize=7)
+
+
+def diffusion(folder, ax):
+    m = table(folder, "diffusion-msd.csv")
+    for kT, idx in groups(m, "kT").items():
+        ax[0].plot([m["lag"][i] for i in idx], [m["msd"][i] for i in idx], label="T* = %.0e" % kT)
+    ax[0].set_xlabel("lag t")
+    ax[0].set_ylabel("MSD [h²]")
+    ax[0].legend(fontsize=7)
+    ax[0].set_title("mean-square displacement (cf. Fig. 8)")
+    s = table(folder, "diffusion-summary.csv")
+    ax[1].errorbar(s["kT"], s["D"], yerr=s["D_err"], fmt="o", label="measured D")
+    ax[1].plot(s["kT"], s["D_meanfield"], "k--", label="mean field kT n/(2μ 18.0)")
+    ax[1].set_xlabel("T*")
+    ax[1].set_ylabel("D [h²/t]")
+    ax[1].set_xlim(left=0)
+    ax[1].set_ylim(bottom=0)
+    ax[1].legend(fontsize=7)
+    ax[1].set_title("D against T* (cf. Fig. 9)")
+
+
+def critical_angle(folder, ax):
+    p = table(folder, "critical-angle-points.csv")
+    b = [i / 50 * 3.0 for i in range(51)]
+    ax[0].plot(b, [0.01 * v * v - 0.155 * v + 0.97 for v in b], "k-", label="ElSherbini–Jacobi fit")
+    ax[0].fill_between(b, [0.01 * v * v - 0.155 * v + 0.87 for v in b], [0.01 * v * v - 0.155 * v + 1.07 for v in b],
+                       color="grey", alpha=0.15, label="±0.1 (gate)")
+    for noise in (0.0, 1.0):
+        idx = [i for i in range(len(p["R"])) if (p["kT"][i] > 0) == bool(noise) and not math.isnan(p["alpha"][i])]
+        if idx:
+            ax[0].errorbar([p["bo_prime"][i] for i in idx], [p["ratio_RA"][i] for i in idx],
+                           yerr=[p["ratio_err"][i] for i in idx], fmt="s" if noise else "o",
+                           label="with noise T* = 3e-6" if noise else "no noise")
+    ax[0].set_xlabel("Bo'")
+    ax[0].set_ylabel("θ_R / θ_A")
+    ax[0].legend(fontsize=7)
+    ax[0].set_title("critical angles (cf. Figs. 4, 10)")
+    s = table(folder, "critical-angle-series.csv")
+    keys = {}
+    for i in range(len(s["R"])):
+        keys.setdefault((s["R"][i], s["ratio"][i], s["kT"][i]), []).append(i)
+    for (R, q, kT), idx in keys.items():
+        x0 = s["com_x"][idx[0]]
+        ax[1].plot([s["alpha"][i] for i in idx], [s["com_x"][i] - x0 for i in idx], lw=0.8,
+                   label="R=%g q=%g%s" % (R, q, " noise" if kT > 0 else ""))
+    ax[1].set_xlabel("α [deg]")
+    ax[1].set_ylabel("centre-of-mass displacement [h]")
+    ax[1].legend(fontsize=6)
+    ax[1].set_title("onset of motion")
+
+
+def backend_agreement(folder, ax):
+    s = table(folder, "backend-agreement-series.csv")
+    for q, axis, lab in ((0.0, ax[0], "θ [deg]"), (1.0, ax[1], "σ_R = R P0/2")):
+        for b, name in ((0.0, "reference"), (1.0, "optimized")):
+            idx = [i for i in range(len(s["time"])) if s["quantity"][i] == q and s["backend"][i] == b]
+            axis.plot([s["time"][i] for i in idx], [s["value"][i] for i in idx], lw=0.8, label=name)
+        axis.set_xlabel("t")
+        axis.set_ylabel(lab)
+        axis.legend()
+    ax[0].set_title("sessile drop R = 1.5 h")
+    ax[1].set_title("free drop R = 2 h")
+
+
+PLOTS = {"young-laplace": young_laplace, "contact-angle": contact_angle, "thermostat": thermostat,
+         "diffusion": diffusion, "critical-angle": critical_angle, "backend-agreement": backend_agreement}
+
+
+def main():
+    case_file, out = sys.argv[1], sys.argv[2]
+    with open(case_file) as f:
+        case = json.load(f)
+    folder = os.path.dirname(os.path.abspath(case_file))
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
+    PLOTS[case["case"]](folder, ax)
+    fig.suptitle("%s (%s): %s" % (case["case"], case["mode"], "pass" if case["pass"] else "FAIL"))
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,97 @@
+// The verification suite (issue 4; docs/verification.md): one case per calibration or analytic
+// target of the paper. A case runs its scenes, measures with the observables of model.md §10,
+// compares each measurement with its target and writes CASE.json (+ CSV data and a PNG plot) into
+// its output folder.
+//
+// A gated comparison is a Check: measured value, its uncertainty, target, tolerance and a relation;
+// the tolerance's derivation is part of the check (and of the report). Numbers that are reported but
+// not gated (ratios to an estimate, fitted calibration values) are Reports: they cannot fail, so they
+// are kept apart from the checks.
+#pragma once
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/backend.hpp"
+
+namespace pfsph::verify {
+
+/// How a check's measured value is compared with its target.
+enum class Relation {
+  within,    ///< |measured - target| <= tolerance
+  at_most,   ///< measured <= target + tolerance
+  at_least,  ///< measured >= target - tolerance
+};
+
+struct Check {
+  std::string quantity;
+  double measured = 0.0;
+  double error = 0.0;  ///< the measured value's standard uncertainty (statistical and stated systematic)
+  double target = 0.0;
+  double tolerance = 0.0;
+  Relation relation = Relation::within;
+  std::string derivation;  ///< where target and tolerance come from
+  bool pass = false;
+};
+
+/// Builds a check and decides it. A non-finite measured value or tolerance fails.
+Check make_check(std::string quantity, double measured, double error, double target, double tolerance,
+                 Relation relation, std::string derivation);
+
+struct Report {
+  std::string quantity;
+  double value = 0.0;
+  double error = 0.0;
+  std::string note;
+};
+
+struct CaseResult {
+  std::string name;
+  std::string mode;  ///< "quick" or "full"
+  std::vector<Check> checks;
+  std::vector<Report> reports;
+  std::vector<std::string> notes;       ///< protocol, equilibrium detection, what was seen
+  std::vector<std::string> data_files;  ///< CSV files written (relative to the output folder)
+  std::string plot;                     ///< PNG (relative to the output folder), "" if none
+  double seconds = 0.0;                 ///< wall time of the case
+  bool pass() const;                    ///< every check passes and there is at least one
+};
+
+struct NoiseBoxRuns;  // the thermostat and diffusion cases share their runs (thermostat.cpp)
+
+/// What a case is run with.
+struct Context {
+  bool quick = false;
+  std::filesystem::path out;  ///< output folder (CASE.json, CASE-*.csv, CASE.png)
+  BackendKind backend = BackendKind::optimized;
+  int threads = 0;  ///< <= 0: OMP_NUM_THREADS, else every core
+  std::string command;
+  std::function<void(const std::string&)> log;
+  mutable std::shared_ptr<NoiseBoxRuns> noise_box;  ///< filled by the first of thermostat/diffusion to run
+  void say(const std::string& m) const {
+    if (log) log(m);
+  }
+};
+
+struct CaseInfo {
+  std::string name;
+  std::string section;  ///< the paper's section
+  std::string title;
+  std::string full_cost;  ///< how long the full mode takes on this machine (stated, measured)
+  std::function<CaseResult(const Context&)> run;
+};
+
+/// Every case, in report order.
+const std::vector<CaseInfo>& cases();
+const CaseInfo& find_case(const std::string& name);  ///< throws std::invalid_argument naming the known cases
+
+const char* to_string(Relation r);
+/// CASE.json: case, mode, pass, checks (quantity, measured, error, target, tolerance, relation,
+/// derivation, pass), reports, notes, files, seconds and the provenance (version, build, backend,
+/// threads, command).
+std::string to_json(const CaseResult& r, const Context& ctx);
+CaseResult from_json(const std::string& text);  ///< the inverse (the report reads the files back)
+
+}  // namespace pfsph::verify

@@ -1,0 +1,78 @@
+// The cases' entry points and the pure evaluation functions behind their gates (tested on made-up
+// measurements in tests/test_verification.cpp, so a checker is shown to fail on a wrong answer).
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "verification/case.hpp"
+#include "verification/statistics.hpp"
+
+namespace pfsph::verify {
+
+CaseResult run_young_laplace(const Context& ctx);
+CaseResult run_contact_angle(const Context& ctx);
+CaseResult run_thermostat(const Context& ctx);
+CaseResult run_diffusion(const Context& ctx);
+CaseResult run_critical_angle(const Context& ctx);
+CaseResult run_backend_agreement(const Context& ctx);
+
+// --- young-laplace ------------------------------------------------------------------------------
+struct YoungLaplaceEvaluation {
+  LineFit pressure_line;  ///< P0 against 1/R
+  LineFit sigma_line;     ///< sigma_R = R P0 / 2 against 1/R
+  double sigma_inf = 0, sigma_inf_err = 0, tolman = 0, tolman_err = 0;
+  std::vector<Check> checks;
+};
+/// R: equivalent radii; P0 and errors: virial pressures; the slab's sigma and error.
+YoungLaplaceEvaluation evaluate_young_laplace(const std::vector<double>& R, const std::vector<double>& P0,
+                                              const std::vector<double>& P0_err, double sigma_slab,
+                                              double sigma_slab_err);
+
+// --- thermostat ---------------------------------------------------------------------------------
+/// Kinetic temperature ratio T_kin / T* of one run, with its statistical error.
+struct TemperatureRun {
+  double kT = 0, dt = 0;
+  bool paper = false;  ///< the paper's noise variant (eq. 15-16) rather than the consistent one
+  BlockMean ratio;
+};
+/// The thermostat gates: consistent runs at T_kin = T*, the paper's variant at (10/9) T*, and the
+/// paper/consistent ratio at equal T* and dt (where the integrator bias cancels). `bias` is the
+/// integrator bias of T_kin/T* at the runs' dt (measured by halving dt, or its stated bound).
+std::vector<Check> evaluate_thermostat(const std::vector<TemperatureRun>& runs, double bias,
+                                       const std::string& bias_derivation);
+/// Stated error of the isotropic-pair estimate 10/9 (model.md §7): the excess 1/9 known to a third.
+constexpr double kPaperEstimateError = 1.0 / 27.0;
+
+// --- diffusion ----------------------------------------------------------------------------------
+struct DiffusionRun {
+  double kT = 0, D = 0, D_err = 0;
+  double exponent = 0, exponent_err = 0;  ///< d log MSD / d log t over the fitted window
+  double r2 = 0;                          ///< R^2 of the linear MSD fit
+};
+std::vector<Check> evaluate_diffusion(const std::vector<DiffusionRun>& runs);
+
+// --- contact angle ------------------------------------------------------------------------------
+struct AnglePoint {
+  double ratio = 0;                 ///< s_sf / s_ff
+  double radius = 0;                ///< drop radius (resolution) in h
+  double theta = 0;                 ///< sphere-fit angle, degrees (time mean)
+  double theta_err = 0;             ///< statistical error of the mean
+  double theta_cap = 0;             ///< spherical-cap angle, degrees
+  double cap_tolerance = 0;         ///< the cap method's own uncertainty (height known to half a spacing)
+  double drift = 0, drift_err = 0;  ///< mean of the last quarter minus the third quarter
+};
+std::vector<Check> evaluate_contact_angle(const std::vector<AnglePoint>& points);
+
+// --- critical angle ------------------------------------------------------------------------------
+/// The ElSherbini-Jacobi fit theta_R/theta_A = 0.01 Bo'^2 - 0.155 Bo' + 0.97 (eq. 10).
+double elsherbini_jacobi(double bo_prime);
+struct OnsetPoint {
+  double radius = 0, ratio = 0, kT = 0;
+  double alpha = 0;  ///< onset inclination, degrees (NaN: no onset up to the last inclination)
+  double bo_prime = 0, theta_a = 0, theta_r = 0, ratio_err = 0;
+};
+/// `scatter`: the tolerance on theta_R/theta_A about the fit (the experiments' scatter, stated);
+/// `compare_fit`: gate the fit (full mode) or only the mechanism (onset, theta_R <= theta_A).
+std::vector<Check> evaluate_critical_angle(const std::vector<OnsetPoint>& points, double scatter, bool compare_fit);
+
+}  // namespace pfsph::verify

@@ -1,0 +1,210 @@
+#include "verification/driver.hpp"
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include "io/atomic_file.hpp"
+#include "io/run_output.hpp"
+
+#include "verification/cases.hpp"
+
+namespace pfsph::verify {
+
+namespace fs = std::filesystem;
+
+const std::vector<CaseInfo>& cases() {
+  static const std::vector<CaseInfo> all = {
+      {"young-laplace", "III.A", "Young-Laplace surface tension (virial pressure) and the flat slab",
+       "about 17 min on one core (4 drops up to 32,900 particles, 5 slabs)", run_young_laplace},
+      {"contact-angle", "III.B", "Static contact angle against s_sf/s_ff at Bo = 1",
+       "about 11 min on one core (12 sessile drops, R = 2 and 3 h)", run_contact_angle},
+      {"thermostat", "VI", "Equipartition under the SDPD thermostat",
+       "about 20 min on one core together with diffusion (8 run-lengths of an 864-particle noise box)", run_thermostat},
+      {"diffusion", "VI", "Self-diffusion against temperature", "shares the thermostat's runs", run_diffusion},
+      {"critical-angle", "IV, VI", "Critical contact angles against the ElSherbini-Jacobi fit",
+       "about 25 min on one core (9 tilting drops, 1 with noise; each stops at its onset)", run_critical_angle},
+      {"backend-agreement", "-", "Reference against optimised backend on physics",
+       "about 2 min (the reference backend is O(N^2))", run_backend_agreement},
+  };
+  return all;
+}
+
+const CaseInfo& find_case(const std::string& name) {
+  std::string known;
+  for (const auto& c : cases()) {
+    if (c.name == name) return c;
+    known += (known.empty() ? "" : ", ") + c.name;
+  }
+  throw std::invalid_argument("unknown verification case '" + name + "' (known: " + known + ")");
+}
+
+namespace {
+
+void plot(const VerifyOptions& o, CaseResult& r, std::ostream& log) {
+  if (o.plot_script.empty()) return;
+  const fs::path png = o.out / (r.name + ".png");
+  const std::string cmd = o.python + " '" + o.plot_script.string() + "' '" + (o.out / (r.name + ".json")).string() +
+                          "' '" + png.string() + "' > '" + (o.out / (r.name + ".plot.log")).string() + "' 2>&1";
+  if (std::system(cmd.c_str()) == 0 && fs::exists(png)) {
+    r.plot = r.name + ".png";
+  } else {
+    log << "warning: the plot of " << r.name << " failed (see " << (o.out / (r.name + ".plot.log")).string() << ")\n";
+  }
+}
+
+std::string num(double v, int prec = 4) {
+  if (!std::isfinite(v)) return "n/a";
+  std::ostringstream s;
+  s << std::setprecision(prec) << v;
+  return s.str();
+}
+
+std::string md(std::string s) {  // table cells: no pipes
+  for (auto& c : s)
+    if (c == '|') c = '/';
+  return s;
+}
+
+}  // namespace
+
+int run_verify(const VerifyOptions& o, std::ostream& log) {
+  fs::create_directories(o.out);
+  int failed = 0;
+  if (!o.report_only) {
+    std::vector<const CaseInfo*> todo;
+    if (o.cases.empty())
+      for (const auto& c : cases()) todo.push_back(&c);
+    else
+      for (const auto& n : o.cases) todo.push_back(&find_case(n));
+    Context ctx;
+    ctx.quick = o.quick;
+    ctx.out = o.out;
+    ctx.backend = o.backend;
+    ctx.threads = o.threads;
+    ctx.command = o.command;
+    ctx.log = [&log](const std::string& m) { log << m << std::endl; };
+    for (const auto* c : todo) {
+      log << "== " << c->name << (o.quick ? " (quick)" : " (full)") << std::endl;
+      const auto t0 = std::chrono::steady_clock::now();
+      CaseResult r;
+      try {
+        r = c->run(ctx);
+      } catch (const std::exception& e) {
+        r = CaseResult{};
+        r.name = c->name;
+        r.mode = o.quick ? "quick" : "full";
+        r.notes.push_back(std::string("the case stopped with an error: ") + e.what());
+        log << "error: " << c->name << ": " << e.what() << std::endl;
+      }
+      r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      io::write_atomically(o.out / (r.name + ".json"), [&](std::ostream& s) { s << to_json(r, ctx); });
+      plot(o, r, log);
+      if (!r.plot.empty())  // rewrite with the plot's name
+        io::write_atomically(o.out / (r.name + ".json"), [&](std::ostream& s) { s << to_json(r, ctx); });
+      for (const auto& k : r.checks)
+        log << "  [" << (k.pass ? "pass" : "FAIL") << "] " << k.quantity << ": " << num(k.measured) << " +- "
+            << num(k.error) << " vs " << num(k.target) << " (" << to_string(k.relation) << ", tol " << num(k.tolerance)
+            << ")" << std::endl;
+      log << c->name << ": " << (r.pass() ? "PASS" : "FAIL") << " in " << num(r.seconds, 3) << " s" << std::endl;
+      if (!r.pass()) ++failed;
+    }
+  }
+  if (!o.report.empty()) {
+    // the full mode ships the contact-angle calibration it measured (compiled in at the next build)
+    const fs::path cal = o.out / "contact-angle-calibration.csv";
+    const fs::path shipped = o.report.parent_path().parent_path() / "data" / "contact-angle-calibration.csv";
+    if (!o.quick && fs::exists(cal)) {
+      fs::create_directories(shipped.parent_path());
+      fs::copy_file(cal, shipped, fs::copy_options::overwrite_existing);
+      log << "calibration table written to " << shipped.string() << " (rebuild to use it)" << std::endl;
+    }
+    write_report(o.out, o.report);
+    log << "report written to " << o.report.string() << std::endl;
+  }
+  return failed;
+}
+
+void write_report(const fs::path& results, const fs::path& report) {
+  const fs::path figdir = report.parent_path() / report.stem();
+  fs::create_directories(figdir);
+  std::vector<std::pair<const CaseInfo*, std::optional<CaseResult>>> all;
+  std::string version, build, backend, threads;
+  for (const auto& c : cases()) {
+    const fs::path f = results / (c.name + ".json");
+    if (!fs::exists(f)) {
+      all.emplace_back(&c, std::nullopt);
+      continue;
+    }
+    std::ifstream in(f);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    all.emplace_back(&c, from_json(ss.str()));
+    const auto j = nlohmann::json::parse(ss.str());
+    version = j["provenance"].value("version", "");
+    build = j["provenance"].value("build", "");
+    backend = j["provenance"].value("backend", "");
+    threads = std::to_string(j["provenance"].value("threads", 0));
+  }
+  io::write_atomically(report, [&](std::ostream& o) {
+    o << "# Verification\n\n"
+      << "Generated by `pfsph verify` (full mode) from the CASE.json files in `" << results.string()
+      << "`; do not edit by hand. Each case runs its scenes, measures with the observables of model.md §10, and gates "
+         "every measured value against its target with a tolerance whose derivation is stated beside it. Numbers "
+         "that are reported but not gated are listed under *Reported*. The quick variants run in the test command "
+         "(CTest label `verification`); this report comes from the full mode.\n\n"
+      << "Provenance: " << version << ", " << build << ", backend " << backend << ", " << threads << " threads.\n\n"
+      << "Reproduce: `build/release/pfsph verify` (all cases, full mode; writes verification/results/ and this file), "
+         "or one case: `build/release/pfsph verify CASE`. Quick variants: `pfsph verify --quick --output DIR`.\n\n"
+      << "| case | paper | mode | verdict | checks passed | wall time | full-mode cost "
+         "|\n|---|---|---|---|---|---|---|\n";
+    for (const auto& [c, r] : all) {
+      if (!r) {
+        o << "| " << c->name << " | " << c->section << " | - | not run | - | - | " << c->full_cost << " |\n";
+        continue;
+      }
+      int passed = 0;
+      for (const auto& k : r->checks) passed += k.pass;
+      o << "| [" << c->name << "](#" << c->name << ") | " << c->section << " | " << r->mode << " | "
+        << (r->pass() ? "**pass**" : "**FAIL**") << " | " << passed << "/" << r->checks.size() << " | "
+        << num(r->seconds, 3) << " s | " << c->full_cost << " |\n";
+    }
+    for (const auto& [c, r] : all) {
+      o << "\n## " << c->name << "\n\n" << c->title << " (paper " << c->section << ").\n\n";
+      if (!r) {
+        o << "Not run.\n";
+        continue;
+      }
+      o << "Command: `pfsph verify " << (r->mode == "quick" ? "--quick " : "") << c->name << "`; mode " << r->mode
+        << ", " << num(r->seconds, 3) << " s; verdict " << (r->pass() ? "**pass**" : "**FAIL**") << ".\n\n";
+      for (const auto& n : r->notes) o << n << "\n\n";
+      o << "| check | measured | ± | target | relation | tolerance | verdict | derivation of the tolerance |\n"
+        << "|---|---|---|---|---|---|---|---|\n";
+      for (const auto& k : r->checks)
+        o << "| " << md(k.quantity) << " | " << num(k.measured) << " | " << num(k.error, 2) << " | " << num(k.target)
+          << " | " << to_string(k.relation) << " | " << num(k.tolerance, 3) << " | " << (k.pass ? "pass" : "**FAIL**")
+          << " | " << md(k.derivation) << " |\n";
+      if (!r->reports.empty()) {
+        o << "\n*Reported* (not gated):\n\n| quantity | value | ± | note |\n|---|---|---|---|\n";
+        for (const auto& q : r->reports)
+          o << "| " << md(q.quantity) << " | " << num(q.value) << " | " << num(q.error, 2) << " | " << md(q.note)
+            << " |\n";
+      }
+      if (!r->plot.empty() && fs::exists(results / r->plot)) {
+        fs::copy_file(results / r->plot, figdir / r->plot, fs::copy_options::overwrite_existing);
+        o << "\n![" << c->name << "](" << (fs::path(report.stem()) / r->plot).string() << ")\n";
+      }
+      if (!r->data_files.empty()) {
+        o << "\nData: ";
+        for (std::size_t k = 0; k < r->data_files.size(); ++k) o << (k ? ", " : "") << "`" << r->data_files[k] << "`";
+        o << " (in the results folder).\n";
+      }
+    }
+  });
+}
+
+}  // namespace pfsph::verify
