@@ -4,7 +4,6 @@
 // but trajectories separate once round-off differences grow, so the gate is statistical: the two
 // time means agree within 3 combined standard errors (plus the sub-degree floor of round-off-level
 // determinism, when both runs stay bit-close and their errors vanish).
-#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -89,10 +88,7 @@ Measured measure(const Context& ctx, BackendKind b, std::uint64_t settle, std::u
 }  // namespace
 
 CaseResult run_backend_agreement(const Context& ctx) {
-  CaseResult r;
-  r.name = "backend-agreement";
-  r.mode = ctx.quick ? "quick" : "full";
-  const auto t0 = std::chrono::steady_clock::now();
+  CaseResult r = start_case(ctx, "backend-agreement");
   const std::uint64_t settle = ctx.quick ? 1500 : 3000, run = ctx.quick ? 1500 : 4000;
   Table series{{"backend", "quantity", "time", "value"}, {}};
   const Measured a = measure(ctx, BackendKind::reference, settle, run, series);
@@ -115,7 +111,6 @@ CaseResult run_backend_agreement(const Context& ctx) {
       "Sessile drop R = 1.5 h, s_sf/s_ff = 0.5 (placement ramps as contact-angle), finite 6.07 h plate, " +
       std::to_string(settle) + " damped + " + std::to_string(run) +
       " released steps; free drop R = 2 h, same step counts.");
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
 

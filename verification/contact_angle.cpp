@@ -8,7 +8,6 @@
 // Both methods of §10: the sphere fit to the surface particles (rho < 0.9 rho_bulk, > 0.5 h above
 // the wall surface) and the spherical cap of the drop's height and volume.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -178,10 +177,7 @@ std::vector<Check> evaluate_contact_angle(const std::vector<AnglePoint>& pts) {
 }
 
 CaseResult run_contact_angle(const Context& ctx) {
-  CaseResult r;
-  r.name = "contact-angle";
-  r.mode = ctx.quick ? "quick" : "full";
-  const auto t0 = std::chrono::steady_clock::now();
+  CaseResult r = start_case(ctx, "contact-angle");
   const Protocol p = protocol(ctx.quick);
   Table series{{"R", "ratio", "time", "theta_fit", "theta_cap", "height", "R_fit", "E_kin"}, {}};
   std::vector<AnglePoint> pts;
@@ -223,7 +219,6 @@ CaseResult run_contact_angle(const Context& ctx) {
       << " damped steps with the placement ramps (g from 3x down, s_sf up from 0.35 s_ff: an advancing approach), then "
       << p.run << " released steps; angles sampled every " << p.every << " steps over the second half (4 blocks).";
   r.notes.push_back(note.str());
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
 

@@ -11,7 +11,6 @@
 // the last inclination before the onset: theta_A, theta_R and Bo' are taken there (the paper's
 // "right before the onset of motion").
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -165,10 +164,7 @@ std::vector<Check> evaluate_critical_angle(const std::vector<OnsetPoint>& pts, d
 BlockMean slab_sigma(const Context& ctx, double s_ff);  // young_laplace.cpp
 
 CaseResult run_critical_angle(const Context& ctx) {
-  CaseResult r;
-  r.name = "critical-angle";
-  r.mode = ctx.quick ? "quick" : "full";
-  const auto t0 = std::chrono::steady_clock::now();
+  CaseResult r = start_case(ctx, "critical-angle");
   const Protocol p = protocol(ctx.quick);
   const BlockMean sigma = slab_sigma(ctx, kSff);
   Table series{{"R", "ratio", "kT", "time", "alpha", "com_x", "front", "theta_A", "theta_R"}, {}};
@@ -202,7 +198,6 @@ CaseResult run_critical_angle(const Context& ctx) {
       std::string(kWallPressure) +
       "; onset "
       "when the centre of mass moves > 0.147 h downhill within one inclination.");
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
 

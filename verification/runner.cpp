@@ -20,6 +20,13 @@ std::string fmt(double v) {
   return t;
 }
 
+CaseResult start_case(const Context& ctx, const char* name) {
+  CaseResult r;
+  r.name = name;
+  r.mode = ctx.quick ? "quick" : "full";
+  return r;
+}
+
 Run start_run(const std::string& toml, const std::string& name, const Context& ctx,
               std::optional<BackendKind> backend) {
   Run r;

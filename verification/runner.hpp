@@ -51,6 +51,9 @@ struct Table {
   void write(const Context& ctx, CaseResult& r, const std::string& file, const std::string& comment = "") const;
 };
 
+/// A result named `name` in the context's mode (the driver times the case).
+CaseResult start_case(const Context& ctx, const char* name);
+
 /// A number as TOML/text with round-trip precision.
 std::string fmt(double v);
 

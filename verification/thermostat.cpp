@@ -14,7 +14,6 @@
 // (centre-of-mass drift removed), 6 D t fitted over lags from 2 friction times to half the plateau;
 // D's error from 4 groups of particles.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -282,10 +281,7 @@ std::vector<Check> evaluate_diffusion(const std::vector<DiffusionRun>& runs) {
 }
 
 CaseResult run_thermostat(const Context& ctx) {
-  CaseResult r;
-  r.name = "thermostat";
-  r.mode = ctx.quick ? "quick" : "full";
-  const auto t0 = std::chrono::steady_clock::now();
+  CaseResult r = start_case(ctx, "thermostat");
   const auto& all = noise_runs(ctx);
   std::vector<TemperatureRun> tr;
   Table series{{"run", "kT", "paper", "dt", "time", "T_over_Tstar"}, {}};
@@ -322,15 +318,11 @@ CaseResult run_thermostat(const Context& ctx) {
        << " steps sampled every " << p.every
        << "; 10 blocks. The paper variant and the dt/2 run at the middle T*. Equilibrium: the plateau-drift checks.";
   r.notes.push_back(note.str());
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
 
 CaseResult run_diffusion(const Context& ctx) {
-  CaseResult r;
-  r.name = "diffusion";
-  r.mode = ctx.quick ? "quick" : "full";
-  const auto t0 = std::chrono::steady_clock::now();
+  CaseResult r = start_case(ctx, "diffusion");
   const auto& all = noise_runs(ctx);
   std::vector<DiffusionRun> dr;
   Table msd{{"kT", "lag", "msd"}, {}};
@@ -373,7 +365,6 @@ CaseResult run_diffusion(const Context& ctx) {
       "The same runs as the thermostat case (one set per invocation). D from 6 D t fitted to the "
       "origin-averaged MSD over lags from 2 friction times to half the plateau; the error is the standard "
       "error of 4 particle groups (slot mod 4).");
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
 

@@ -11,7 +11,6 @@
 // interface is about h wide); (d) full mode: sigma increases with s_ff over the calibration sweep;
 // (e) equilibrium: the kinetic part of every virial pressure is below 1 % of it.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -204,10 +203,7 @@ YoungLaplaceEvaluation evaluate_young_laplace(const std::vector<double>& R, cons
 }
 
 CaseResult run_young_laplace(const Context& ctx) {
-  CaseResult r;
-  r.name = "young-laplace";
-  r.mode = ctx.quick ? "quick" : "full";
-  const auto t0 = std::chrono::steady_clock::now();
+  CaseResult r = start_case(ctx, "young-laplace");
   const Protocol p = protocol(ctx.quick);
   const std::vector<double> radii =
       ctx.quick ? std::vector<double>{2.5, 3.5} : std::vector<double>{2.5, 3.5, 4.5, 5.85};
@@ -292,7 +288,6 @@ CaseResult run_young_laplace(const Context& ctx) {
               " steps at damping 0.004. "
               "Equilibrium is detected by the kinetic part of the virial pressure (check above).";
   r.notes.push_back(note.str());
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
 
