@@ -114,7 +114,7 @@ DropShape sessile_drop_shape(const ParticleSet& p, const model::Box& box, double
   try {
     d.theta_cap = cap_angle(d.height, d.volume);
   } catch (const std::invalid_argument&) {
-    d.theta_cap = std::nan("");  // a film thinner than a cap of its volume: no cap angle
+    d.theta_cap = std::nan("");  // taller than a cap of its volume (V <= pi H^3 / 6): no cap angle
   }
   return d;
 }

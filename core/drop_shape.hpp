@@ -2,7 +2,7 @@
 // sessile drop by the sphere fit and by the spherical cap of its height and volume, the advancing
 // and receding angles (the fit restricted to the front or the rear), and the surface tension of a
 // flat slab by the mechanical route. Each is tested on synthetic lattice shapes of known geometry
-// (tests/test_drop_shape.cpp).
+// (tests/test_verification.cpp).
 #pragma once
 #include <span>
 #include <vector>

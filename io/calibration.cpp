@@ -1,6 +1,7 @@
 #include "io/calibration.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
@@ -29,10 +30,17 @@ AngleCalibration parse_angle_calibration(const std::string& text, const std::str
       header = true;
       continue;
     }
-    std::istringstream row(line);
+    // strtod, not operator>>: it reads "nan" (a missing uncertainty)
     double v[3];
-    char comma = 0;
-    if (!(row >> v[0] >> comma >> v[1] >> comma >> v[2]) || !std::isfinite(v[0]) || !std::isfinite(v[1]))
+    const char* q = line.c_str();
+    bool ok = true;
+    for (int k = 0; k < 3 && ok; ++k) {
+      char* end = nullptr;
+      v[k] = std::strtod(q, &end);
+      ok = end != q && (k == 2 ? (*end == '\0' || *end == '\r') : *end == ',');
+      q = end + 1;
+    }
+    if (!ok || !std::isfinite(v[0]) || !std::isfinite(v[1]))
       throw std::invalid_argument(name + ":" + std::to_string(n) + ": expected three numbers");
     if (!c.ratio.empty() && !(v[0] > c.ratio.back() && v[1] < c.theta.back()))
       throw std::invalid_argument(

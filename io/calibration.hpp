@@ -12,6 +12,7 @@ namespace pfsph::io {
 struct AngleCalibration {
   std::vector<double> ratio, theta, u;  ///< s_sf/s_ff, theta (degrees), its standard uncertainty
   std::string comment;                  ///< the table's '#' lines (provenance, conditions)
+  std::string conditions;               ///< the last '#' line: what the table was measured for
 };
 
 /// Parses the CSV (header s_sf_over_s_ff,theta_deg,u_deg; '#' comments). Throws std::invalid_argument

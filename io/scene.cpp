@@ -444,7 +444,7 @@ Scene parse_root(Value& root, const std::string& file, const std::filesystem::pa
         m << "contact_angle = " << th << " degrees gives s_sf/s_ff = " << r.ratio << " +- " << r.error
           << " from the calibration table (data/contact-angle-calibration.csv: "
           << cal.comment.substr(0, cal.comment.find('\n')) << ")";
-        if (std::abs(P.s_ff - 0.18) > 1e-12) m << "; the table was measured at s_ff = 0.18, this scene has " << P.s_ff;
+        if (std::abs(P.s_ff - 0.18) > 1e-12) m << "; the table's s_ff is 0.18, this scene has " << P.s_ff;
         s.warnings.push_back(m.str());
       } catch (const std::invalid_argument& e) {
         t.error("contact_angle", e.what());

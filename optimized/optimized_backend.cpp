@@ -153,9 +153,12 @@ void OptimizedBackend::solid_density(const ForceInput& in) {
   const double h = in.pair.kernel.h(), h2 = h * h, m = in.pair.mass;
   const model::MinimumImage img(in.box);
   const model::QuinticKernel& kern = in.pair.kernel;
-  // Solid-solid part: walls move rigidly, so it changes only when the sorted order does (a list
-  // build). Found through a grid of cells >= h over the solids; periodic axes wrap, and a cell
-  // reached twice through the wrap of a short axis is visited once.
+  if (ns == 0) return;
+  // Solid-solid part: it changes only when the sorted order does (a list build), provided that no
+  // two solids within h of each other move relative to one another (each wall translates rigidly;
+  // walls with different velocities must be more than h apart, as Couette plates are). Found
+  // through a grid of cells >= h over the solids; periodic axes wrap, and a cell reached twice
+  // through the wrap of a short axis is visited once.
   if (static_builds_ != finder_.builds() || solid_static_.size() != ns) {
     solid_static_.assign(ns, 0.0);
     Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);

@@ -236,6 +236,12 @@ BOOST_AUTO_TEST_CASE(young_laplace_checker) {
   std::vector<double> Q = P;
   for (auto& q : Q) q += 0.1;
   BOOST_TEST(!all_pass(evaluate_young_laplace(R, Q, e, s, 1e-3).checks));
+  // two radii (the quick mode): no extrapolation gate, each drop held to the slab within the Tolman
+  // allowance 2 sigma h / R, which at R = 2.5-3.5 h only resolves gross errors (here a slab
+  // sigma 4x too large); the full mode's extrapolation carries the sharp comparison
+  const std::vector<double> R2{2.5, 3.5}, P2{P[0], P[1]}, e2(2, 1e-3);
+  BOOST_TEST(all_pass(evaluate_young_laplace(R2, P2, e2, s, 1e-3).checks));
+  BOOST_TEST(!all_pass(evaluate_young_laplace(R2, P2, e2, 4.0 * s, 1e-3).checks));
 }
 
 BOOST_AUTO_TEST_CASE(thermostat_checker_both_directions) {

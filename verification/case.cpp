@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include <omp.h>
+
 #include "io/run_output.hpp"
 
 namespace pfsph::verify {
@@ -88,7 +90,7 @@ std::string to_json(const CaseResult& r, const Context& ctx) {
   j["provenance"] = {{"version", io::build_version()},
                      {"build", io::build_description()},
                      {"backend", to_string(ctx.backend)},
-                     {"threads", ctx.threads},
+                     {"threads", ctx.threads > 0 ? ctx.threads : omp_get_max_threads()},
                      {"command", ctx.command}};
   return j.dump(2) + "\n";
 }

@@ -80,6 +80,7 @@ struct CaseInfo {
   std::string section;  ///< the paper's section
   std::string title;
   std::string full_cost;  ///< how long the full mode takes on this machine (stated, measured)
+  std::string findings;   ///< what the measurements showed beyond the gates, and where it is analysed
   std::function<CaseResult(const Context&)> run;
 };
 

@@ -21,7 +21,7 @@ namespace pfsph::verify {
 namespace {
 
 constexpr double kSff = 0.18, kSigma = 0.25;  // g for Bo = 1 uses the paper's sigma = 0.25 (eq. 8)
-constexpr double kAngleResolution = 1.0;      // degrees: the calibration table is quoted to 1 degree
+constexpr double kAngleResolution = 1.0;      // degrees: the resolution asked of the calibration
 // Placement: s_sf ramps UP from 0.35 s_ff (theta ~ 110 degrees) to its target while the drop is
 // damped, so a wetting drop spreads slowly (an advancing approach). Lowering s_sf from 1.25x, as
 // scenes/sessile-drop.toml does, drove the strongly wetting drops (s_sf >= 0.8 s_ff) to Mach 0.2
@@ -98,25 +98,28 @@ AnglePoint run_point(const Context& ctx, double R, double ratio, const Protocol&
   const BlockMean b = block_mean(th, 4);
   a.theta = b.mean;
   a.theta_err = b.error;
-  double cs = 0, hs = 0, vs = 0;
+  // the cap: finite samples only (a drop taller than a cap of its volume has none)
+  double cs = 0, hs = 0, vs = 0, n = 0;
   for (std::size_t k = 0; k < cap.size(); ++k) {
+    if (!std::isfinite(cap[k])) continue;
     cs += cap[k];
     hs += H[k];
     vs += V[k];
+    n += 1;
   }
-  const double n = static_cast<double>(cap.size());
-  a.theta_cap = cs / n;
+  a.theta_cap = n > 0 ? cs / n : std::nan("");
   // the cap's own uncertainty: the height is known to half a mean spacing (the top particle stands
   // for the fluid up to about half a spacing above its centre)
-  const double dH = 0.5 * std::cbrt(1.0 / 39.2), Hm = hs / n, Vm = vs / n;
+  const double dH = 0.5 * std::cbrt(1.0 / 39.2), Hm = n > 0 ? hs / n : 0.0, Vm = n > 0 ? vs / n : 0.0;
   try {
     a.cap_tolerance = 0.5 * std::abs(cap_angle(Hm + dH, Vm) - cap_angle(Hm - dH, Vm));
   } catch (const std::invalid_argument&) {
     a.cap_tolerance = std::nan("");
   }
   const std::size_t q = th.size() / 4;
-  const BlockMean third = block_mean(std::span<const double>(th).subspan(2 * q, q), 2);
-  const BlockMean last = block_mean(std::span<const double>(th).subspan(3 * q, q), 2);
+  // 4 blocks per quarter (3 degrees of freedom each), so that 3 standard errors mean what they say
+  const BlockMean third = block_mean(std::span<const double>(th).subspan(2 * q, q), 4);
+  const BlockMean last = block_mean(std::span<const double>(th).subspan(3 * q, q), 4);
   a.drift = last.mean - third.mean;
   a.drift_err = std::hypot(third.error, last.error);
   ctx.say("  contact angle R = " + fmt(R) + ", s_sf/s_ff = " + fmt(ratio) + ": theta = " + fmt(a.theta) + " +- " +

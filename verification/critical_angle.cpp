@@ -46,7 +46,7 @@ Protocol protocol(bool quick) {
 
 std::string scene(double R, double ratio, double kT, const Protocol& p) {
   const double a = fcc_cell();
-  // plate: 9 cells uphill of the drop centre + R, 20 + 2R cells downhill, y: +-(R + 3) h
+  // plate: R + 2.5 h uphill of the drop centre, 2.5 R + 8 h downhill, R + 3 h to each side
   const int up = static_cast<int>(std::ceil((R + 2.5) / a)), down = static_cast<int>(std::ceil((2.5 * R + 8.0) / a));
   const int side = static_cast<int>(std::ceil((R + 3.0) / a));
   const double ssf = ratio * kSff;
@@ -94,6 +94,9 @@ OnsetPoint run_point(const Context& ctx, double R, double ratio, double kT, doub
   o.alpha = std::nan("");
   const std::size_t nfluid = sim.particles().count(Kind::fluid);
   const double Req = equivalent_radius(nfluid, run.mass(), 39.2);
+  // Inclination m covers steps k = 500 m .. 500 m + 499 after the tilt began (alpha changes at
+  // multiples of 500); its samples are k = 500 m, 500 m + 50, ..., and its displacement is the
+  // centre of mass at k = 500 (m + 1) minus that at k = 500 m.
   Step prev, cur;
   double x_start = 0;
   bool have_prev = false;
@@ -106,28 +109,31 @@ OnsetPoint run_point(const Context& ctx, double R, double ratio, double kT, doub
     const DropShape f = sessile_drop_shape(sim.particles(), sim.config().box, run.mass(), front);
     const DropShape b = sessile_drop_shape(sim.particles(), sim.config().box, run.mass(), rear);
     series.add({R, ratio, kT, sim.time(), sim.alpha_deg(), ob.com[0], ob.front, f.theta_fit, b.theta_fit});
-    if (k % kPerDegree == kEvery) {  // first sample of a new inclination
+    if (k % kPerDegree == 0) {
+      if (k > 0) {  // the inclination that just ended
+        cur.dx = ob.com[0] - x_start;
+        if (cur.dx > threshold) {
+          // the critical state: the last inclination at which the drop held (or, if it moved at
+          // the very first one, that inclination itself)
+          const Step& c = have_prev ? prev : cur;
+          const BlockMean A = block_mean(c.ta, 2), Rr = block_mean(c.tr, 2);
+          o.alpha = c.alpha;
+          o.theta_a = A.mean;
+          o.theta_r = Rr.mean;
+          const double q = Rr.mean / A.mean;
+          o.ratio_err = q * std::hypot(A.error / A.mean, Rr.error / Rr.mean);
+          o.bo_prime = 39.2 * p.g * 4.0 * Req * Req * std::sin(o.alpha * std::numbers::pi / 180.0) / sigma;
+          break;
+        }
+        prev = cur;
+        have_prev = true;
+      }
       cur = Step{};
       cur.alpha = sim.alpha_deg();
       x_start = ob.com[0];
     }
     cur.ta.push_back(f.theta_fit);
     cur.tr.push_back(b.theta_fit);
-    if (k % kPerDegree == 0) {  // end of an inclination
-      cur.dx = ob.com[0] - x_start;
-      if (cur.dx > threshold && have_prev) {
-        const BlockMean A = block_mean(prev.ta, 2), Rr = block_mean(prev.tr, 2);
-        o.alpha = prev.alpha;
-        o.theta_a = A.mean;
-        o.theta_r = Rr.mean;
-        const double q = Rr.mean / A.mean;
-        o.ratio_err = q * std::hypot(A.error / A.mean, Rr.error / Rr.mean);
-        o.bo_prime = 39.2 * p.g * 4.0 * Req * Req * std::sin(o.alpha * std::numbers::pi / 180.0) / sigma;
-        break;
-      }
-      prev = cur;
-      have_prev = true;
-    }
   }
   ctx.say("  critical angle R = " + fmt(R) + ", s_sf/s_ff = " + fmt(ratio) + (kT > 0 ? ", noise" : "") +
           ": onset after alpha = " + fmt(o.alpha) + " deg, theta_A = " + fmt(o.theta_a) +
@@ -143,8 +149,9 @@ std::vector<Check> evaluate_critical_angle(const std::vector<OnsetPoint>& pts, d
   std::vector<Check> c;
   for (const auto& o : pts) {
     const std::string at = " at R = " + fmt(o.radius) + ", s_sf/s_ff = " + fmt(o.ratio) + (o.kT > 0 ? ", noise" : "");
-    c.push_back(make_check("onset inclination found [deg]" + at, o.alpha, 0.0, 90.0, 90.0, Relation::at_most,
-                           "the drop must depin before the last inclination of the run (NaN: no onset)"));
+    c.push_back(make_check("onset found (the critical inclination, deg; NaN: none)" + at, o.alpha, 0.0, 90.0, 90.0,
+                           Relation::at_most,
+                           "a presence check: the drop must depin before the last inclination of the run"));
     if (std::isnan(o.alpha)) continue;
     const double q = o.theta_r / o.theta_a;
     const double qe = std::max(o.ratio_err, 1e-12);

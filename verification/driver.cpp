@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include "io/atomic_file.hpp"
@@ -20,16 +21,36 @@ namespace fs = std::filesystem;
 const std::vector<CaseInfo>& cases() {
   static const std::vector<CaseInfo> all = {
       {"young-laplace", "III.A", "Young-Laplace surface tension (virial pressure) and the flat slab",
-       "about 17 min on one core (4 drops up to 32,900 particles, 5 slabs)", run_young_laplace},
+       "about 17 min on one core (4 drops up to 32,900 particles, 5 slabs)",
+       "The zero-temperature slab carries a lateral bulk stress that is removed before σ is read "
+       "(docs/paper-departures.md E5). The drops' σ_R scatter by more than their block errors (their frozen-in "
+       "structure differs), so the line fits scale their errors by the Birge ratio.",
+       run_young_laplace},
       {"contact-angle", "III.B", "Static contact angle against s_sf/s_ff at Bo = 1",
-       "about 11 min on one core (12 sessile drops, R = 2 and 3 h)", run_contact_angle},
+       "about 11 min on one core (12 sessile drops, R = 2 and 3 h)",
+       "Walls are `summed` (docs/paper-departures.md E2): with the model's mirror, drops at s_sf >= 0.65 s_ff lost "
+       "a particle into the wall. The sphere fit reads a few degrees below the cap. The paper's 25 degrees lies "
+       "beyond s_sf = 0.95 s_ff.",
+       run_contact_angle},
       {"thermostat", "VI", "Equipartition under the SDPD thermostat",
-       "about 20 min on one core together with diffusion (8 run-lengths of an 864-particle noise box)", run_thermostat},
-      {"diffusion", "VI", "Self-diffusion against temperature", "shares the thermostat's runs", run_diffusion},
+       "about 20 min on one core together with diffusion (8 run-lengths of an 864-particle noise box)",
+       "A cold fcc start releases lattice energy for hundreds of time units, so each run anneals first "
+       "(docs/paper-departures.md E3). The quick variant runs T* = 1e-3 at mu = 0.5.",
+       run_thermostat},
+      {"diffusion", "VI", "Self-diffusion against temperature", "shares the thermostat's runs",
+       "At T* <= 4e-6 the box is caged (a glass on these time scales): the MSD levels off near 1e-4 h^2 and D is "
+       "not proportional to T* (docs/paper-departures.md E4). The quick variant checks the machinery at T* = 1e-3, "
+       "where the box flows.",
+       run_diffusion},
       {"critical-angle", "IV, VI", "Critical contact angles against the ElSherbini-Jacobi fit",
-       "about 25 min on one core (9 tilting drops, 1 with noise; each stops at its onset)", run_critical_angle},
+       "about 25 min on one core (9 tilting drops, 1 with noise; each stops at its onset)",
+       "g = 8e-4 instead of 1.64e-4, so that drops of R <= 3.5 h reach Bo' of the fit's range "
+       "(docs/paper-departures.md E6). The half-dome measure of θ_A and θ_R reads about half of a contact-line "
+       "lean (tests/test_verification.cpp); compare the table's θ_A - θ_R with what the fit asks.",
+       run_critical_angle},
       {"backend-agreement", "-", "Reference against optimised backend on physics",
-       "about 2 min (the reference backend is O(N^2))", run_backend_agreement},
+       "about 2 min (the reference backend is O(N^2))", "Walls are `summed` (docs/paper-departures.md E2).",
+       run_backend_agreement},
   };
   return all;
 }
@@ -115,13 +136,20 @@ int run_verify(const VerifyOptions& o, std::ostream& log) {
     }
   }
   if (!o.report.empty()) {
-    // the full mode ships the contact-angle calibration it measured (compiled in at the next build)
-    const fs::path cal = o.out / "contact-angle-calibration.csv";
+    // the full mode ships the contact-angle calibration it measured (compiled in at the next build),
+    // when the results folder holds a full-mode contact-angle result that ran to the end
+    const fs::path cal = o.out / "contact-angle-calibration.csv", js = o.out / "contact-angle.json";
     const fs::path shipped = o.report.parent_path().parent_path() / "data" / "contact-angle-calibration.csv";
-    if (!o.quick && fs::exists(cal)) {
-      fs::create_directories(shipped.parent_path());
-      fs::copy_file(cal, shipped, fs::copy_options::overwrite_existing);
-      log << "calibration table written to " << shipped.string() << " (rebuild to use it)" << std::endl;
+    if (fs::exists(cal) && fs::exists(js)) {
+      std::ifstream in(js);
+      std::stringstream ss;
+      ss << in.rdbuf();
+      const CaseResult ca = from_json(ss.str());
+      if (ca.mode == "full" && !ca.checks.empty()) {
+        fs::create_directories(shipped.parent_path());
+        fs::copy_file(cal, shipped, fs::copy_options::overwrite_existing);
+        log << "calibration table written to " << shipped.string() << " (rebuild to use it)" << std::endl;
+      }
     }
     write_report(o.out, o.report);
     log << "report written to " << o.report.string() << std::endl;
@@ -133,7 +161,7 @@ void write_report(const fs::path& results, const fs::path& report) {
   const fs::path figdir = report.parent_path() / report.stem();
   fs::create_directories(figdir);
   std::vector<std::pair<const CaseInfo*, std::optional<CaseResult>>> all;
-  std::string version, build, backend, threads;
+  std::map<std::string, std::string> provenance;
   for (const auto& c : cases()) {
     const fs::path f = results / (c.name + ".json");
     if (!fs::exists(f)) {
@@ -143,12 +171,15 @@ void write_report(const fs::path& results, const fs::path& report) {
     std::ifstream in(f);
     std::stringstream ss;
     ss << in.rdbuf();
-    all.emplace_back(&c, from_json(ss.str()));
+    CaseResult r = from_json(ss.str());
+    if (r.mode != "full")
+      throw std::invalid_argument("the report is made from full-mode results; " + f.string() + " is " + r.mode);
     const auto j = nlohmann::json::parse(ss.str());
-    version = j["provenance"].value("version", "");
-    build = j["provenance"].value("build", "");
-    backend = j["provenance"].value("backend", "");
-    threads = std::to_string(j["provenance"].value("threads", 0));
+    const auto& pv = j["provenance"];
+    provenance[c.name] = pv.value("version", "?") + ", " + pv.value("build", "?") + ", backend " +
+                         pv.value("backend", "?") + ", " + std::to_string(pv.value("threads", 0)) + " thread(s), `" +
+                         pv.value("command", "") + "`";
+    all.emplace_back(&c, std::move(r));
   }
   io::write_atomically(report, [&](std::ostream& o) {
     o << "# Verification\n\n"
@@ -157,7 +188,7 @@ void write_report(const fs::path& results, const fs::path& report) {
          "every measured value against its target with a tolerance whose derivation is stated beside it. Numbers "
          "that are reported but not gated are listed under *Reported*. The quick variants run in the test command "
          "(CTest label `verification`); this report comes from the full mode.\n\n"
-      << "Provenance: " << version << ", " << build << ", backend " << backend << ", " << threads << " threads.\n\n"
+      << "Provenance: per case, below (version, build, backend, threads, the command that ran it).\n\n"
       << "Reproduce: `build/release/pfsph verify` (all cases, full mode; writes verification/results/ and this file), "
          "or one case: `build/release/pfsph verify CASE`. Quick variants: `pfsph verify --quick --output DIR`.\n\n"
       << "| case | paper | mode | verdict | checks passed | wall time | full-mode cost "
@@ -179,6 +210,8 @@ void write_report(const fs::path& results, const fs::path& report) {
         o << "Not run.\n";
         continue;
       }
+      o << "Provenance: " << provenance[c->name] << ".\n\n";
+      if (!c->findings.empty()) o << "**What the full runs showed** (written with the case): " << c->findings << "\n\n";
       o << "Command: `pfsph verify " << (r->mode == "quick" ? "--quick " : "") << c->name << "`; mode " << r->mode
         << ", " << num(r->seconds, 3) << " s; verdict " << (r->pass() ? "**pass**" : "**FAIL**") << ".\n\n";
       for (const auto& n : r->notes) o << n << "\n\n";

@@ -17,7 +17,7 @@ struct BlockMean {
 BlockMean block_mean(std::span<const double> x, std::size_t blocks);
 
 /// Integrated autocorrelation time of a series in samples, tau = 1/2 + sum_k rho(k), summed until
-/// the first non-positive rho (a simple window); used to state that blocks are long enough.
+/// the first non-positive rho (a simple window); the thermostat case reports block length / tau.
 double autocorrelation_time(std::span<const double> x);
 
 /// Weighted least-squares line y = a + b x (GSL gsl_fit_wlinear; weights 1/err^2 when errors are

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/drop_shape.hpp"
 #include "verification/cases.hpp"
@@ -31,6 +32,7 @@ struct NoiseBoxRun {
   std::vector<double> time, ratio;          // plateau samples: T_kin / T*
   std::vector<double> all_time, all_ratio;  // every sample from the start (the paper's Fig. 7)
   BlockMean T, first_half, second_half;
+  double tau_int = 0;            // integrated autocorrelation time of T_kin (model time)
   std::vector<double> lag, msd;  // origin-averaged over the whole plateau
   DiffusionRun diffusion;
 };
@@ -59,11 +61,12 @@ Protocol protocol(bool quick) {
   // structural energy (trial runs: still 3-8 % hot 120-200 t after the anneal at mu = 0.1, about
   // 2 % at 60 t with mu = 0.5), far longer than the friction time. The plateau-drift gate shows
   // what is left; the Yeh-Hummer report shows what the smaller box costs D.
-  // The quick T* is 1e-4, above the paper's range: at T* <= 4e-6 the box is a glass on these time
-  // scales (the full mode: MSD exponent 0.25-0.36, caged), which a quick diffusion check cannot use;
-  // at 1e-4 it flows, so the quick run checks the mechanism (equipartition, MSD ~ t) with the
-  // strongest signal.
-  if (quick) return {5, 0.5, 1000, 3000, 2500, 10, 25, {1e-3}};
+  // The quick T* is 1e-3, above the paper's range: at T* <= 4e-6 the box is a glass on these time
+  // scales (the full mode: MSD exponent 0.2-0.4, caged; at 1e-4 and mu = 0.5 still 0.24), which a
+  // quick diffusion check cannot use; at 1e-3 it flows, so the quick run checks the mechanism
+  // (equipartition, MSD ~ t) with the strongest signal. At that T* the anneal starts at T* itself.
+  // origin_every must be a multiple of every (frames are taken at samples).
+  if (quick) return {5, 0.5, 1000, 3000, 2500, 10, 50, {1e-3}};
   return {6, 0.1, 1500, 5000, 5000, 10, 50, {1e-6, 2e-6, 3e-6, 4e-6, 5e-6}};
 }
 
@@ -149,6 +152,7 @@ NoiseBoxRun run_box(const Context& ctx, const Protocol& p, double kT, bool paper
   const double f = 0.04 / dt;
   const auto every = static_cast<std::uint64_t>(std::llround(p.every * f));
   const auto origin_every = static_cast<std::uint64_t>(std::llround(p.origin_every * f));
+  if (origin_every % every != 0) throw std::logic_error("noise box: MSD frames must fall on samples");
   const auto plateau_start = static_cast<std::uint64_t>(std::llround((p.anneal + p.transient) * f));
   std::vector<std::vector<Vec3>> frames;
   const double dof = 3.0 * (static_cast<double>(b.n) - 1.0);
@@ -166,8 +170,9 @@ NoiseBoxRun run_box(const Context& ctx, const Protocol& p, double kT, bool paper
   b.first_half = block_mean(std::span<const double>(b.ratio).first(half), 5);
   b.second_half = block_mean(std::span<const double>(b.ratio).subspan(half), 5);
   // MSD window: lags from 2 friction times tau = n0 / (2 mu 18.0) (past the ballistic and caged
-  // short-time part) to half the plateau. D's error: 4 groups of particles (slot mod 4) give 4
-  // nearly independent estimates; their standard error is the statistical error of D.
+  // short-time part) to half the window. D's error combines two estimates: 4 groups of particles
+  // (slot mod 4: the spread between particles) and the two halves of the plateau, each with its
+  // own lags up to a quarter of the plateau (the spread in time, which the groups share).
   const double frame_dt = static_cast<double>(origin_every) * dt;
   const double tau = 39.2 / (2.0 * p.mu * 18.0);
   const std::size_t max_lag = frames.size() / 2;
@@ -181,14 +186,23 @@ NoiseBoxRun run_box(const Context& ctx, const Protocol& p, double kT, bool paper
     Ds.push_back(fit_d(lag, msd, 2.0 * tau));
     ex.push_back(fit_exponent(lag, msd, 2.0 * tau));
   }
+  std::vector<double> Dh, eh;
+  for (int k = 0; k < 2; ++k) {
+    const std::size_t n2 = frames.size() / 2;
+    std::vector<std::vector<Vec3>> seg(frames.begin() + k * n2, frames.begin() + (k + 1) * n2);
+    std::vector<double> lag, msd;
+    origin_msd(seg, frame_dt, n2 / 2, lag, msd);
+    Dh.push_back(fit_d(lag, msd, 2.0 * tau));
+    eh.push_back(fit_exponent(lag, msd, 2.0 * tau));
+  }
   origin_msd(frames, frame_dt, max_lag, b.lag, b.msd);
   auto& d = b.diffusion;
   d.kT = kT;
-  const BlockMean Db = block_mean(Ds, 4);
   d.D = fit_d(b.lag, b.msd, 2.0 * tau, &d.r2);
-  d.D_err = Db.error;
+  d.D_err = std::hypot(block_mean(Ds, 4).error, 0.5 * std::abs(Dh[0] - Dh[1]));
   d.exponent = fit_exponent(b.lag, b.msd, 2.0 * tau);
-  d.exponent_err = block_mean(ex, 4).error;
+  d.exponent_err = std::hypot(block_mean(ex, 4).error, 0.5 * std::abs(eh[0] - eh[1]));
+  b.tau_int = autocorrelation_time(b.ratio) * static_cast<double>(every) * dt;
   ctx.say("  noise box kT* = " + fmt(kT) + (paper ? " (paper)" : " (consistent)") + " dt = " + fmt(dt) +
           ": T_kin/T* = " + fmt(b.T.mean) + " +- " + fmt(b.T.error) + ", D = " + fmt(d.D) + " +- " + fmt(d.D_err));
   return b;
@@ -217,7 +231,7 @@ const NoiseBoxRuns& noise_runs(const Context& ctx) {
     all->bias = 2.0 * std::abs(a.T.mean - h.T.mean) + 2.0 * std::hypot(a.T.error, h.T.error);
     all->bias_derivation = "integrator bias at dt = 0.04 from halving dt: first order, b dt = 2 |T(dt) - T(dt/2)| = " +
                            fmt(2.0 * std::abs(a.T.mean - h.T.mean)) +
-                           ", plus 2 combined standard errors of that difference";
+                           ", plus one standard error of 2 (T(dt) - T(dt/2))";
   }
   ctx.noise_box = all;
   return *all;
@@ -293,6 +307,11 @@ CaseResult run_thermostat(const Context& ctx) {
       series.add({static_cast<double>(k), b.kT, b.paper ? 1.0 : 0.0, b.dt, b.all_time[i], b.all_ratio[i]});
     summary.add({b.kT, b.paper ? 1.0 : 0.0, b.dt, b.T.mean, b.T.error, b.first_half.mean, b.second_half.mean,
                  static_cast<double>(b.n)});
+    r.reports.push_back(
+        {"block length / autocorrelation time of T_kin, T* = " + fmt(b.kT) + (b.paper ? " paper" : "") +
+             ", dt = " + fmt(b.dt),
+         (b.time.back() - b.time.front()) / 10.0 / b.tau_int, 0.0,
+         "blocks much longer than tau_int make the block means independent (tau_int = " + fmt(b.tau_int) + " t)"});
     const double d = b.second_half.mean - b.first_half.mean;
     const double e = std::hypot(b.first_half.error, b.second_half.error);
     r.checks.push_back(
@@ -313,10 +332,12 @@ CaseResult run_thermostat(const Context& ctx) {
   std::ostringstream note;
   note << "Box: " << p.cells << "^3 fcc cells (" << fmt(p.cells * fcc_cell()) << " h, " << all.runs.front().n
        << " particles), periodic, mu = " << p.mu << ", dt = 0.04. Anneal " << p.anneal
-       << " steps (kT* from 100 T*, at most 5e-4, down to T*), " << p.transient
+       << " steps (kT* from 100 T*, at most 5e-4, down to T*; none when T* is above that), " << p.transient
        << " transient steps (tau = n0/(2 mu 18.0) = " << fmt(39.2 / (2 * p.mu * 18.0)) << " t), plateau " << p.plateau
-       << " steps sampled every " << p.every
-       << "; 10 blocks. The paper variant and the dt/2 run at the middle T*. Equilibrium: the plateau-drift checks.";
+       << " steps sampled every " << p.every << "; 10 blocks. The paper variant at the middle T*"
+       << (ctx.quick ? "; the integrator bias is the stated bound gamma dt / 2"
+                     : ", and a dt/2 run for the integrator bias")
+       << ". Equilibrium: the plateau-drift checks.";
   r.notes.push_back(note.str());
   return r;
 }

@@ -7,9 +7,10 @@
 //   2. A flat periodic slab: sigma = integral of (P_N - P_T) dz over both interfaces (no curvature).
 //
 // Gates: (a) the ΔP-against-1/R line passes through the origin within the curvature allowance;
-// (b) sigma_inf from the drops equals the slab's sigma; (c) the Tolman length is at most h (the
-// interface is about h wide); (d) full mode: sigma increases with s_ff over the calibration sweep;
-// (e) equilibrium: the kinetic part of every virial pressure is below 1 % of it.
+// (b) each drop's sigma_R lies within the Tolman allowance of the slab's sigma, and (three radii
+// or more) sigma_inf from the drops equals the slab's sigma; (c) the Tolman length is at most h
+// (the interface is about h wide); (d) full mode: sigma increases with s_ff over the calibration
+// sweep; (e) equilibrium: the kinetic part of every virial pressure is below 1 % of it.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -152,6 +153,17 @@ BlockMean run_slab(const Context& ctx, double s_ff, const Protocol& p, Table* se
 
 BlockMean slab_sigma(const Context& ctx, double s_ff) { return run_slab(ctx, s_ff, protocol(ctx.quick), nullptr); }
 
+namespace {
+/// |intercept| of the weighted line that the fit would put through y = f(x) at the same x and
+/// errors: how far a neglected term f moves the fitted intercept.
+double intercept_shift(const std::vector<double>& x, const std::vector<double>& err, double (*f)(double, double),
+                       double scale) {
+  std::vector<double> y(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) y[i] = f(x[i], scale);
+  return std::abs(fit_line(x, y, err).intercept);
+}
+}  // namespace
+
 YoungLaplaceEvaluation evaluate_young_laplace(const std::vector<double>& R, const std::vector<double>& P0,
                                               const std::vector<double>& P0_err, double sigma_slab,
                                               double sigma_slab_err) {
@@ -164,7 +176,6 @@ YoungLaplaceEvaluation evaluate_young_laplace(const std::vector<double>& R, cons
     sig_err[i] = std::max(R[i] * P0_err[i] / 2.0, 1e-12);
     perr[i] = std::max(P0_err[i], 1e-12);
   }
-  const double rmin = *std::min_element(R.begin(), R.end()), rmax = *std::max_element(R.begin(), R.end());
   e.pressure_line = fit_line(x, P0, perr);
   e.sigma_line = fit_line(x, sig, sig_err);
   // The block errors are each drop's statistical error; drops cut from the lattice also differ in
@@ -176,25 +187,43 @@ YoungLaplaceEvaluation evaluate_young_laplace(const std::vector<double>& R, cons
       const double b = std::sqrt(f->chi2_dof);
       f->intercept_error *= b;
       f->slope_error *= b;
+      f->covariance *= f->chi2_dof;
     }
-  // A fit through exact points has no residual scatter: its errors are the propagated point errors.
   e.sigma_inf = e.sigma_line.intercept;
   e.sigma_inf_err = e.sigma_line.intercept_error;
-  e.tolman = -e.sigma_line.slope / (2.0 * e.sigma_inf);
-  e.tolman_err =
-      std::abs(e.tolman) * std::hypot(e.sigma_line.slope_error / e.sigma_line.slope, e.sigma_inf_err / e.sigma_inf);
+  // delta = -b / (2 a) from sigma_R = a + b x: var = (var_b / 4 + delta^2 var_a + delta cov) / a^2
+  const double a = e.sigma_inf;
+  e.tolman = -e.sigma_line.slope / (2.0 * a);
+  const double var = (e.sigma_line.slope_error * e.sigma_line.slope_error / 4.0 +
+                      e.tolman * e.tolman * e.sigma_inf_err * e.sigma_inf_err + e.tolman * e.sigma_line.covariance) /
+                     (a * a);
+  e.tolman_err = std::sqrt(std::max(var, 0.0));
   const double s = sigma_slab;
+  // the allowances: what a curvature term of the stated size does to the fitted intercept
+  const double curvature = intercept_shift(
+      x, perr, [](double v, double k) { return 4.0 * k * v * v; }, s);
+  const double second = intercept_shift(
+      x, sig_err, [](double v, double k) { return k * v * v; }, s);
   e.checks.push_back(make_check(
       "Young-Laplace line ΔP(1/R) intercept [m/(h t^2)]", e.pressure_line.intercept, e.pressure_line.intercept_error,
-      0.0, 2.0 * s * 1.0 / (rmin * rmax) + 3.0 * e.pressure_line.intercept_error, Relation::within,
-      "ΔP = 2σ/R (1 - 2δ/R): a straight line fitted over [1/R_max, 1/R_min] to a curvature term with |δ| <= h has "
-      "intercept up to 2σh/(R_min R_max) (σ from the slab); plus 3 standard errors of the intercept"));
-  e.checks.push_back(make_check(
-      "σ from drops, extrapolated to 1/R = 0, against the slab's σ [m/t^2]", e.sigma_inf, e.sigma_inf_err, s,
-      3.0 * std::hypot(e.sigma_inf_err, sigma_slab_err) + s * 1.0 / (rmin * rmax), Relation::within,
-      "two independent routes to the flat-interface σ; 3 combined standard errors, plus the extrapolation error of a "
-      "neglected second-order term c (h/R)^2 with |c| <= σ, which a line over [1/R_max, 1/R_min] misses by up to "
-      "σ h^2/(R_min R_max)"));
+      0.0, curvature + 3.0 * e.pressure_line.intercept_error, Relation::within,
+      "ΔP = 2σ/R (1 - 2δ/R): the curvature term 4σδ/R^2 with |δ| <= h moves the intercept of the weighted line fitted "
+      "at these radii by up to " +
+          fmt(curvature) + " (σ from the slab); plus 3 standard errors of the intercept"));
+  // each drop against the flat slab: sigma_R = sigma (1 - 2 delta / R) with |delta| <= h
+  for (std::size_t i = 0; i < n; ++i)
+    e.checks.push_back(make_check("σ_R at R_eq = " + fmt(R[i]) + " h against the slab's σ [m/t^2]", sig[i], sig_err[i],
+                                  s, 2.0 * s / R[i] + 3.0 * std::hypot(sig_err[i], sigma_slab_err), Relation::within,
+                                  "σ_R = σ (1 - 2δ/R) with |δ| <= h: within 2σh/R of the slab's σ, plus 3 combined "
+                                  "standard errors"));
+  // the extrapolation needs three radii or more (two always fit a line exactly)
+  if (n >= 3)
+    e.checks.push_back(make_check(
+        "σ from drops, extrapolated to 1/R = 0, against the slab's σ [m/t^2]", e.sigma_inf, e.sigma_inf_err, s,
+        3.0 * std::hypot(e.sigma_inf_err, sigma_slab_err) + second, Relation::within,
+        "two independent routes to the flat-interface σ; 3 combined standard errors (Birge-scaled), plus what a "
+        "neglected second-order term c (h/R)^2 with |c| <= σ does to the extrapolated intercept at these radii (" +
+            fmt(second) + ")"));
   e.checks.push_back(make_check("|Tolman length δ| [h]", std::abs(e.tolman), e.tolman_err, 1.0, 3.0 * e.tolman_err,
                                 Relation::at_most,
                                 "the O(h/R) correction: the interface is about h wide (the kernel support), so the "
