@@ -21,15 +21,15 @@ std::string sessile_scene(std::uint64_t settle, std::uint64_t run) {
   const double a = fcc_cell(), half = 6.5 * a, R = 1.5;
   const double V = 4.0 / 3.0 * 3.14159265358979 * R * R * R, g = 0.25 / (39.2 * std::pow(V, 2.0 / 3.0));
   std::ostringstream s;
-  s << "[scene]\nname = \"agreement-sessile\"\nseed = 4\n[domain]\nlo = [" << fmt(-half) << ", " << fmt(-half)
-    << ", -1.5]\nhi = [" << fmt(half) << ", " << fmt(half) << ", 5.0]\nperiodic = [false, false, false]\n"
+  s << "[scene]\nname = \"agreement-sessile\"\nseed = 4\n[domain]\nlo = [" << toml(-half) << ", " << toml(-half)
+    << ", -1.5]\nhi = [" << toml(half) << ", " << toml(half) << ", 5.0]\nperiodic = [false, false, false]\n"
     << "[physics]\neffects = [\"pressure\", \"viscosity\", \"cohesion\", \"adhesion\", \"gravity\"]\ns_ff = 0.18\n"
-    << "s_sf_ratio = 0.5\nviscosity = 0.1\nwall_pressure = \"" << kWallPressure << "\"\ngravity = " << fmt(g)
+    << "s_sf_ratio = 0.5\nviscosity = 0.1\nwall_pressure = \"" << kWallPressure << "\"\ngravity = " << toml(g)
     << "\n[integrator]\ndt = 0.04\n[settle]\nsteps = " << settle << "\ndamping = 0.002\n[run]\nsteps = " << run
     << "\n[output]\nvtu = false\n"
     // the placement of contact_angle.cpp: g from 3x down, s_sf up from 0.35 s_ff, over 70 % of settling
     << "[[schedule]]\nparameter = \"g\"\nkind = \"ramp\"\nstart = 0\nend = " << settle * 7 / 10
-    << "\nfrom = " << fmt(3 * g) << "\nto = " << fmt(g) << "\n"
+    << "\nfrom = " << toml(3 * g) << "\nto = " << toml(g) << "\n"
     << "[[schedule]]\nparameter = \"s_sf\"\nkind = \"ramp\"\nstart = 0\nend = " << settle * 7 / 10
     << "\nfrom = 0.063\nto = 0.09\n"
     << "[[particles]]\ntype = \"plate\"\nsurface = 0.0\n"

@@ -59,20 +59,20 @@ std::string scene(double R, double ratio, const Protocol& p) {
   const double L = cells * fcc_cell(), g = bond_gravity(R), ssf = ratio * kSff;
   const auto ramp = static_cast<std::uint64_t>(0.7 * static_cast<double>(p.settle));
   std::ostringstream s;
-  s << "[scene]\nname = \"contact-angle\"\nseed = 2\n[domain]\nlo = [0.0, 0.0, -1.5]\nhi = [" << fmt(L) << ", "
-    << fmt(L) << ", " << fmt(2.0 * R + 3.0) << "]\nperiodic = [true, true, false]\n"
+  s << "[scene]\nname = \"contact-angle\"\nseed = 2\n[domain]\nlo = [0.0, 0.0, -1.5]\nhi = [" << toml(L) << ", "
+    << toml(L) << ", " << toml(2.0 * R + 3.0) << "]\nperiodic = [true, true, false]\n"
     << "[physics]\neffects = [\"pressure\", \"viscosity\", \"cohesion\", \"adhesion\", \"gravity\"]\ns_ff = "
-    << fmt(kSff) << "\ns_sf = " << fmt(ssf) << "\nviscosity = 0.1\ngravity = " << fmt(g) << "\nalpha = 0.0\n"
+    << toml(kSff) << "\ns_sf = " << toml(ssf) << "\nviscosity = 0.1\ngravity = " << toml(g) << "\nalpha = 0.0\n"
     << "wall_pressure = \"" << kWallPressure << "\"\n"
     << "[integrator]\ndt = 0.04\n[settle]\nsteps = " << p.settle << "\ndamping = 0.002\n[run]\nsteps = " << p.run
     << "\n[output]\nvtu = false\n"
-    << "[[schedule]]\nparameter = \"g\"\nkind = \"ramp\"\nstart = 0\nend = " << ramp << "\nfrom = " << fmt(3 * g)
-    << "\nto = " << fmt(g) << "\n"
+    << "[[schedule]]\nparameter = \"g\"\nkind = \"ramp\"\nstart = 0\nend = " << ramp << "\nfrom = " << toml(3 * g)
+    << "\nto = " << toml(g) << "\n"
     << "[[schedule]]\nparameter = \"s_sf\"\nkind = \"ramp\"\nstart = 0\nend = " << ramp
-    << "\nfrom = " << fmt(std::min(ssf, kStartRatio * kSff)) << "\nto = " << fmt(ssf) << "\n"
+    << "\nfrom = " << toml(std::min(ssf, kStartRatio * kSff)) << "\nto = " << toml(ssf) << "\n"
     << "[[particles]]\ntype = \"plate\"\nsurface = 0.0\n"
-    << "[[particles]]\ntype = \"drop\"\ncentre = [" << fmt(L / 2) << ", " << fmt(L / 2) << ", " << fmt(R + 0.12)
-    << "]\nradius = " << fmt(R) << "\n";
+    << "[[particles]]\ntype = \"drop\"\ncentre = [" << toml(L / 2) << ", " << toml(L / 2) << ", " << toml(R + 0.12)
+    << "]\nradius = " << toml(R) << "\n";
   return s.str();
 }
 

@@ -53,22 +53,22 @@ std::string scene(double R, double ratio, double kT, const Protocol& p) {
   const auto ramp = static_cast<std::uint64_t>(0.6 * static_cast<double>(p.settle));
   const auto tilt_steps = static_cast<std::uint64_t>(p.alpha_max) * kPerDegree;
   std::ostringstream s;
-  s << "[scene]\nname = \"critical-angle\"\nseed = 3\n[domain]\nlo = [" << fmt(-up * a) << ", " << fmt(-side * a)
-    << ", -1.5]\nhi = [" << fmt(down * a) << ", " << fmt(side * a) << ", " << fmt(2 * R + 3) << "]\n"
+  s << "[scene]\nname = \"critical-angle\"\nseed = 3\n[domain]\nlo = [" << toml(-up * a) << ", " << toml(-side * a)
+    << ", -1.5]\nhi = [" << toml(down * a) << ", " << toml(side * a) << ", " << toml(2 * R + 3) << "]\n"
     << "periodic = [false, false, false]\n[physics]\neffects = [\"pressure\", \"viscosity\", \"cohesion\", "
        "\"adhesion\", \"gravity\""
-    << (kT > 0 ? ", \"noise\"" : "") << "]\ns_ff = " << fmt(kSff) << "\ns_sf = " << fmt(ssf)
-    << "\nviscosity = 0.1\ngravity = " << fmt(p.g) << "\nalpha = 0.0\nwall_pressure = \"" << kWallPressure << "\"\n"
-    << (kT > 0 ? "kT = " + fmt(kT) + "\n" : "") << "[integrator]\ndt = 0.04\n[settle]\nsteps = " << p.settle
+    << (kT > 0 ? ", \"noise\"" : "") << "]\ns_ff = " << toml(kSff) << "\ns_sf = " << toml(ssf)
+    << "\nviscosity = 0.1\ngravity = " << toml(p.g) << "\nalpha = 0.0\nwall_pressure = \"" << kWallPressure << "\"\n"
+    << (kT > 0 ? "kT = " + toml(kT) + "\n" : "") << "[integrator]\ndt = 0.04\n[settle]\nsteps = " << p.settle
     << "\ndamping = 0.002\n[run]\nsteps = " << tilt_steps << "\n[output]\nvtu = false\n"
-    << "[[schedule]]\nparameter = \"g\"\nkind = \"ramp\"\nstart = 0\nend = " << ramp << "\nfrom = " << fmt(3 * p.g)
-    << "\nto = " << fmt(p.g) << "\n"
+    << "[[schedule]]\nparameter = \"g\"\nkind = \"ramp\"\nstart = 0\nend = " << ramp << "\nfrom = " << toml(3 * p.g)
+    << "\nto = " << toml(p.g) << "\n"
     << "[[schedule]]\nparameter = \"s_sf\"\nkind = \"ramp\"\nstart = 0\nend = " << ramp
-    << "\nfrom = " << fmt(std::min(ssf, 0.35 * kSff)) << "\nto = " << fmt(ssf) << "\n"
+    << "\nfrom = " << toml(std::min(ssf, 0.35 * kSff)) << "\nto = " << toml(ssf) << "\n"
     << "[[schedule]]\nparameter = \"alpha\"\nkind = \"steps\"\nstart = " << p.settle << "\nevery = " << kPerDegree
     << "\nfrom = 0.0\nby = 1.0\nlimit = 90.0\n"
     << "[[particles]]\ntype = \"plate\"\nsurface = 0.0\n"
-    << "[[particles]]\ntype = \"drop\"\ncentre = [0.0, 0.0, " << fmt(R + 0.12) << "]\nradius = " << fmt(R) << "\n";
+    << "[[particles]]\ntype = \"drop\"\ncentre = [0.0, 0.0, " << toml(R + 0.12) << "]\nradius = " << toml(R) << "\n";
   return s.str();
 }
 

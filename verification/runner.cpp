@@ -12,12 +12,18 @@ namespace pfsph::verify {
 
 double fcc_cell() { return io::default_spacing(io::Lattice::fcc, 39.2, 1.0); }
 
-std::string fmt(double v) {
+std::string toml(double v) {
   std::ostringstream s;
   s << std::setprecision(17) << v;
   std::string t = s.str();
   if (t.find_first_of(".eEn") == std::string::npos) t += ".0";  // a TOML float
   return t;
+}
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s << std::setprecision(6) << v;
+  return s.str();
 }
 
 CaseResult start_case(const Context& ctx, const char* name) {

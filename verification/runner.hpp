@@ -54,7 +54,9 @@ struct Table {
 /// A result named `name` in the context's mode (the driver times the case).
 CaseResult start_case(const Context& ctx, const char* name);
 
-/// A number as TOML/text with round-trip precision.
+/// A number for scene text: round-trip precision (17 digits), always a TOML float.
+std::string toml(double v);
+/// A number for labels and messages: 6 significant digits.
 std::string fmt(double v);
 
 }  // namespace pfsph::verify

@@ -79,15 +79,15 @@ std::string box_scene(const Protocol& p, double kT, bool paper, double dt) {
   const double f = 0.04 / dt;  // steps scale with 1/dt so every phase lasts the same time
   const auto st = [&](std::uint64_t s) { return static_cast<std::uint64_t>(std::llround(s * f)); };
   std::ostringstream s;
-  s << "[scene]\nname = \"noise-box\"\nseed = 6\n[domain]\nlo = [0.0, 0.0, 0.0]\nhi = [" << fmt(L) << ", " << fmt(L)
-    << ", " << fmt(L) << "]\nperiodic = [true, true, true]\n"
+  s << "[scene]\nname = \"noise-box\"\nseed = 6\n[domain]\nlo = [0.0, 0.0, 0.0]\nhi = [" << toml(L) << ", " << toml(L)
+    << ", " << toml(L) << "]\nperiodic = [true, true, true]\n"
     << "[physics]\neffects = [\"pressure\", \"viscosity\", \"cohesion\", \"noise\"]\ns_ff = 0.18\nviscosity = "
-    << fmt(p.mu) << "\nkT = " << fmt(kT) << "\nnoise = \"" << (paper ? "paper" : "consistent") << "\"\n"
-    << "[integrator]\ndt = " << fmt(dt) << "\n[run]\nsteps = " << st(p.anneal + p.transient + p.plateau)
+    << toml(p.mu) << "\nkT = " << toml(kT) << "\nnoise = \"" << (paper ? "paper" : "consistent") << "\"\n"
+    << "[integrator]\ndt = " << toml(dt) << "\n[run]\nsteps = " << st(p.anneal + p.transient + p.plateau)
     << "\n[output]\nvtu = false\n"
     << "[[schedule]]\nparameter = \"kT\"\nkind = \"ramp\"\nstart = 0\nend = " << st(p.anneal)
-    << "\nfrom = " << fmt(anneal_from(kT)) << "\nto = " << fmt(kT) << "\n"
-    << "[[particles]]\ntype = \"block\"\nlo = [0.0, 0.0, 0.0]\nhi = [" << fmt(L) << ", " << fmt(L) << ", " << fmt(L)
+    << "\nfrom = " << toml(anneal_from(kT)) << "\nto = " << toml(kT) << "\n"
+    << "[[particles]]\ntype = \"block\"\nlo = [0.0, 0.0, 0.0]\nhi = [" << toml(L) << ", " << toml(L) << ", " << toml(L)
     << "]\n";
   return s.str();
 }

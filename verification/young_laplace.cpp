@@ -56,23 +56,23 @@ std::string drop_scene(double R, const Protocol& p, double s_ff) {
   std::ostringstream s;
   s << "[scene]\nname = \"yl-drop\"\nseed = 1\n[domain]\nlo = [" << -L << ", " << -L << ", " << -L << "]\nhi = [" << L
     << ", " << L << ", " << L << "]\nperiodic = [false, false, false]\n"
-    << "[physics]\neffects = [\"pressure\", \"viscosity\", \"cohesion\"]\ns_ff = " << fmt(s_ff)
-    << "\nviscosity = 0.1\n[integrator]\ndt = 0.04\n[settle]\nsteps = " << p.settle << "\ndamping = " << fmt(p.damping)
+    << "[physics]\neffects = [\"pressure\", \"viscosity\", \"cohesion\"]\ns_ff = " << toml(s_ff)
+    << "\nviscosity = 0.1\n[integrator]\ndt = 0.04\n[settle]\nsteps = " << p.settle << "\ndamping = " << toml(p.damping)
     << "\n[run]\nsteps = " << p.measure << "\n[output]\nvtu = false\n"
-    << "[[particles]]\ntype = \"drop\"\ncentre = [0.0, 0.0, 0.0]\nradius = " << fmt(R) << "\n";
+    << "[[particles]]\ntype = \"drop\"\ncentre = [0.0, 0.0, 0.0]\nradius = " << toml(R) << "\n";
   return s.str();
 }
 
 std::string slab_scene(int cells_xy, int cells_z, const Protocol& p, double s_ff) {
   const double a = fcc_cell(), Lxy = cells_xy * a, T = cells_z * a;
   std::ostringstream s;
-  s << "[scene]\nname = \"yl-slab\"\nseed = 1\n[domain]\nlo = [0.0, 0.0, " << fmt(-3.0) << "]\nhi = [" << fmt(Lxy)
-    << ", " << fmt(Lxy) << ", " << fmt(T + 3.0) << "]\nperiodic = [true, true, false]\n"
-    << "[physics]\neffects = [\"pressure\", \"viscosity\", \"cohesion\"]\ns_ff = " << fmt(s_ff)
-    << "\nviscosity = 0.1\n[integrator]\ndt = 0.04\n[settle]\nsteps = " << p.settle << "\ndamping = " << fmt(p.damping)
+  s << "[scene]\nname = \"yl-slab\"\nseed = 1\n[domain]\nlo = [0.0, 0.0, " << toml(-3.0) << "]\nhi = [" << toml(Lxy)
+    << ", " << toml(Lxy) << ", " << toml(T + 3.0) << "]\nperiodic = [true, true, false]\n"
+    << "[physics]\neffects = [\"pressure\", \"viscosity\", \"cohesion\"]\ns_ff = " << toml(s_ff)
+    << "\nviscosity = 0.1\n[integrator]\ndt = 0.04\n[settle]\nsteps = " << p.settle << "\ndamping = " << toml(p.damping)
     << "\n[run]\nsteps = " << p.measure << "\n[output]\nvtu = false\n"
-    << "[[particles]]\ntype = \"block\"\nlo = [0.0, 0.0, 0.0]\nhi = [" << fmt(Lxy) << ", " << fmt(Lxy) << ", " << fmt(T)
-    << "]\n";
+    << "[[particles]]\ntype = \"block\"\nlo = [0.0, 0.0, 0.0]\nhi = [" << toml(Lxy) << ", " << toml(Lxy) << ", "
+    << toml(T) << "]\n";
   return s.str();
 }
 
