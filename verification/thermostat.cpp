@@ -276,8 +276,8 @@ std::vector<Check> evaluate_diffusion(const std::vector<DiffusionRun>& runs) {
     c.push_back(make_check("MSD growth exponent at T* = " + fmt(r.kT), r.exponent, r.exponent_err, 1.0,
                            0.1 + 3.0 * r.exponent_err, Relation::within,
                            "diffusive motion: MSD ~ t^1 (ballistic 2, caged < 1) over lags from 2 friction times; 3 "
-                           "standard errors (quarters of the plateau) plus 0.1 for the finite window's residual "
-                           "short-time curvature"));
+                           "standard errors (particle groups and plateau halves) plus 0.1 for the finite window's "
+                           "residual short-time curvature"));
   if (runs.size() >= 3) {
     std::vector<double> T, D, E;
     for (const auto& r : runs) {
@@ -383,9 +383,11 @@ CaseResult run_diffusion(const Context& ctx) {
     r.reports.push_back({"R^2 of D against T*", g.r2, 0.0, "ordinary line fit"});
   }
   r.notes.push_back(
-      "The same runs as the thermostat case (one set per invocation). D from 6 D t fitted to the "
-      "origin-averaged MSD over lags from 2 friction times to half the plateau; the error is the standard "
-      "error of 4 particle groups (slot mod 4).");
+      "The same runs as the thermostat case (one set per invocation; their time is counted there). D from 6 D t "
+      "fitted to the origin-averaged MSD over lags from 2 friction times to half the plateau; the error combines "
+      "the standard error of 4 particle groups (slot mod 4) with the spread of the plateau's two halves. The "
+      "Yeh-Hummer correction assumes a liquid: where the box is caged it only shows the scale of the finite-box "
+      "effect against a D that is not hydrodynamic.");
   return r;
 }
 
