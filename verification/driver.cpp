@@ -21,19 +21,19 @@ namespace fs = std::filesystem;
 const std::vector<CaseInfo>& cases() {
   static const std::vector<CaseInfo> all = {
       {"young-laplace", "III.A", "Young-Laplace surface tension (virial pressure) and the flat slab",
-       "about 17 min on one core (4 drops up to 32,900 particles, 5 slabs)",
+       "8 min on one core (measured: 4 drops up to 32,997 particles, 5 slabs)",
        "The zero-temperature slab carries a lateral bulk stress that is removed before σ is read "
        "(docs/paper-departures.md E5). The drops' σ_R scatter by more than their block errors (their frozen-in "
        "structure differs), so the line fits scale their errors by the Birge ratio.",
        run_young_laplace},
       {"contact-angle", "III.B", "Static contact angle against s_sf/s_ff at Bo = 1",
-       "about 11 min on one core (12 sessile drops, R = 2 and 3 h)",
+       "8 min on one core (measured: 12 sessile drops, R = 2 and 3 h)",
        "Walls are `summed` (docs/paper-departures.md E2): with the model's mirror, drops at s_sf >= 0.65 s_ff lost "
        "a particle into the wall. The sphere fit reads a few degrees below the cap. The paper's 25 degrees lies "
        "beyond s_sf = 0.95 s_ff.",
        run_contact_angle},
       {"thermostat", "VI", "Equipartition under the SDPD thermostat",
-       "about 20 min on one core together with diffusion (8 run-lengths of an 864-particle noise box)",
+       "16 min on one core together with diffusion (measured: 8 run-lengths of an 864-particle noise box)",
        "A cold fcc start releases lattice energy for hundreds of time units, so each run anneals first "
        "(docs/paper-departures.md E3). The quick variant runs T* = 1e-3 at mu = 0.5.",
        run_thermostat},
@@ -43,14 +43,14 @@ const std::vector<CaseInfo>& cases() {
        "where the box flows.",
        run_diffusion},
       {"critical-angle", "IV, VI", "Critical contact angles against the ElSherbini-Jacobi fit",
-       "about 25 min on one core (9 tilting drops, 1 with noise; each stops at its onset)",
+       "26 min on one core (measured: 9 tilting drops, 1 with noise; each stops at its onset)",
        "g = 8e-4 instead of 1.64e-4, so that drops of R <= 3.5 h reach Bo' of the fit's range "
        "(docs/paper-departures.md E6). The half-dome measure of θ_A and θ_R reads about half of a contact-line "
        "lean (tests/test_verification.cpp); compare the table's θ_A - θ_R with what the fit asks.",
        run_critical_angle},
       {"backend-agreement", "-", "Reference against optimised backend on physics",
-       "about 2 min (the reference backend is O(N^2))", "Walls are `summed` (docs/paper-departures.md E2).",
-       run_backend_agreement},
+       "3 min on one core (measured; the reference backend is O(N^2))",
+       "Walls are `summed` (docs/paper-departures.md E2).", run_backend_agreement},
   };
   return all;
 }
@@ -82,6 +82,12 @@ std::string num(double v, int prec = 4) {
   if (!std::isfinite(v)) return "n/a";
   std::ostringstream s;
   s << std::setprecision(prec) << v;
+  return s.str();
+}
+
+std::string seconds(double v) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(v < 10 ? 2 : 0) << v << " s";
   return s.str();
 }
 
@@ -131,7 +137,7 @@ int run_verify(const VerifyOptions& o, std::ostream& log) {
         log << "  [" << (k.pass ? "pass" : "FAIL") << "] " << k.quantity << ": " << num(k.measured) << " +- "
             << num(k.error) << " vs " << num(k.target) << " (" << to_string(k.relation) << ", tol " << num(k.tolerance)
             << ")" << std::endl;
-      log << c->name << ": " << (r.pass() ? "PASS" : "FAIL") << " in " << num(r.seconds, 3) << " s" << std::endl;
+      log << c->name << ": " << (r.pass() ? "PASS" : "FAIL") << " in " << seconds(r.seconds) << std::endl;
       if (!r.pass()) ++failed;
     }
   }
@@ -202,7 +208,7 @@ void write_report(const fs::path& results, const fs::path& report) {
       for (const auto& k : r->checks) passed += k.pass;
       o << "| [" << c->name << "](#" << c->name << ") | " << c->section << " | " << r->mode << " | "
         << (r->pass() ? "**pass**" : "**FAIL**") << " | " << passed << "/" << r->checks.size() << " | "
-        << num(r->seconds, 3) << " s | " << c->full_cost << " |\n";
+        << (c->name == "diffusion" ? "(in thermostat)" : seconds(r->seconds)) << " | " << c->full_cost << " |\n";
     }
     for (const auto& [c, r] : all) {
       o << "\n## " << c->name << "\n\n" << c->title << " (paper " << c->section << ").\n\n";
@@ -213,7 +219,7 @@ void write_report(const fs::path& results, const fs::path& report) {
       o << "Provenance: " << provenance[c->name] << ".\n\n";
       if (!c->findings.empty()) o << "**What the full runs showed** (written with the case): " << c->findings << "\n\n";
       o << "Command: `pfsph verify " << (r->mode == "quick" ? "--quick " : "") << c->name << "`; mode " << r->mode
-        << ", " << num(r->seconds, 3) << " s; verdict " << (r->pass() ? "**pass**" : "**FAIL**") << ".\n\n";
+        << ", " << seconds(r->seconds) << "; verdict " << (r->pass() ? "**pass**" : "**FAIL**") << ".\n\n";
       for (const auto& n : r->notes) o << n << "\n\n";
       o << "| check | measured | ± | target | relation | tolerance | verdict | derivation of the tolerance |\n"
         << "|---|---|---|---|---|---|---|---|\n";
