@@ -24,9 +24,14 @@ constexpr double kA = 0.467295187169799;  // fcc cube side at n0 = 39.2
 void set_densities(ParticleSet& p) {
   p.resize_fields();
   const model::QuinticKernel W;
+  // all pairs, with a cheap rejection of the far ones (this also runs at -O0 in the coverage build)
   for (std::size_t i = 0; i < p.size(); ++i) {
     double rho = 0;
-    for (std::size_t j = 0; j < p.size(); ++j) rho += W.W((p.x[i] - p.x[j]).norm());
+    for (std::size_t j = 0; j < p.size(); ++j) {
+      const Vec3 d = p.x[i] - p.x[j];
+      if (std::abs(d[0]) >= 1.0 || std::abs(d[1]) >= 1.0 || std::abs(d[2]) >= 1.0) continue;
+      rho += W.W(d.norm());
+    }
     p.rho[i] = rho;
   }
 }
