@@ -1,5 +1,12 @@
 # Boost.Test executables, registered with CTest. Labels: unit (fast unit tests), and the labels of
 # later suites (agreement, verification, manufactured, hard-cases, sliding).
+#
+# Threads: `ctest -j N` runs N tests at once, so every test runs on one OpenMP thread unless it is a
+# thread test, which declares its threads as PROCESSORS (ctest then schedules it with fewer others) and
+# waits passively. Measured on CI (2 cores, ctest -j2): two verification tests of 2 spinning threads
+# each ran 10-20x slower than alone and hit the 1200 s timeout; results do not depend on the thread
+# count (determinism), so one thread per test loses nothing but the oversubscription.
+set(PFSPH_TEST_ENV OMP_NUM_THREADS=1 OMP_WAIT_POLICY=PASSIVE)
 function(pfsph_test name)
   cmake_parse_arguments(T "" "LABEL;TIMEOUT" "SOURCES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
@@ -12,7 +19,7 @@ function(pfsph_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
-  set_tests_properties(${name} PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT})
+  set_tests_properties(${name} PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT} ENVIRONMENT "${PFSPH_TEST_ENV}")
 endfunction()
 
 pfsph_test(test_kernel LABEL unit SOURCES test_kernel.cpp)
@@ -31,10 +38,15 @@ pfsph_test(test_walls LABEL physics SOURCES test_walls.cpp)
 # In instrumented builds (coverage, sanitizers: -O0) the tests run a subset of their work
 # (PFSPH_INSTRUMENTED); the Release build runs all of it, at 1, 2 and 4 threads.
 pfsph_test(test_agreement LABEL agreement SOURCES test_agreement.cpp TIMEOUT 1200)
-set_tests_properties(test_agreement PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
+cmake_host_system_information(RESULT pfsph_cores QUERY NUMBER_OF_PHYSICAL_CORES)
 foreach(t 2 4)
   add_test(NAME test_agreement_${t}threads COMMAND test_agreement --log_level=test_suite --report_level=short)
-  set_tests_properties(test_agreement_${t}threads PROPERTIES LABELS agreement TIMEOUT 1200 ENVIRONMENT OMP_NUM_THREADS=${t})
+  set(procs ${t})
+  if(pfsph_cores GREATER 0 AND procs GREATER pfsph_cores)
+    set(procs ${pfsph_cores})
+  endif()
+  set_tests_properties(test_agreement_${t}threads PROPERTIES LABELS agreement TIMEOUT 1200 PROCESSORS ${procs}
+                       ENVIRONMENT "OMP_NUM_THREADS=${t};OMP_WAIT_POLICY=PASSIVE")
 endforeach()
 
 # The verification suite's statistics, drop-shape observables and checkers (unit), and its quick
@@ -46,5 +58,5 @@ foreach(c young-laplace contact-angle "thermostat diffusion" critical-angle back
   separate_arguments(names UNIX_COMMAND "${c}")
   string(REPLACE " " "_" tname "${c}")
   add_test(NAME verify_${tname} COMMAND pfsph verify --quick --output ${CMAKE_BINARY_DIR}/verification-quick ${names})
-  set_tests_properties(verify_${tname} PROPERTIES LABELS verification TIMEOUT 1200)
+  set_tests_properties(verify_${tname} PROPERTIES LABELS verification TIMEOUT 1200 ENVIRONMENT "${PFSPH_TEST_ENV}")
 endforeach()
