@@ -103,10 +103,16 @@ add_library(pfsph_verification STATIC verification/case.cpp verification/statist
             verification/critical_angle.cpp verification/backend_agreement.cpp verification/driver.cpp)
 target_link_libraries(pfsph_verification PUBLIC pfsph_app nlohmann_json::nlohmann_json PRIVATE pfsph_warnings)
 
+# manufactured/: `pfsph manufactured`, exact answers by construction (docs/manufactured.md); it runs
+# through the verification suite's driver.
+add_library(pfsph_manufactured STATIC manufactured/analytic.cpp manufactured/operators.cpp manufactured/integrator.cpp
+            manufactured/channel.cpp manufactured/hydrostatic.cpp manufactured/suite.cpp)
+target_link_libraries(pfsph_manufactured PUBLIC pfsph_verification PRIVATE pfsph_warnings)
+
 add_executable(pfsph app/main.cpp)
 target_include_directories(pfsph PRIVATE ${CLI11_INCLUDE_DIR})
 target_compile_definitions(pfsph PRIVATE PFSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(pfsph PRIVATE pfsph_app pfsph_bench pfsph_verification pfsph_warnings)
+target_link_libraries(pfsph PRIVATE pfsph_app pfsph_bench pfsph_verification pfsph_manufactured pfsph_warnings)
 
 if(PFSPH_TESTS)
   enable_testing()

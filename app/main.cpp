@@ -17,6 +17,7 @@
 #include "io/checkpoint.hpp"
 #include "io/run_output.hpp"
 #include "io/scene.hpp"
+#include "manufactured/suite.hpp"
 #include "verification/case.hpp"
 #include "verification/driver.hpp"
 
@@ -105,6 +106,48 @@ void print_check(const pfsph::io::Scene& scene, pfsph::Simulation& sim) {
   std::cout << "\n" << pfsph::io::resolved_toml(scene);
 }
 
+/// A subcommand that runs a suite of cases (`verify`, `manufactured`): the same options for both.
+class SuiteCommand {
+ public:
+  SuiteCommand(CLI::App& app, const pfsph::verify::Suite& suite, const std::string& help) : suite_(suite) {
+    o_.suite = &suite;
+    cmd_ = app.add_subcommand(suite.command, help);
+    std::string names;
+    for (const auto& c : suite.cases) names += (names.empty() ? "" : ", ") + c.name;
+    cmd_->add_option("case", o_.cases, "Cases to run (default: all): " + names);
+    cmd_->add_flag("--quick", o_.quick, "Quick variants (small sizes; what the test command runs)");
+    cmd_->add_option("--output", out_, "Output folder (default: " + suite.results.string() + ")");
+    cmd_->add_option("--backend", backend_, "Backend of the cases that run one (cases comparing backends run both)")
+        ->check(CLI::IsMember({"reference", "optimized"}));
+    cmd_->add_option("--threads", o_.threads, "Threads (default: OMP_NUM_THREADS, else every core)")
+        ->check(CLI::PositiveNumber);
+    cmd_->add_flag("--report-only", o_.report_only,
+                   "Regenerate docs/" + suite.report + " from the CASE.json files in the output folder; run nothing");
+    cmd_->add_flag("--no-report", no_report_, "Full mode: do not regenerate docs/" + suite.report);
+  }
+  bool parsed() const { return cmd_->parsed(); }
+  int run(int argc, char** argv) {
+    o_.backend = pfsph::parse_backend(backend_);
+    const std::filesystem::path src = PFSPH_SOURCE_DIR;
+    o_.out = out_.empty() ? suite_.results : std::filesystem::path(out_);
+    for (int i = 0; i < argc; ++i) o_.command += (i ? " " : "") + std::string(argv[i]);
+    for (const auto& c : o_.cases) suite_.find(c);  // unknown names fail before anything runs
+    o_.plot_script = src / "tools" / suite_.plot_script;
+    // the committed report comes from the full mode with every case; quick runs write their folder only
+    if ((!o_.quick && o_.cases.empty() && !no_report_) || o_.report_only) o_.report = src / "docs" / suite_.report;
+    const int failed = pfsph::verify::run_verify(o_, std::cerr);
+    if (failed) std::cerr << suite_.command << ": " << failed << " case(s) failed" << std::endl;
+    return failed ? 1 : 0;
+  }
+
+ private:
+  const pfsph::verify::Suite& suite_;
+  pfsph::verify::VerifyOptions o_;
+  CLI::App* cmd_ = nullptr;
+  std::string backend_ = "optimized", out_;
+  bool no_report_ = false;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -163,25 +206,15 @@ int main(int argc, char** argv) {
   bench->add_option("--skin", bo.skin, "Verlet skin of the optimised backend, in h (default 0.1)")
       ->check(CLI::NonNegativeNumber);
 
-  pfsph::verify::VerifyOptions vo;
-  std::string verify_backend = "optimized", verify_out;
-  bool verify_no_report = false;
-  auto* verify = app.add_subcommand(
-      "verify",
-      "Run the verification cases (docs/verification.md): CASE.json, CSV and a plot per case; the full mode "
-      "regenerates docs/verification.md. Exits non-zero when a case fails.");
-  verify->add_option("case", vo.cases,
-                     "Cases to run (default: all): young-laplace, contact-angle, thermostat, "
-                     "diffusion, critical-angle, backend-agreement");
-  verify->add_flag("--quick", vo.quick, "Quick variants (small sizes; what the test command runs)");
-  verify->add_option("--output", verify_out, "Output folder (default: verification/results)");
-  verify->add_option("--backend", verify_backend, "Backend of the cases (backend-agreement runs both)")
-      ->check(CLI::IsMember({"reference", "optimized"}));
-  verify->add_option("--threads", vo.threads, "Threads (default: OMP_NUM_THREADS, else every core)")
-      ->check(CLI::PositiveNumber);
-  verify->add_flag("--report-only", vo.report_only,
-                   "Regenerate docs/verification.md from the CASE.json files in the output folder; run nothing");
-  verify->add_flag("--no-report", verify_no_report, "Full mode: do not regenerate docs/verification.md");
+  // `verify` and `manufactured` run a suite of cases through one driver (verification/driver.hpp)
+  SuiteCommand verify_cmd(app, pfsph::verify::verification_suite(),
+                          "Run the verification cases (docs/verification.md): CASE.json, CSV and a plot per case; the "
+                          "full mode regenerates docs/verification.md. Exits non-zero when a case fails.");
+  SuiteCommand manufactured_cmd(
+      app, pfsph::manufactured::suite(),
+      "Run the manufactured and analytic-solution cases (docs/manufactured.md): operator accuracy and convergence "
+      "orders, integrator order, Poiseuille, Couette, hydrostatic column. The full mode regenerates "
+      "docs/manufactured.md. Exits non-zero when a case fails.");
 
   try {
     app.parse(argc, argv);
@@ -205,20 +238,8 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
-    if (verify->parsed()) {
-      vo.backend = pfsph::parse_backend(verify_backend);
-      vo.out = verify_out.empty() ? std::filesystem::path("verification/results") : std::filesystem::path(verify_out);
-      for (int i = 0; i < argc; ++i) vo.command += (i ? " " : "") + std::string(argv[i]);
-      for (const auto& c : vo.cases) pfsph::verify::find_case(c);  // unknown names fail before anything runs
-      const std::filesystem::path src = PFSPH_SOURCE_DIR;
-      vo.plot_script = src / "tools" / "verification_plot.py";
-      // the committed report comes from the full mode with every case; quick runs write their folder only
-      if ((!vo.quick && vo.cases.empty() && !verify_no_report) || vo.report_only)
-        vo.report = src / "docs" / "verification.md";
-      const int failed = pfsph::verify::run_verify(vo, std::cerr);
-      if (failed) std::cerr << "verify: " << failed << " case(s) failed" << std::endl;
-      return failed ? 1 : 0;
-    }
+    for (SuiteCommand* sc : {&verify_cmd, &manufactured_cmd})
+      if (sc->parsed()) return sc->run(argc, argv);
     if (run->parsed()) {  // from here on a signal asks for a checkpoint instead of killing the run
       std::signal(SIGINT, on_signal);
       std::signal(SIGTERM, on_signal);

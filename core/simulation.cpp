@@ -61,6 +61,7 @@ model::PairContext Simulation::pair_context(std::uint64_t step, double dt) const
   c.kT = kT();
   c.noise = cfg_.params.noise;
   c.wall_pressure = cfg_.params.wall_pressure;
+  c.wall_friction = model::wall_friction(cfg_.params.wall_velocity);
   c.inv_sqrt_dt = dt > 0.0 ? 1.0 / std::sqrt(dt) : 0.0;
   c.random = model::PairRandom(cfg_.seed, step);
   return c;

@@ -462,6 +462,7 @@ Scene parse_root(Value& root, const std::string& file, const std::filesystem::pa
     if (P.kT < 0.0) t.error("kT", "must be >= 0");
     P.noise = t.parse_enum("noise", "consistent", pfsph::model::parse_noise_variant);
     P.wall_pressure = t.parse_enum("wall_pressure", "mirror", pfsph::model::parse_wall_pressure);
+    P.wall_velocity = t.parse_enum("wall_velocity", "wall", pfsph::model::parse_wall_velocity);
     if (t.has("contact_angle") && P.wall_pressure != pfsph::model::WallPressure::summed)
       s.warnings.push_back(std::string("the contact-angle calibration was measured with wall_pressure = summed; this "
                                        "scene has ") +
@@ -641,6 +642,7 @@ std::string resolved_toml(const Scene& s) {
     << "\ns_ff = " << P.s_ff << "\ns_sf = " << P.s_sf << "\nviscosity = " << P.mu << "\ngravity = " << P.g
     << "\nalpha = " << P.alpha_deg << "\nkT = " << P.kT << "\nnoise = " << q(pfsph::model::to_string(P.noise))
     << "\nwall_pressure = " << q(pfsph::model::to_string(P.wall_pressure))
+    << "\nwall_velocity = " << q(pfsph::model::to_string(P.wall_velocity))
     << "\n\n[eos]\nkind = " << q(pfsph::model::to_string(P.eos.kind)) << "\nc0_sq = " << P.eos.c0_sq
     << "\nrho0 = " << P.eos.rho0 << "\nclamp = " << b(P.eos.clamp);
   if (P.eos.kind == pfsph::model::EosKind::van_der_waals) {

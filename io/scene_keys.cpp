@@ -41,6 +41,9 @@ const std::vector<KeyDoc>& scene_keys() {
        "Fluid-wall pressure: mirror (wall takes P_i, rho_i), conservative (wall adds no P_j/rho_j^2 term; "
        "energy-conserving) or summed (wall has its own density and EOS pressure; energy-conserving, used by the "
        "verification cases)."},
+      {"physics", "wall_velocity", "string", "-", "\"wall\"", "model.md §8; docs/paper-departures.md E7",
+       "Wall particle's velocity in the viscous and noise terms: wall (its prescribed velocity) or mirrored (2 v_wall "
+       "- v_i: doubled fluid-wall friction, no-slip at the wall surface; used by the channel-flow cases)."},
       {"physics", "noise", "string", "-", "\"consistent\"", "model.md §7",
        "Noise variant: consistent (FDT with Morris) or paper (eq. 15-16 as printed)."},
 

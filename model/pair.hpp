@@ -12,7 +12,9 @@
 //
 // Walls (model.md §8): for a solid j the solid mirrors i: rho_j := rho_i, P_j := P_i, mu_j := mu, and
 // v_j is the wall's velocity. Solid-solid pairs are never evaluated. Option wall_pressure =
-// conservative drops the wall's P_j/rho_j^2 from the pressure term (see params.hpp).
+// conservative drops the wall's P_j/rho_j^2 from the pressure term (see params.hpp). Option
+// wall_velocity = mirrored gives the wall v_j = 2 v_wall - v_i: the fluid-wall friction (and with it
+// the variance of the pair's noise) is multiplied by wall_friction = 2.
 // Every term is antisymmetric bit for bit: swapping i and j negates r_ij, e_ij, v_ij and xi_ij exactly
 // and every scalar factor is a symmetric expression (a + b, a * b), so force(i,j) == -force(j,i).
 #pragma once
@@ -37,8 +39,9 @@ struct PairContext {
   double kT = 0.0;
   NoiseVariant noise = NoiseVariant::consistent;
   WallPressure wall_pressure = WallPressure::mirror;
-  double inv_sqrt_dt = 0.0;  ///< 1/sqrt(dt) of the step the noise is drawn for
-  PairRandom random{0, 0};   ///< keyed by (seed, step)
+  double wall_friction = 1.0;  ///< wall_friction(WallVelocity): 1 = v_j is the wall's velocity, 2 = mirrored
+  double inv_sqrt_dt = 0.0;    ///< 1/sqrt(dt) of the step the noise is drawn for
+  PairRandom random{0, 0};     ///< keyed by (seed, step)
 };
 
 /// One side of a pair as the pair function sees it.
@@ -72,7 +75,7 @@ inline PairCoefficients pair_coefficients(const E& eff, const PairContext& c, do
     pf_j = c.wall_pressure == WallPressure::conservative ? 0.0 : c.wall_pressure == WallPressure::summed ? pf_j : pf_i;
   }
   if (eff.pressure()) k.radial -= m * (pf_i + pf_j) * dW_r;
-  if (eff.viscosity()) k.velocity += m * (2.0 * c.mu) / (rho_i * rho_j) * dW_r;
+  if (eff.viscosity()) k.velocity += m * (2.0 * c.mu) / (rho_i * rho_j) * dW_r * (j_solid ? c.wall_friction : 1.0);
   if (j_solid ? eff.adhesion() : eff.cohesion()) k.radial += (j_solid ? c.s_sf : c.s_ff) * phi(r, c.shape) / m * inv_r;
   return k;
 }
@@ -82,7 +85,7 @@ inline Vec3 pair_noise(const PairContext& c, const Vec3& rij, double r, double r
                        std::uint32_t id_j, bool j_solid) {
   if (j_solid) rho_j = rho_i;  // wall mirror, §8
   const double m = c.mass;
-  const double friction = -c.kernel.dW(r) / (rho_i * rho_j * r);  // >= 0
+  const double friction = -c.kernel.dW(r) / (rho_i * rho_j * r) * (j_solid ? c.wall_friction : 1.0);  // >= 0
   if (c.noise == NoiseVariant::consistent) {
     // Pair orientation: xi is drawn for (min id, max id) and used with + on the smaller id's side.
     const double sign = id_i < id_j ? 1.0 : -1.0;

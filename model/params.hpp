@@ -45,6 +45,26 @@ inline const char* to_string(WallPressure w) {
   return w == WallPressure::mirror ? "mirror" : w == WallPressure::conservative ? "conservative" : "summed";
 }
 
+/// What a wall particle's velocity is in the viscous (and noise) term of a fluid-wall pair (model.md §8;
+/// docs/paper-departures.md E7):
+///  wall:     v_j = the wall's velocity (model.md §8, the default).
+///  mirrored: v_j = 2 v_wall - v_i, the fluid particle's velocity reflected about the wall's, as if the
+///            wall were filled with fluid in antisymmetric motion (the no-slip mirror of Adami et al.,
+///            2012, with the fluid particle's own velocity): the fluid-wall friction doubles. The
+///            noise on fluid-wall pairs grows by sqrt(2) with it, so the pair still satisfies the
+///            fluctuation-dissipation balance. Measured (docs/manufactured.md, poiseuille and couette):
+///            with `wall` the fluid slips, the no-slip plane lies inside the wall.
+enum class WallVelocity { wall, mirrored };
+
+inline WallVelocity parse_wall_velocity(const std::string& s) {
+  if (s == "wall") return WallVelocity::wall;
+  if (s == "mirrored") return WallVelocity::mirrored;
+  throw std::invalid_argument("unknown wall velocity '" + s + "' (expected 'wall' or 'mirrored')");
+}
+inline const char* to_string(WallVelocity w) { return w == WallVelocity::wall ? "wall" : "mirrored"; }
+/// The factor on the fluid-wall friction (v_i - v_j = beta (v_i - v_wall)).
+inline double wall_friction(WallVelocity w) { return w == WallVelocity::wall ? 1.0 : 2.0; }
+
 struct ModelParams {
   double h = 1.0;     ///< kernel support (fixed at 1 in this model, §1)
   double mass = 1.0;  ///< particle mass (1; operator tests scale it as n0 dx^3)
@@ -61,6 +81,7 @@ struct ModelParams {
   double kT = 0.0;         ///< thermal energy kT* of the noise (eq. 16), mass h^2/time^2
   InteractionShape shape;  ///< A, h1, B, h2 of eq. (3)
   WallPressure wall_pressure = WallPressure::mirror;
+  WallVelocity wall_velocity = WallVelocity::wall;
 };
 
 /// g = |g| (sin a, 0, -cos a): the plate stays in the x-y plane and gravity turns (+x is downhill).

@@ -60,3 +60,12 @@ foreach(c young-laplace contact-angle "thermostat diffusion" critical-angle back
   add_test(NAME verify_${tname} COMMAND pfsph verify --quick --output ${CMAKE_BINARY_DIR}/verification-quick ${names})
   set_tests_properties(verify_${tname} PROPERTIES LABELS verification TIMEOUT 1200 ENVIRONMENT "${PFSPH_TEST_ENV}")
 endforeach()
+
+# Manufactured and analytic solutions: the exact answers and the gates (unit), and the quick cases
+# (manufactured: `pfsph manufactured --quick CASE`, Release; the full tables are `pfsph manufactured`).
+pfsph_test(test_manufactured LABEL unit SOURCES test_manufactured.cpp)
+target_link_libraries(test_manufactured PRIVATE pfsph_manufactured)
+foreach(c operators integrator poiseuille couette hydrostatic)
+  add_test(NAME manufactured_${c} COMMAND pfsph manufactured --quick --output ${CMAKE_BINARY_DIR}/manufactured-quick ${c})
+  set_tests_properties(manufactured_${c} PROPERTIES LABELS manufactured TIMEOUT 900 ENVIRONMENT "${PFSPH_TEST_ENV}")
+endforeach()

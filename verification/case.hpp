@@ -68,6 +68,7 @@ struct Context {
   BackendKind backend = BackendKind::optimized;
   int threads = 0;  ///< <= 0: OMP_NUM_THREADS, else every core
   std::string command;
+  std::string suite = "verify";  ///< the subcommand, for provenance lines
   std::function<void(const std::string&)> log;
   mutable std::shared_ptr<NoiseBoxRuns> noise_box;  ///< filled by the first of thermostat/diffusion to run
   void say(const std::string& m) const {
@@ -84,9 +85,27 @@ struct CaseInfo {
   std::function<CaseResult(const Context&)> run;
 };
 
-/// Every case, in report order.
+/// A suite of cases that one subcommand runs and one generated report describes: `pfsph verify`
+/// (verification/, docs/verification.md) and `pfsph manufactured` (manufactured/, docs/manufactured.md)
+/// share the driver, the CASE.json format and the report writer.
+struct Suite {
+  std::string command;            ///< the subcommand: "verify", "manufactured"
+  std::string title;              ///< the report's heading
+  std::string intro;              ///< the report's opening paragraph (what the suite checks and how)
+  std::string label;              ///< CTest label of the quick variants
+  std::filesystem::path results;  ///< default output folder, relative to the source tree
+  std::string report;             ///< the report's file name under docs/
+  std::string plot_script;        ///< under tools/
+  std::vector<CaseInfo> cases;    ///< in report order
+  /// throws std::invalid_argument naming the known cases
+  const CaseInfo& find(const std::string& name) const;
+};
+
+/// The verification suite (issue 4).
+const Suite& verification_suite();
+/// Its cases, in report order.
 const std::vector<CaseInfo>& cases();
-const CaseInfo& find_case(const std::string& name);  ///< throws std::invalid_argument naming the known cases
+const CaseInfo& find_case(const std::string& name);  ///< verification_suite().find(name)
 
 const char* to_string(Relation r);
 /// CASE.json: case, mode, pass, checks (quantity, measured, error, target, tolerance, relation,

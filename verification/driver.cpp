@@ -18,50 +18,64 @@ namespace pfsph::verify {
 
 namespace fs = std::filesystem;
 
-const std::vector<CaseInfo>& cases() {
-  static const std::vector<CaseInfo> all = {
-      {"young-laplace", "III.A", "Young-Laplace surface tension (virial pressure) and the flat slab",
-       "8 min on one core (measured: 4 drops up to 32,997 particles, 5 slabs)",
-       "The zero-temperature slab carries a lateral bulk stress that is removed before σ is read "
-       "(docs/paper-departures.md E5). The drops' σ_R scatter by more than their block errors (their frozen-in "
-       "structure differs), so the line fits scale their errors by the Birge ratio.",
-       run_young_laplace},
-      {"contact-angle", "III.B", "Static contact angle against s_sf/s_ff at Bo = 1",
-       "8 min on one core (measured: 12 sessile drops, R = 2 and 3 h)",
-       "Walls are `summed` (docs/paper-departures.md E2): with the model's mirror, drops at s_sf >= 0.65 s_ff lost "
-       "a particle into the wall. The sphere fit reads a few degrees below the cap. The paper's 25 degrees lies "
-       "beyond s_sf = 0.95 s_ff.",
-       run_contact_angle},
-      {"thermostat", "VI", "Equipartition under the SDPD thermostat",
-       "16 min on one core together with diffusion (measured: 8 run-lengths of an 864-particle noise box)",
-       "A cold fcc start releases lattice energy for hundreds of time units, so each run anneals first "
-       "(docs/paper-departures.md E3). The quick variant runs T* = 1e-3 at mu = 0.5.",
-       run_thermostat},
-      {"diffusion", "VI", "Self-diffusion against temperature", "shares the thermostat's runs",
-       "At T* <= 4e-6 the box is caged (a glass on these time scales): the MSD levels off near 1e-4 h^2 and D is "
-       "not proportional to T* (docs/paper-departures.md E4). The quick variant checks the machinery at T* = 1e-3, "
-       "where the box flows.",
-       run_diffusion},
-      {"critical-angle", "IV, VI", "Critical contact angles against the ElSherbini-Jacobi fit",
-       "26 min on one core (measured: 9 tilting drops, 1 with noise; each stops at its onset)",
-       "g = 8e-4 instead of 1.64e-4, so that drops of R <= 3.5 h reach Bo' of the fit's range "
-       "(docs/paper-departures.md E6). The half-dome measure of θ_A and θ_R reads about half of a contact-line "
-       "lean (tests/test_verification.cpp); compare the table's θ_A - θ_R with what the fit asks.",
-       run_critical_angle},
-      {"backend-agreement", "-", "Reference against optimised backend on physics",
-       "3 min on one core (measured; the reference backend is O(N^2))",
-       "Walls are `summed` (docs/paper-departures.md E2).", run_backend_agreement},
-  };
-  return all;
+const Suite& verification_suite() {
+  static const Suite suite{
+      "verify",
+      "Verification",
+      "Each case runs its scenes, measures with the observables of model.md §10, and gates every measured value "
+      "against its target with a tolerance whose derivation is stated beside it. Numbers that are reported but not "
+      "gated are listed under *Reported*.",
+      "verification",
+      "verification/results",
+      "verification.md",
+      "verification_plot.py",
+      {
+          {"young-laplace", "III.A", "Young-Laplace surface tension (virial pressure) and the flat slab",
+           "8 min on one core (measured: 4 drops up to 32,997 particles, 5 slabs)",
+           "The zero-temperature slab carries a lateral bulk stress that is removed before σ is read "
+           "(docs/paper-departures.md E5). The drops' σ_R scatter by more than their block errors (their frozen-in "
+           "structure differs), so the line fits scale their errors by the Birge ratio.",
+           run_young_laplace},
+          {"contact-angle", "III.B", "Static contact angle against s_sf/s_ff at Bo = 1",
+           "8 min on one core (measured: 12 sessile drops, R = 2 and 3 h)",
+           "Walls are `summed` (docs/paper-departures.md E2): with the model's mirror, drops at s_sf >= 0.65 s_ff lost "
+           "a particle into the wall. The sphere fit reads a few degrees below the cap. The paper's 25 degrees lies "
+           "beyond s_sf = 0.95 s_ff.",
+           run_contact_angle},
+          {"thermostat", "VI", "Equipartition under the SDPD thermostat",
+           "16 min on one core together with diffusion (measured: 8 run-lengths of an 864-particle noise box)",
+           "A cold fcc start releases lattice energy for hundreds of time units, so each run anneals first "
+           "(docs/paper-departures.md E3). The quick variant runs T* = 1e-3 at mu = 0.5.",
+           run_thermostat},
+          {"diffusion", "VI", "Self-diffusion against temperature", "shares the thermostat's runs",
+           "At T* <= 4e-6 the box is caged (a glass on these time scales): the MSD levels off near 1e-4 h^2 and D is "
+           "not proportional to T* (docs/paper-departures.md E4). The quick variant checks the machinery at T* = 1e-3, "
+           "where the box flows.",
+           run_diffusion},
+          {"critical-angle", "IV, VI", "Critical contact angles against the ElSherbini-Jacobi fit",
+           "26 min on one core (measured: 9 tilting drops, 1 with noise; each stops at its onset)",
+           "g = 8e-4 instead of 1.64e-4, so that drops of R <= 3.5 h reach Bo' of the fit's range "
+           "(docs/paper-departures.md E6). The half-dome measure of θ_A and θ_R reads about half of a contact-line "
+           "lean (tests/test_verification.cpp); compare the table's θ_A - θ_R with what the fit asks.",
+           run_critical_angle},
+          {"backend-agreement", "-", "Reference against optimised backend on physics",
+           "3 min on one core (measured; the reference backend is O(N^2))",
+           "Walls are `summed` (docs/paper-departures.md E2).", run_backend_agreement},
+      }};
+  return suite;
 }
 
-const CaseInfo& find_case(const std::string& name) {
+const std::vector<CaseInfo>& cases() { return verification_suite().cases; }
+
+const CaseInfo& find_case(const std::string& name) { return verification_suite().find(name); }
+
+const CaseInfo& Suite::find(const std::string& name) const {
   std::string known;
-  for (const auto& c : cases()) {
+  for (const auto& c : cases) {
     if (c.name == name) return c;
     known += (known.empty() ? "" : ", ") + c.name;
   }
-  throw std::invalid_argument("unknown verification case '" + name + "' (known: " + known + ")");
+  throw std::invalid_argument("unknown " + command + " case '" + name + "' (known: " + known + ")");
 }
 
 namespace {
@@ -102,13 +116,15 @@ std::string md(std::string s) {  // table cells: no pipes
 int run_verify(const VerifyOptions& o, std::ostream& log) {
   fs::create_directories(o.out);
   int failed = 0;
+  const Suite& suite = *o.suite;
   if (!o.report_only) {
     std::vector<const CaseInfo*> todo;
     if (o.cases.empty())
-      for (const auto& c : cases()) todo.push_back(&c);
+      for (const auto& c : suite.cases) todo.push_back(&c);
     else
-      for (const auto& n : o.cases) todo.push_back(&find_case(n));
+      for (const auto& n : o.cases) todo.push_back(&suite.find(n));
     Context ctx;
+    ctx.suite = suite.command;
     ctx.quick = o.quick;
     ctx.out = o.out;
     ctx.backend = o.backend;
@@ -157,18 +173,18 @@ int run_verify(const VerifyOptions& o, std::ostream& log) {
         log << "calibration table written to " << shipped.string() << " (rebuild to use it)" << std::endl;
       }
     }
-    write_report(o.out, o.report);
+    write_report(suite, o.out, o.report);
     log << "report written to " << o.report.string() << std::endl;
   }
   return failed;
 }
 
-void write_report(const fs::path& results, const fs::path& report) {
+void write_report(const Suite& suite, const fs::path& results, const fs::path& report) {
   const fs::path figdir = report.parent_path() / report.stem();
   fs::create_directories(figdir);
   std::vector<std::pair<const CaseInfo*, std::optional<CaseResult>>> all;
   std::map<std::string, std::string> provenance;
-  for (const auto& c : cases()) {
+  for (const auto& c : suite.cases) {
     const fs::path f = results / (c.name + ".json");
     if (!fs::exists(f)) {
       all.emplace_back(&c, std::nullopt);
@@ -188,15 +204,15 @@ void write_report(const fs::path& results, const fs::path& report) {
     all.emplace_back(&c, std::move(r));
   }
   io::write_atomically(report, [&](std::ostream& o) {
-    o << "# Verification\n\n"
-      << "Generated by `pfsph verify` (full mode) from the CASE.json files in `" << results.string()
-      << "`; do not edit by hand. Each case runs its scenes, measures with the observables of model.md §10, and gates "
-         "every measured value against its target with a tolerance whose derivation is stated beside it. Numbers "
-         "that are reported but not gated are listed under *Reported*. The quick variants run in the test command "
-         "(CTest label `verification`); this report comes from the full mode.\n\n"
+    const std::string cmd = "pfsph " + suite.command;
+    o << "# " << suite.title << "\n\n"
+      << "Generated by `" << cmd << "` (full mode) from the CASE.json files in `" << results.string()
+      << "`; do not edit by hand. " << suite.intro << " The quick variants run in the test command (CTest label `"
+      << suite.label << "`); this report comes from the full mode.\n\n"
       << "Provenance: per case, below (version, build, backend, threads, the command that ran it).\n\n"
-      << "Reproduce: `build/release/pfsph verify` (all cases, full mode; writes verification/results/ and this file), "
-         "or one case: `build/release/pfsph verify CASE`. Quick variants: `pfsph verify --quick --output DIR`.\n\n"
+      << "Reproduce: `build/release/" << cmd << "` (all cases, full mode; writes " << suite.results.string()
+      << "/ and this file), or one case: `build/release/" << cmd << " CASE`. Quick variants: `" << cmd
+      << " --quick --output DIR`.\n\n"
       << "| case | paper | mode | verdict | checks passed | wall time | full-mode cost "
          "|\n|---|---|---|---|---|---|---|\n";
     for (const auto& [c, r] : all) {
@@ -218,7 +234,7 @@ void write_report(const fs::path& results, const fs::path& report) {
       }
       o << "Provenance: " << provenance[c->name] << ".\n\n";
       if (!c->findings.empty()) o << "**What the full runs showed** (written with the case): " << c->findings << "\n\n";
-      o << "Command: `pfsph verify " << (r->mode == "quick" ? "--quick " : "") << c->name << "`; mode " << r->mode
+      o << "Command: `" << cmd << " " << (r->mode == "quick" ? "--quick " : "") << c->name << "`; mode " << r->mode
         << ", " << seconds(r->seconds) << "; verdict " << (r->pass() ? "**pass**" : "**FAIL**") << ".\n\n";
       for (const auto& n : r->notes) o << n << "\n\n";
       o << "| check | measured | ± | target | relation | tolerance | verdict | derivation of the tolerance |\n"

@@ -7,10 +7,12 @@
 #include <vector>
 
 #include "core/backend.hpp"
+#include "verification/case.hpp"
 
 namespace pfsph::verify {
 
 struct VerifyOptions {
+  const Suite* suite = &verification_suite();
   bool quick = false;
   std::filesystem::path out = "verification/results";
   std::vector<std::string> cases;  ///< empty: every case
@@ -29,6 +31,6 @@ int run_verify(const VerifyOptions& o, std::ostream& log);
 
 /// docs/verification.md from the CASE.json files in `results` (cases in report order; a missing
 /// file is listed as not run). Plots are copied next to the report, into `<report stem>/`.
-void write_report(const std::filesystem::path& results, const std::filesystem::path& report);
+void write_report(const Suite& suite, const std::filesystem::path& results, const std::filesystem::path& report);
 
 }  // namespace pfsph::verify

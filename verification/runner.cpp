@@ -33,11 +33,12 @@ CaseResult start_case(const Context& ctx, const char* name) {
   return r;
 }
 
-Run start_run(const std::string& toml, const std::string& name, const Context& ctx,
-              std::optional<BackendKind> backend) {
+Run start_run(const std::string& toml, const std::string& name, const Context& ctx, std::optional<BackendKind> backend,
+              const std::function<void(ParticleSet&)>& edit) {
   Run r;
   r.scene = io::parse_scene(toml, name);
   ParticleSet particles = io::build_particles(r.scene);
+  if (edit) edit(particles);
   for (const auto& w : r.scene.warnings) ctx.say("warning: " + name + ": " + w);
   auto engine = make_backend(backend.value_or(ctx.backend), ctx.threads);
   r.sim = std::make_unique<Simulation>(r.scene.run, std::move(particles), std::move(engine),
@@ -56,8 +57,8 @@ void run_sampling(Simulation& sim, std::uint64_t every, const std::function<void
 
 void Table::write(const Context& ctx, CaseResult& r, const std::string& file, const std::string& comment) const {
   io::write_atomically(ctx.out / file, [&](std::ostream& o) {
-    o << "# pfsph verify " << r.name << " (" << (ctx.quick ? "quick" : "full") << "), " << io::build_version()
-      << ", backend " << to_string(ctx.backend) << "\n";
+    o << "# pfsph " << ctx.suite << " " << r.name << " (" << (ctx.quick ? "quick" : "full") << "), "
+      << io::build_version() << ", backend " << to_string(ctx.backend) << "\n";
     if (!comment.empty()) o << "# " << comment << "\n";
     for (std::size_t c = 0; c < columns.size(); ++c) o << (c ? "," : "") << columns[c];
     o << "\n" << std::setprecision(12);

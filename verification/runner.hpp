@@ -33,9 +33,10 @@ struct Run {
 };
 
 /// Parses `toml` (named `name` in messages), builds the particles and an initialised simulation on
-/// the context's backend (or `backend`). Scene warnings go to the context's log.
+/// the context's backend (or `backend`). Scene warnings go to the context's log. `edit`, when given,
+/// changes the generated particles before the simulation is built (a prescribed initial field).
 Run start_run(const std::string& toml, const std::string& name, const Context& ctx,
-              std::optional<BackendKind> backend = {});
+              std::optional<BackendKind> backend = {}, const std::function<void(ParticleSet&)>& edit = {});
 
 /// Steps until the simulation is done (settling included), calling `sample` after every `every`-th
 /// step (and never during settling unless `during_settle`).

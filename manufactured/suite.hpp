@@ -1,0 +1,20 @@
+// `pfsph manufactured` (issue 5; docs/manufactured.md): tests whose exact answer is known by
+// construction. Each case asserts error bounds and, where it runs a sequence of resolutions, the
+// observed order of convergence against the expected one, with the band's derivation beside it. The
+// cases run through the verification suite's driver (verification/driver.hpp): CASE.json, CSV data
+// and a plot per case; the full mode regenerates docs/manufactured.md.
+#pragma once
+#include "verification/case.hpp"
+
+namespace pfsph::manufactured {
+
+/// The suite: operators, integrator, poiseuille, couette, hydrostatic.
+const verify::Suite& suite();
+
+verify::CaseResult run_operators(const verify::Context& ctx);
+verify::CaseResult run_integrator(const verify::Context& ctx);
+verify::CaseResult run_poiseuille(const verify::Context& ctx);
+verify::CaseResult run_couette(const verify::Context& ctx);
+verify::CaseResult run_hydrostatic(const verify::Context& ctx);
+
+}  // namespace pfsph::manufactured
