@@ -64,9 +64,15 @@ double interaction_virial_integral(const model::InteractionShape& s, double h) {
 
 namespace {
 
-/// A bound on the remainder of a sum truncated at N from its change since N - 2: a remainder c N^-p
-/// changes by about 2 p c N^-(p+1) over two shells, so it is at most |change| N / 2 for any p >= 1.
-double truncation(double s_n, double s_n_minus_2, int N) { return std::abs(s_n - s_n_minus_2) * N / 2.0; }
+/// A bound on the remainder of a sum truncated at N from its last changes: a remainder c N^-p changes
+/// by about 2 p c N^-(p+1) over two shells, so it is at most |change| N / (2p). Partial sums over
+/// cubes oscillate (a change can be small by accident), so the larger of the last two changes is used.
+/// p: the kernel's transform decays as K^-7 and the shells grow as N^2, so its remainder falls as
+/// N^-4 (p = 2 is used, conservatively); phi r has a kink at r = 0 (phi(0) = 1): its transform decays
+/// as K^-4 and the remainder as N^-1 (p = 1).
+double truncation(double s_n, double s_n2, double s_n4, int N, double p = 2.0) {
+  return std::max(std::abs(s_n - s_n2), std::abs(s_n2 - s_n4)) * N / (2.0 * p);
+}
 
 /// sum over n in [-N, N]^3 except 0 of f(K = (2 pi / dx) n)
 template <class F>
@@ -93,7 +99,7 @@ LatticeSum lattice_density(const model::QuinticKernel& W, double dx, int N) {
            });
   };
   const double v = sum(N);
-  return {v, truncation(v, sum(N - 2), N)};
+  return {v, truncation(v, sum(N - 2), sum(N - 4), N)};
 }
 
 LatticeSum lattice_virial_factor(const model::InteractionShape& shape, double dx, int N) {
@@ -111,7 +117,7 @@ LatticeSum lattice_virial_factor(const model::InteractionShape& shape, double dx
                  }) / g(0.0);
   };
   const double v = sum(N);
-  return {v, truncation(v, sum(N - 2), N)};
+  return {v, truncation(v, sum(N - 2), sum(N - 4), N, 1.0)};
 }
 
 LatticeSum lattice_gradient_factor(const model::QuinticKernel& W, double dx, const Vec3& q, int N) {
@@ -122,7 +128,7 @@ LatticeSum lattice_gradient_factor(const model::QuinticKernel& W, double dx, con
            });
   };
   const double v = sum(N);
-  return {v, truncation(v, sum(N - 2), N)};
+  return {v, truncation(v, sum(N - 2), sum(N - 4), N)};
 }
 
 LatticeSum lattice_morris_factor(const model::QuinticKernel& W, double dx, const Vec3& q, int N) {
@@ -132,7 +138,7 @@ LatticeSum lattice_morris_factor(const model::QuinticKernel& W, double dx, const
            });
   };
   const double v = sum(N);
-  return {v, truncation(v, sum(N - 2), N)};
+  return {v, truncation(v, sum(N - 2), sum(N - 4), N)};
 }
 
 double poiseuille(double z, double t, double H, double g, double nu) {

@@ -43,18 +43,19 @@ double morris_transform(const model::QuinticKernel& W, double k);
 //                      by the lattice's permutation symmetry, and the P_i sum_j grad W term vanishes)
 //   Morris term        a_i = (mu n0 / rho^2) M u(x_i),  M = L(q) + sum_{K != 0} (F^(|K|) - F^(|q + K|))
 //                      (for u a sum of modes (0, +-k, +-k) and permutations)
-// The sums are truncated at |n_i| <= N; `truncation` bounds the remainder from the change between N - 2
-// and N (times N/2: a bound for any remainder falling at least as 1/N). They converge as the transforms
+// The sums are truncated at |n_i| <= N; `truncation` bounds the remainder from the larger of the changes
+// N-4 -> N-2 -> N (times N/(2p) for a remainder falling as N^-p: p = 2 for the kernel's sums, p = 1
+// for the virial's). They converge as the transforms
 // decay, ~K^-7 for the quintic spline (its fifth derivative jumps), more slowly for the C^2 phi.
 struct LatticeSum {
   double value = 0.0, truncation = 0.0;
 };
 LatticeSum lattice_density(const model::QuinticKernel& W, double dx, int N = 16);
-LatticeSum lattice_gradient_factor(const model::QuinticKernel& W, double dx, const Vec3& q, int N = 6);
+LatticeSum lattice_gradient_factor(const model::QuinticKernel& W, double dx, const Vec3& q, int N = 10);
 /// The interaction's virial pair pressure on the lattice over its continuum value (n^2 s / 6) int phi r dV:
 /// sum_K g^(|K|) / g^(0), g(r) = phi(r) r (phi is only C^2: this sum converges more slowly).
 LatticeSum lattice_virial_factor(const model::InteractionShape& shape, double dx, int N = 32);
-LatticeSum lattice_morris_factor(const model::QuinticKernel& W, double dx, const Vec3& q, int N = 6);
+LatticeSum lattice_morris_factor(const model::QuinticKernel& W, double dx, const Vec3& q, int N = 10);
 
 /// int_0^h phi(r) r 4 pi r^2 dr: the continuum virial integral of the interaction force (eq. 3); the
 /// bulk pair pressure at number density n is (n^2 s / 6) times it (model.md §6: -8.05 s_ff at 39.2).

@@ -199,10 +199,11 @@ verify::CaseResult run_channel(const verify::Context& ctx, Flow flow) {
     }
     const Order o = observed_order(hs, es);
     r.checks.push_back(order_check(
-        "steady-profile error: order in h/H", o, 1.5, 0.5, false,
-        "expected between 1 and 2: an offset δ of the effective no-slip plane from §8's surface gives a relative "
-        "error ~ δ/H (order 1); the smoothing of the Morris operator is O((h/H)^2) (and exact on a parabola in "
-        "the continuum), so the observed order lies in [1, 2]"));
+        "steady-profile error: order in h/H", o, 1.0, 0.3, false,
+        "expected 1: an offset δ of the effective no-slip plane from §8's surface gives a relative error ~ δ/H; the "
+        "bulk operator is exact on these profiles in the continuum (a line; a parabola, whose Laplacian the Morris "
+        "term's second moment reproduces) and to 1.5e-4 on the fcc lattice; band 0.3: a second-order term of "
+        "relative size up to h/H (<= 0.36 at the narrowest H = 2.8 h) bends the fitted slope by up to ~0.3"));
     bool decreasing = true;
     for (std::size_t k = 1; k < es.size(); ++k) decreasing = decreasing && es[k] < es[k - 1];
     r.checks.push_back(make_check("steady-profile error decreases with every wider channel", decreasing ? 1.0 : 0.0, 0,

@@ -327,12 +327,14 @@ verify::CaseResult run_operators(const verify::Context& ctx) {
   const std::vector<int> ncs = ctx.quick ? std::vector<int>{12, 16, 20} : std::vector<int>{10, 12, 14, 16, 20, 24, 28};
   const std::size_t reference_limit = 8000;  // particles: the O(N^2) reference backend beyond is minutes
 
-  Table t{{"sweep", "perturbed", "lambda", "dx", "N", "rho_err", "grad_exact", "grad_smooth", "visc_exact",
-           "visc_smooth", "force_max", "force_total", "virial_err", "backend_diff"},
-          {}};
+  Table t{
+      {"sweep", "perturbed", "lambda", "dx", "N", "rho_err", "grad_exact", "grad_smooth", "visc_exact", "visc_smooth",
+       "force_max", "force_total", "virial_err", "backend_diff", "rho_dev", "grad_dev", "visc_dev", "virial_dev"},
+      {}};
   auto add = [&](double sweep, const Point& p) {
     t.add({sweep, p.perturbed ? 1.0 : 0.0, p.lambda, p.dx, static_cast<double>(p.n), p.rho_err, p.grad_exact,
-           p.grad_smooth, p.visc_exact, p.visc_smooth, p.force_max, p.force_total, p.virial_err, p.backend_diff});
+           p.grad_smooth, p.visc_exact, p.visc_smooth, p.force_max, p.force_total, p.virial_err, p.backend_diff,
+           p.rho_dev, p.grad_dev, p.visc_dev, p.vir_dev});
   };
 
   // --- 1. lambda/h sweep, perfect lattice, fixed dx: the kernel-smoothing error -------------------

@@ -119,3 +119,46 @@ BOOST_AUTO_TEST_CASE(the_suite_names_its_cases) {
   BOOST_TEST(s.find("poiseuille").name == "poiseuille");
   BOOST_CHECK_THROW(s.find("no-such-case"), std::invalid_argument);
 }
+
+BOOST_AUTO_TEST_CASE(lattice_density_sum_equals_the_direct_lattice_sum) {
+  // the Poisson (reciprocal-lattice) sum against the plain sum over lattice vectors within h
+  for (double dx : {0.4, 0.2944, 0.25}) {
+    double direct = 0;
+    const int n = static_cast<int>(1.0 / dx) + 1;
+    for (int a = -n; a <= n; ++a)
+      for (int b = -n; b <= n; ++b)
+        for (int c = -n; c <= n; ++c) direct += dx * dx * dx * W.W(dx * std::sqrt(double(a * a + b * b + c * c)));
+    const LatticeSum s = lattice_density(W, dx);
+    BOOST_TEST(std::abs(s.value - direct) <= s.truncation + 1e-13);
+    BOOST_TEST(s.truncation < 1e-8);
+  }
+  // model.md §3: the sc lattice of spacing 0.2944 h with m = 1 has rho = 39.197
+  BOOST_TEST(lattice_density(W, 0.2944).value / std::pow(0.2944, 3) == 39.197, boost::test_tools::tolerance(2e-5));
+}
+
+BOOST_AUTO_TEST_CASE(lattice_operator_factors_tend_to_their_continuum_values) {
+  const double k = 2 * pi / 4.0;
+  for (double dx : {1.0 / 6.0, 1.0 / 7.0}) {
+    const LatticeSum S = lattice_gradient_factor(W, dx, Vec3(k, k, k));
+    const LatticeSum M = lattice_morris_factor(W, dx, Vec3(0, k, k));
+    // aliasing at |K| >= 2 pi / dx: below 1e-4 of the continuum value at these spacings
+    BOOST_TEST(std::abs(S.value / kernel_transform(W, std::sqrt(3.0) * k) - 1.0) < 1e-4);
+    BOOST_TEST(std::abs(M.value / morris_eigenvalue(W, std::sqrt(2.0) * k) - 1.0) < 1e-4);
+  }
+  // the virial factor against the plain lattice sum of phi(R) |R| over R within h (at the model
+  // spacing the lattice sum is 10 % above the continuum integral: phi r has a kink at 0)
+  const model::InteractionShape shape;
+  for (double dx : {0.2944, 0.2}) {
+    double direct = 0;
+    const int n = static_cast<int>(1.0 / dx) + 1;
+    for (int a = -n; a <= n; ++a)
+      for (int b = -n; b <= n; ++b)
+        for (int c = -n; c <= n; ++c) {
+          const double r = dx * std::sqrt(double(a * a + b * b + c * c));
+          if (r > 0 && r < 1) direct += dx * dx * dx * model::phi(r, shape) * r;
+        }
+    const LatticeSum V = lattice_virial_factor(shape, dx);
+    BOOST_TEST(std::abs(V.value - direct / interaction_virial_integral(shape)) <= V.truncation);
+    BOOST_TEST(V.truncation < 0.01);
+  }
+}

@@ -4,7 +4,9 @@
 #define BOOST_TEST_MODULE verification
 #include <boost/test/unit_test.hpp>
 
+#include <array>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <random>
 
@@ -24,14 +26,25 @@ constexpr double kA = 0.467295187169799;  // fcc cube side at n0 = 39.2
 void set_densities(ParticleSet& p) {
   p.resize_fields();
   const model::QuinticKernel W;
-  // all pairs, with a cheap rejection of the far ones (this also runs at -O0 in the coverage build)
+  // a grid of cells of side h (this also runs at -O0 in the coverage build, where all pairs took minutes)
+  Vec3 lo = p.x[0];
+  for (const auto& x : p.x) lo = lo.cwiseMin(x);
+  auto cell = [&](const Vec3& x) {
+    return std::array<long, 3>{static_cast<long>(std::floor(x[0] - lo[0])), static_cast<long>(std::floor(x[1] - lo[1])),
+                               static_cast<long>(std::floor(x[2] - lo[2]))};
+  };
+  std::map<std::array<long, 3>, std::vector<std::size_t>> cells;
+  for (std::size_t i = 0; i < p.size(); ++i) cells[cell(p.x[i])].push_back(i);
   for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto c = cell(p.x[i]);
     double rho = 0;
-    for (std::size_t j = 0; j < p.size(); ++j) {
-      const Vec3 d = p.x[i] - p.x[j];
-      if (std::abs(d[0]) >= 1.0 || std::abs(d[1]) >= 1.0 || std::abs(d[2]) >= 1.0) continue;
-      rho += W.W(d.norm());
-    }
+    for (long a = -1; a <= 1; ++a)
+      for (long b = -1; b <= 1; ++b)
+        for (long d = -1; d <= 1; ++d) {
+          const auto it = cells.find({c[0] + a, c[1] + b, c[2] + d});
+          if (it == cells.end()) continue;
+          for (std::size_t j : it->second) rho += W.W((p.x[i] - p.x[j]).norm());
+        }
     p.rho[i] = rho;
   }
 }
