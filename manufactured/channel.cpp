@@ -189,6 +189,9 @@ verify::CaseResult run_channel(const verify::Context& ctx, Flow flow) {
   if (!ctx.quick) {
     // order with the channel width (the resolution of this model, model.md §1)
     std::vector<double> hs, es;
+    std::ostringstream md;
+    md << "Steady-profile error against the channel width:\n\n| H [h] | fluid layers | τ [t] | L2 "
+          "|\n|---|---|---|---|\n";
     for (int cells : {6, 9, 12, 18}) {
       const Setup s{flow, cells};
       const Measured m = cells == 9 ? mo : run_width(s, 7.0 * s.tau(), s.tau(), ctx, BackendKind::optimized, t, cells);
@@ -196,7 +199,10 @@ verify::CaseResult run_channel(const verify::Context& ctx, Flow flow) {
       es.push_back(m.steady_l2);
       r.reports.push_back({"steady L2 at H = " + verify::fmt(s.H()) + " h", m.steady_l2, 0, ""});
       ctx.say("  H = " + verify::fmt(s.H()) + ": steady L2 " + verify::fmt(m.steady_l2));
+      md << "| " << verify::fmt(s.H()) << " | " << 2 * cells << " | " << verify::fmt(s.tau()) << " | "
+         << verify::fmt(m.steady_l2) << " |\n";
     }
+    r.notes.push_back(md.str());
     const Order o = observed_order(hs, es);
     r.checks.push_back(order_check(
         "steady-profile error: order in h/H", o, 1.0, 0.3, false,

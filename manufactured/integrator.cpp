@@ -169,6 +169,14 @@ verify::CaseResult run_integrator(const verify::Context& ctx) {
                                    0.15, false, why));
   }
   t.write(ctx, r, "integrator.csv", "problem 0: pair in the well (exact: GSL), 1: lattice wave (against dt/16)");
+  std::ostringstream md;
+  md << "Errors at the end (maxima over particles):\n\n| problem | backend | dt | position error [h] | velocity error "
+        "[h/t] |\n|---|---|---|---|---|\n";
+  for (const auto& row : t.rows)
+    md << "| " << (row[0] == 0 ? "pair in the well" : "lattice wave") << " | "
+       << (row[1] == 0 ? "reference" : "optimized") << " | " << verify::fmt(row[2]) << " | " << verify::fmt(row[3])
+       << " | " << verify::fmt(row[4]) << " |\n";
+  r.notes.push_back(md.str());
   r.notes.push_back("Pair: s = 0.18, m = 1, r0 = 0.40 h at rest, t = 12 (" + verify::fmt(ex.r) +
                     " h at the end, exact). Wave: 500-particle periodic fcc box (5 cells, 2.34 h), pressure only "
                     "with rho0 = 30 (c0^2 = 1), v = 0.01 (sin ky, sin kz, sin kx), k = 2π/L, to t = " +
