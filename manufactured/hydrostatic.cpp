@@ -117,7 +117,9 @@ Column run_column(double Hc, std::uint64_t settle, std::uint64_t steps, const ve
 verify::CaseResult run_hydrostatic(const verify::Context& ctx) {
   verify::CaseResult r = verify::start_case(ctx, "hydrostatic");
   const double Hc = 12 * verify::fcc_cell();  // 24 layers, 5.61 h
-  const std::uint64_t settle = ctx.quick ? 1500 : 3000, steps = ctx.quick ? 1000 : 2500;
+  // the optimised run is cheap (1450 particles, seconds): quick and full modes run the same column; the
+  // full mode adds the O(N^2) reference backend
+  const std::uint64_t settle = 3000, steps = 2500;
   verify::Table t{{"backend", "z", "P", "rho"}, {}};
   std::vector<BackendKind> backends{ctx.backend};
   if (!ctx.quick) backends = {BackendKind::optimized, BackendKind::reference};

@@ -55,7 +55,11 @@ const verify::Suite& suite() {
           {"hydrostatic", "model.md §4, §8",
            "Hydrostatic column on a wall: EOS pressure against depth, particles at "
            "rest",
-           "about 2 min on one core", "", run_hydrostatic},
+           "3 min on one core (measured; the reference backend's run is most of it)",
+           "Pressure in single fcc layers alternates between the A and B layers of the stacking, more towards the "
+           "free surface, where the clamped EOS leaves the top layer at P = 0 and free to rearrange; bins of one "
+           "lattice constant average it out and give dP/dz within 1.2 % of -ρ̄ g.",
+           run_hydrostatic},
       }};
   return s;
 }

@@ -4,22 +4,7 @@
 Reads the case's CSV files (listed in CASE.json, next to it) and draws the figure docs/manufactured.md
 shows. Run by `pfsph manufactured` with Debian's /usr/bin/python3 (python3-matplotlib, python3-numpy).
 """
-import csv
-import json
-import os
-import sys
-
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-
-def table(folder, name):
-    with open(os.path.join(folder, name)) as f:
-        rows = [r for r in csv.reader(line for line in f if not line.startswith("#"))]
-    head, body = rows[0], rows[1:]
-    return {h: [float(r[i]) if i < len(r) and r[i] != "" else float("nan") for r in body] for i, h in enumerate(head)}
+from case_plot import groups, main, table  # noqa: F401 (shared with the other suite)
 
 
 def select(t, **eq):
@@ -116,17 +101,5 @@ PLOTS = {"operators": operators, "integrator": integrator, "poiseuille": channel
          "couette": channel("couette"), "hydrostatic": hydrostatic}
 
 
-def main():
-    case_file, out = sys.argv[1], sys.argv[2]
-    with open(case_file) as f:
-        case = json.load(f)
-    folder = os.path.dirname(os.path.abspath(case_file))
-    fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
-    PLOTS[case["case"]](folder, ax)
-    fig.suptitle("%s (%s): %s" % (case["case"], case["mode"], "pass" if case["pass"] else "FAIL"))
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-
-
 if __name__ == "__main__":
-    main()
+    main(PLOTS)

@@ -4,30 +4,9 @@
 Reads the case's CSV files (listed in CASE.json, next to it) and draws the figure the report shows.
 Run by `pfsph verify` with Debian's /usr/bin/python3 (python3-matplotlib, python3-numpy).
 """
-import csv
-import json
 import math
-import os
-import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-
-def table(folder, name):
-    with open(os.path.join(folder, name)) as f:
-        rows = [r for r in csv.reader(line for line in f if not line.startswith("#"))]
-    head, body = rows[0], rows[1:]
-    return {h: [float(r[i]) for r in body] for i, h in enumerate(head)}
-
-
-def groups(t, key):
-    out = {}
-    for i, k in enumerate(t[key]):
-        out.setdefault(k, []).append(i)
-    return out
+from case_plot import groups, main, table  # noqa: F401 (shared with the other suite)
 
 
 def young_laplace(folder, ax):
@@ -167,17 +146,5 @@ PLOTS = {"young-laplace": young_laplace, "contact-angle": contact_angle, "thermo
          "diffusion": diffusion, "critical-angle": critical_angle, "backend-agreement": backend_agreement}
 
 
-def main():
-    case_file, out = sys.argv[1], sys.argv[2]
-    with open(case_file) as f:
-        case = json.load(f)
-    folder = os.path.dirname(os.path.abspath(case_file))
-    fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
-    PLOTS[case["case"]](folder, ax)
-    fig.suptitle("%s (%s): %s" % (case["case"], case["mode"], "pass" if case["pass"] else "FAIL"))
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-
-
 if __name__ == "__main__":
-    main()
+    main(PLOTS)
