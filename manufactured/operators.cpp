@@ -443,8 +443,9 @@ verify::CaseResult run_operators(const verify::Context& ctx) {
                                       std::to_string(n) + " lattices)",
                                   worst, 0, 0, 1.0, Relation::at_most,
                                   "exact answer by Poisson summation over the reciprocal lattice (analytic.hpp); "
-                                  "tolerance per lattice: the sum's truncation (its change from N-2 to N) + 2x the "
-                                  "density's (the 1/ρ^2 factors) + 1e-12 round-off"));
+                                  "tolerance per lattice: a bound on the sum's truncation (the larger of its last two "
+                                  "changes, N-4 -> N-2 -> N, times N/(2p) for a remainder ~N^-p) + 2x the density's "
+                                  "(the 1/ρ^2 factors) + 1e-12 round-off"));
   }
   // --- 3. interaction force on a uniform bulk: zero by symmetry -----------------------------------
   double worst_site = 0, worst_total = 0;

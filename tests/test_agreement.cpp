@@ -220,6 +220,12 @@ std::vector<Case>& cases() {
                            {"physics.wall_pressure=\"summed\""}));
     v.push_back(scene_case("drop on plate, periodic x only, summed wall", "tests/data/wall-drop.toml",
                            {"domain.periodic=[true, false, false]", "physics.wall_pressure=\"summed\""}));
+    // the mirrored wall velocity (v_j = 2 v_wall - v_i) under a moving plate
+    Case w = scene_case("drop on a moving plate, mirrored wall velocity", "tests/data/wall-drop.toml",
+                        {"physics.wall_velocity=\"mirrored\""});
+    for (std::size_t i = 0; i < w.p.size(); ++i)
+      if (!w.p.is_fluid(i)) w.p.v[i] = Vec3(0.01, -0.005, 0.0);
+    v.push_back(std::move(w));
     return v;
   }();
   return all;
@@ -251,7 +257,8 @@ Magnitude magnitudes(const ForceInput& in, const ForceOutput& ref) {
       const double dW = std::abs(c.kernel.dW(r));
       double t = 0.0;
       if (in.effects.pressure()) t += m * (pscale(ref.P[i], ref.rho[i]) + pscale(P_j, rho_j)) * dW;
-      if (in.effects.viscosity()) t += m * 2.0 * c.mu / (ref.rho[i] * rho_j) * dW / r * (in.v[i] - in.v[j]).norm();
+      if (in.effects.viscosity())
+        t += m * 2.0 * c.mu / (ref.rho[i] * rho_j) * dW / r * (in.v[i] - in.v[j]).norm() * (js ? c.wall_friction : 1.0);
       if (js ? in.effects.adhesion() : in.effects.cohesion())
         t += std::abs((js ? c.s_sf : c.s_ff) * model::phi(r, c.shape)) / m;
       if (in.effects.noise()) t += model::pair_noise(c, rij, r, ref.rho[i], rho_j, in.id[i], in.id[j], js).norm();

@@ -227,3 +227,33 @@ BOOST_AUTO_TEST_CASE(noise_on_fluid_solid_pairs_uses_the_mirror) {
   BOOST_TEST(wall.norm() > 0.0);
   BOOST_TEST((wall == pair_acceleration(n, c, rij, r, fluid, mirrored, false)));
 }
+
+BOOST_AUTO_TEST_CASE(mirrored_wall_velocity_doubles_the_wall_friction) {
+  // wall_velocity = mirrored (params.hpp): the wall particle moves at 2 v_wall - v_i, so
+  // v_i - v_j = 2 (v_i - v_wall); fluid-fluid pairs are untouched, and the noise on fluid-wall pairs
+  // grows by sqrt(2) with the friction (fluctuation-dissipation per pair).
+  PairContext one = context(1e-4), two = one;
+  two.wall_friction = wall_friction(WallVelocity::mirrored);
+  BOOST_TEST(two.wall_friction == 2.0);
+  BOOST_TEST(wall_friction(WallVelocity::wall) == 1.0);
+  const Vec3 rij(0.3, -0.2, 0.1), vi(0.01, 0.02, -0.01), vw(0.005, 0.0, 0.0);
+  const double r = rij.norm();
+  const EffectSet visc = EffectSet{}.with(Effect::viscosity);
+  const PairSide fluid{vi, 38.0, 0.5, 1}, wall{vw, 0.0, 0.0, 2}, other{vw, 38.5, 0.4, 2};
+  const Vec3 a1 = pair_acceleration(visc, one, rij, r, fluid, wall, true);
+  const Vec3 a2 = pair_acceleration(visc, two, rij, r, fluid, wall, true);
+  BOOST_TEST(a1.norm() > 0.0);
+  BOOST_TEST((a2 == 2.0 * a1));  // a factor 2 is exact in binary floating point
+  // the same as the wall velocity replaced by its reflection, with model.md's friction
+  const Vec3 reflected_v = 2.0 * vw - vi;
+  const PairSide reflected{reflected_v, 0.0, 0.0, 2};
+  BOOST_TEST((pair_acceleration(visc, one, rij, r, fluid, reflected, true) - a2).norm() <= 1e-15 * a2.norm());
+  // fluid-fluid: unchanged
+  BOOST_TEST((pair_acceleration(visc, two, rij, r, fluid, other, false) ==
+              pair_acceleration(visc, one, rij, r, fluid, other, false)));
+  // noise on the wall pair: sqrt(2) times the amplitude, the same random numbers
+  const Vec3 n1 = pair_noise(one, rij, r, 38.0, 0.0, 1, 2, true), n2 = pair_noise(two, rij, r, 38.0, 0.0, 1, 2, true);
+  BOOST_TEST(n1.norm() > 0.0);
+  BOOST_TEST((n2 - std::sqrt(2.0) * n1).norm() <= 1e-15 * n2.norm());
+  BOOST_TEST((pair_noise(two, rij, r, 38.0, 38.5, 1, 2, false) == pair_noise(one, rij, r, 38.0, 38.5, 1, 2, false)));
+}

@@ -83,6 +83,9 @@ BOOST_AUTO_TEST_CASE(every_class_of_scene_error_is_named) {
        {"physics.viscosty", "unknown key", "viscosity"}},
       {"wrong type", edit("s_sf = 0.05", "s_sf = \"strong\""), {"physics.s_sf", "expected a number", "a string"}},
       {"negative viscosity", edit("s_sf = 0.05", "viscosity = -0.1"), {"physics.viscosity", "must be >= 0", "line"}},
+      {"unknown wall velocity",
+       edit("s_sf = 0.05", "s_sf = 0.05\nwall_velocity = \"slip\""),
+       {"physics.wall_velocity", "slip", "mirrored"}},
       {"missing domain", kBase.substr(kBase.find("[physics]")), {"domain", "required"}},
       {"missing effects",
        edit("effects = [\"pressure\", \"viscosity\", \"cohesion\", \"adhesion\"]", ""),
@@ -151,6 +154,9 @@ BOOST_AUTO_TEST_CASE(set_overrides) {
   BOOST_TEST(s.run.steps == 7u);
   BOOST_TEST((s.run.params.kernel_constant == model::KernelConstant::literature));
   // rho0 follows an overridden s_ff (model.md §4)
+  BOOST_TEST((parse_scene(kBase, "base.toml").run.params.wall_velocity == pfsph::model::WallVelocity::wall));
+  BOOST_TEST((parse_scene(kBase, "base.toml", {"physics.wall_velocity=\"mirrored\""}).run.params.wall_velocity ==
+              pfsph::model::WallVelocity::mirrored));
   Scene t = parse_scene(kBase, "base.toml", {"physics.s_ff=0.1"});
   BOOST_TEST(std::abs(t.run.params.eos.rho0 - (39.2 - 0.80527)) < 1e-3);
   BOOST_TEST(error_of(kBase, {"physics.visc=1"}).find("unknown key") != std::string::npos);
