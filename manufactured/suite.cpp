@@ -21,7 +21,8 @@ const verify::Suite& suite() {
            "74 s on one core (measured: 4 λ and 7 dx values, up to 110,592 particles; the reference backend on the "
            "lattices of <= 8000)",
            "On perfect lattices every operator equals its exact lattice sum (Poisson summation over the reciprocal "
-           "lattice): the density to 1e-13, the pressure gradient and the Morris term to 3e-8 or better. Their "
+           "lattice): the density to 2e-10 (1e-13 at dx <= h/5), the pressure gradient and the Morris term to 3e-8. "
+           "Their "
            "lattice errors are no power law of dx: they oscillate in sign under an envelope that falls about as "
            "dx^5-dx^8. The interaction's virial pair pressure on the sc lattice lies 31 % (dx = 0.4 h) to 0.4 % "
            "(dx = h/7) above its continuum value -8.05 s_ff at n0 (φ r has a kink at r = 0, so its lattice sum "
