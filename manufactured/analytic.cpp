@@ -86,38 +86,34 @@ double reciprocal_sum(double dx, int N, F&& f) {
   return s;
 }
 
+/// 1 + sum_{K != 0} f(|K|) for a radial transform f, with its truncation bound (remainder ~N^-p).
+/// f depends on |n|^2 only, so it is evaluated once per shell, for the three partial sums alike.
+template <class F>
+LatticeSum radial_lattice_sum(double dx, int N, double p, F&& f) {
+  std::vector<double> cache(3 * N * N + 1, std::nan(""));
+  auto sum = [&](int n) {
+    return reciprocal_sum(dx, n, [&](const Vec3& K) {
+      const int n2 = static_cast<int>(std::lround(K.squaredNorm() * dx * dx / (4 * pi * pi)));
+      if (std::isnan(cache[n2])) cache[n2] = f(K.norm());
+      return cache[n2];
+    });
+  };
+  const double s = sum(N);
+  return {1.0 + s, truncation(s, sum(N - 2), sum(N - 4), N, p)};
+}
+
 }  // namespace
 
 LatticeSum lattice_density(const model::QuinticKernel& W, double dx, int N) {
-  // transforms depend on |n|^2 only: cache them
-  auto sum = [&](int n) {
-    std::vector<double> cache(3 * n * n + 1, std::nan(""));
-    return 1.0 + reciprocal_sum(dx, n, [&](const Vec3& K) {
-             const int n2 = static_cast<int>(std::lround(K.squaredNorm() * dx * dx / (4 * pi * pi)));
-             if (std::isnan(cache[n2])) cache[n2] = kernel_transform(W, K.norm());
-             return cache[n2];
-           });
-  };
-  const double v = sum(N);
-  return {v, truncation(v, sum(N - 2), sum(N - 4), N)};
+  return radial_lattice_sum(dx, N, 2.0, [&](double k) { return kernel_transform(W, k); });
 }
 
 LatticeSum lattice_virial_factor(const model::InteractionShape& shape, double dx, int N) {
-  interaction_virial_integral(shape);  // checks that phi's joints are quadrature breaks
+  const double g0 = interaction_virial_integral(shape);  // also checks that phi's joints are quadrature breaks
   const double reach = std::max(shape.h1, shape.h2);
-  auto g = [&](double k) {
-    return integrate([&](double r) { return model::phi(r, shape) * r * sinc(k * r) * 4.0 * pi * r * r; }, reach);
-  };
-  auto sum = [&](int n) {
-    std::vector<double> cache(3 * n * n + 1, std::nan(""));
-    return 1.0 + reciprocal_sum(dx, n, [&](const Vec3& K) {
-                   const int n2 = static_cast<int>(std::lround(K.squaredNorm() * dx * dx / (4 * pi * pi)));
-                   if (std::isnan(cache[n2])) cache[n2] = g(K.norm());
-                   return cache[n2];
-                 }) / g(0.0);
-  };
-  const double v = sum(N);
-  return {v, truncation(v, sum(N - 2), sum(N - 4), N, 1.0)};
+  return radial_lattice_sum(dx, N, 1.0, [&](double k) {
+    return integrate([&](double r) { return model::phi(r, shape) * r * sinc(k * r) * 4.0 * pi * r * r; }, reach) / g0;
+  });
 }
 
 LatticeSum lattice_gradient_factor(const model::QuinticKernel& W, double dx, const Vec3& q, int N) {

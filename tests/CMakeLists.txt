@@ -3,8 +3,8 @@
 #
 # Threads: `ctest -j N` runs N tests at once, so every test runs on one OpenMP thread unless it is a
 # thread test, which declares its threads as PROCESSORS (ctest then schedules it with fewer others) and
-# waits passively. Measured on CI (2 cores, ctest -j2): two verification tests of 2 spinning threads
-# each ran 10-20x slower than alone and hit the 1200 s timeout; results do not depend on the thread
+# waits passively. Seen on CI (2 cores, ctest -j2): two verification tests of 2 spinning threads
+# each, about 2 minutes alone, hit the 1200 s timeout; results do not depend on the thread
 # count (determinism), so one thread per test loses nothing but the oversubscription.
 set(PFSPH_TEST_ENV OMP_NUM_THREADS=1 OMP_WAIT_POLICY=PASSIVE)
 function(pfsph_test name)
