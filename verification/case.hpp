@@ -93,7 +93,7 @@ struct Suite {
   std::string title;              ///< the report's heading
   std::string intro;              ///< the report's opening paragraph (what the suite checks and how)
   std::string label;              ///< CTest label of the quick variants
-  std::filesystem::path results;  ///< default output folder, relative to the source tree
+  std::filesystem::path results;  ///< default output folder (relative to the working directory)
   std::string report;             ///< the report's file name under docs/
   std::string plot_script;        ///< under tools/
   std::vector<CaseInfo> cases;    ///< in report order
