@@ -31,9 +31,24 @@ std::vector<Vec3> basis(Lattice l) {
 /// `origin`. Blocks use origin = lo + half a layer spacing (the first layer half a layer inside each
 /// face, so two blocks, or a block and its periodic image, meet at the lattice's own layer
 /// spacing). Plates and films anchor z at their surface instead (see build_particles).
+/// Refuses a generator whose lattice loop would visit more than `room` sites, before the loop's int
+/// casts (a huge extent would overflow them): ids are 32-bit, and each particle takes ~200 bytes.
+void check_sites(double sites, std::size_t room, const std::string& what) {
+  if (!(sites <= static_cast<double>(room))) {
+    std::ostringstream m;
+    m << what << ": would generate up to " << sites << " particles, beyond the limit (" << room
+      << " more allowed; scene particle limit: 32-bit ids and memory); check its extent, radius and spacing";
+    throw SceneError(m.str());
+  }
+}
+
 template <class F>
-void fill_block(Lattice l, double a, const Vec3& lo, const Vec3& hi, const Vec3& origin, F&& emit) {
+void fill_block(Lattice l, double a, const Vec3& lo, const Vec3& hi, const Vec3& origin, F&& emit, std::size_t room,
+                const std::string& what) {
   const auto b = basis(l);
+  double sites = static_cast<double>(b.size());
+  for (int d = 0; d < 3; ++d) sites *= std::ceil((hi[d] - origin[d]) / a) - std::floor((lo[d] - origin[d]) / a) + 3.0;
+  check_sites(sites, room, what);
   Eigen::Vector3i first, last;
   for (int d = 0; d < 3; ++d) {
     first[d] = static_cast<int>(std::floor((lo[d] - origin[d]) / a)) - 1;
@@ -78,13 +93,18 @@ ParticleSet build_particles(Scene& s) {
   for (std::size_t gi = 0; gi < s.generators.size(); ++gi) {
     const auto& g = s.generators[gi];
     const std::size_t before = p.size();
+    const std::string what = "particles." + std::to_string(gi) + " (" + g.type + ")";
+    const std::size_t room = s.max_particles > before ? s.max_particles - before : 0;
     if (g.type == "block") {
       check_commensurate(s, g, g.lo, g.hi, gi);
-      fill_block(g.lattice, g.spacing, g.lo, g.hi, block_origin(g.lattice, g.spacing, g.lo),
-                 [&](const Vec3& x) { p.add(g.kind, x, g.velocity); });
+      fill_block(
+          g.lattice, g.spacing, g.lo, g.hi, block_origin(g.lattice, g.spacing, g.lo),
+          [&](const Vec3& x) { p.add(g.kind, x, g.velocity); }, room, what);
     } else if (g.type == "drop") {
-      const int n = static_cast<int>(std::ceil(g.radius / g.spacing)) + 1;
       const auto b = basis(g.lattice);
+      const double half = std::ceil(g.radius / g.spacing) + 1.0;
+      check_sites(std::pow(2.0 * half + 1.0, 3) * static_cast<double>(b.size()), room, what);
+      const int n = static_cast<int>(half);
       for (int i = -n; i <= n; ++i)
         for (int j = -n; j <= n; ++j)
           for (int k = -n; k <= n; ++k)
@@ -111,7 +131,8 @@ ParticleSet build_particles(Scene& s) {
       Vec3 origin = block_origin(g.lattice, g.spacing, lo);
       const double above = g.type == "film" || g.side == "below" ? 0.5 * d : -0.5 * d;
       origin[2] = g.surface + above;
-      fill_block(g.lattice, g.spacing, lo, hi, origin, [&](const Vec3& x) { p.add(g.kind, x, g.velocity); });
+      fill_block(
+          g.lattice, g.spacing, lo, hi, origin, [&](const Vec3& x) { p.add(g.kind, x, g.velocity); }, room, what);
       if (g.type == "plate") {
         WallRegion w;
         w.name = "particles." + std::to_string(gi) + " (plate)";
@@ -131,6 +152,7 @@ ParticleSet build_particles(Scene& s) {
       }
     } else {  // csv
       const auto rows = read_particles_csv(g.file);
+      check_sites(static_cast<double>(rows.size()), room, what);
       for (const auto& r : rows) p.add(r.kind_given ? r.kind : g.kind, r.x, r.v);
     }
     s.generated.push_back(p.size() - before);

@@ -202,6 +202,50 @@ const Value* section(const Value& root, const std::string& name, const std::stri
 }
 
 // ---------------------------------------------------------------------------------------------
+/// Where `s` stops being valid UTF-8 ("line L, column C: ..."), or "" when it is valid. TOML text
+/// must be UTF-8; checked before toml11 sees it, because toml11 3.7.1 reads past its buffer when it
+/// reports an invalid sequence inside a literal string (found by fuzz/; the input is kept as
+/// fuzz/crashers/scene/crash-f15cc3f6...).
+std::string utf8_problem(const std::string& s) {
+  std::size_t line = 1, col = 1;
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    std::size_t len = 0;
+    std::uint32_t cp = 0, min = 0;
+    if (c < 0x80) {
+      len = 1;
+      cp = c;
+    } else if ((c & 0xE0) == 0xC0) {
+      len = 2, cp = c & 0x1F, min = 0x80;
+    } else if ((c & 0xF0) == 0xE0) {
+      len = 3, cp = c & 0x0F, min = 0x800;
+    } else if ((c & 0xF8) == 0xF0) {
+      len = 4, cp = c & 0x07, min = 0x10000;
+    }
+    bool ok = len > 0 && i + len <= s.size();
+    for (std::size_t k = 1; ok && k < len; ++k) {
+      const auto d = static_cast<unsigned char>(s[i + k]);
+      ok = (d & 0xC0) == 0x80;
+      cp = (cp << 6) | (d & 0x3F);
+    }
+    ok = ok && cp >= min && cp <= 0x10FFFF && !(cp >= 0xD800 && cp <= 0xDFFF);
+    if (!ok) {
+      std::ostringstream m;
+      m << "line " << line << ", column " << col << ": byte 0x" << std::hex << static_cast<int>(c)
+        << " does not start a valid UTF-8 sequence (a scene file must be UTF-8 text)";
+      return m.str();
+    }
+    if (c == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
+    i += len;
+  }
+  return {};
+}
+
 // --set overrides: "a.b.c=value". The value is read as TOML (numbers, booleans, arrays, quoted
 // strings); anything that does not parse as TOML is taken as a plain string.
 
@@ -210,6 +254,7 @@ void apply_override(Value& root, const std::string& spec) {
   if (eq == std::string::npos || eq == 0)
     throw SceneError("--set " + spec + ": expected key=value (for example physics.viscosity=0.03)");
   const std::string path = spec.substr(0, eq), text = spec.substr(eq + 1);
+  if (const auto bad = utf8_problem(spec); !bad.empty()) throw SceneError("--set " + path + ": " + bad);
   Value parsed;
   try {
     std::istringstream in("v = " + text);
@@ -589,10 +634,11 @@ Scene parse_root(Value& root, const std::string& file, const std::filesystem::pa
 Scene parse_scene(const std::string& text, const std::string& name, const std::vector<std::string>& overrides,
                   const std::filesystem::path& base_dir) {
   Value root;
+  if (const auto bad = utf8_problem(text); !bad.empty()) throw SceneError(name + ": not valid TOML: " + bad);
   try {
     std::istringstream in(text);
     root = toml::parse(in, name);
-  } catch (const toml::syntax_error& e) {
+  } catch (const toml::exception& e) {  // syntax_error, and the internal_error toml11 throws on some input
     throw SceneError(name + ": not valid TOML:\n" + e.what());
   }
   for (const auto& o : overrides) apply_override(root, o);

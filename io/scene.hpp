@@ -57,6 +57,9 @@ struct Scene {
   std::optional<double> s_sf_ratio;    ///< s_sf given as a ratio to s_ff
   std::vector<std::string> warnings;   ///< things worth knowing that do not stop a run
   std::vector<std::size_t> generated;  ///< particles made by each generator (build_particles)
+  /// build_particles refuses a scene that would generate more (not a scene key: 32-bit ids bound it;
+  /// the fuzz targets lower it to keep each input cheap)
+  std::size_t max_particles = 0xFFFFFFFFu;
 };
 
 /// A documented scene key: section ("physics", "particles.drop", ...), key, type, unit, default,

@@ -77,6 +77,10 @@ BOOST_AUTO_TEST_CASE(base_scene_is_valid) {
 BOOST_AUTO_TEST_CASE(every_class_of_scene_error_is_named) {
   const std::vector<Case> cases = {
       {"syntax", kBase + "\n[physics\n", {"bad.toml", "not valid TOML"}},
+      {"invalid UTF-8 in a literal string (toml11 3.7.1 read past its buffer on it: fuzz/crashers/scene)",
+       edit("s_sf = 0.05", "s_sf = 0.05\ndescription = 'caf\xe9'"),
+       {"bad.toml", "not valid TOML", "column", "UTF-8"}},
+      {"particle limit", edit("radius = 1.2", "radius = 1e7"), {"particles.", "beyond the limit"}},
       {"unknown section", kBase + "\n[fluid]\nx = 1\n", {"bad.toml", "fluid", "unknown section"}},
       {"unknown key",
        edit("s_sf = 0.05", "s_sf = 0.05\nviscosty = 0.1"),
