@@ -141,7 +141,8 @@ double poiseuille(double z, double t, double H, double g, double nu) {
   const double steady = g / (2.0 * nu) * z * (H - z);
   const double scale = g * H * H / (8.0 * nu);
   double transient = 0.0;
-  for (int n = 1; n < 100000; n += 2) {
+  for (int k = 1; k < 100000; k += 2) {
+    const double n = k;  // in double: n^3 overflows int beyond n = 1290 (UBSan found it at t = 0)
     const double term =
         4.0 * g * H * H / (nu * pi * pi * pi * n * n * n) * std::exp(-n * n * pi * pi * nu * t / (H * H));
     transient += term * std::sin(n * pi * z / H);
@@ -153,9 +154,10 @@ double poiseuille(double z, double t, double H, double g, double nu) {
 double couette(double z, double t, double H, double U, double nu) {
   if (!(t > 0.0)) throw std::invalid_argument("couette: the start-up series is compared at t > 0");
   double transient = 0.0;
-  for (int n = 1; n < 1000000; ++n) {
+  for (int k = 1; k < 1000000; ++k) {
+    const double n = k;  // in double: n^2 overflows int beyond n = 46340
     const double term = 2.0 * U / (pi * n) * std::exp(-n * n * pi * pi * nu * t / (H * H));
-    transient += (n % 2 ? 1.0 : -1.0) * term * std::sin(n * pi * z / H);
+    transient += (k % 2 ? 1.0 : -1.0) * term * std::sin(n * pi * z / H);
     if (term < 1e-16 * U) break;
   }
   return U * z / H - transient;
