@@ -138,13 +138,18 @@ BOOST_AUTO_TEST_CASE(restart_through_the_checkpoint_file_is_exact) {
 BOOST_AUTO_TEST_CASE(restart_is_exact_on_both_backends_and_for_a_drop_on_a_plate) {
   // The optimised backend's lists are part of the checkpoint (their anchor positions), so a restart
   // sums every pair in the same order as the uninterrupted run, whatever step the lists were built at.
+#ifdef PFSPH_INSTRUMENTED
+  const std::string total = "24", part = "11";  // -O0 builds: the reference backend costs ~2 s a step under gcov
+#else
+  const std::string total = "40", part = "17";
+#endif
   for (const char* backend : {"reference", "optimized"}) {
     const fs::path full = fresh(std::string("full_") + backend), half = fresh(std::string("half_") + backend);
-    const std::string common = " --quiet --backend " + std::string(backend) + " --set run.steps=40";
+    const std::string common = " --quiet --backend " + std::string(backend) + " --set run.steps=" + total;
     std::string out;
     BOOST_TEST_REQUIRE(run("run " + data("wall-drop.toml") + common + " --output " + full.string(), &out) == 0, out);
     BOOST_TEST_REQUIRE(run("run " + data("wall-drop.toml") + " --quiet --backend " + backend +
-                               " --set run.steps=17 --output " + half.string(),
+                               " --set run.steps=" + part + " --output " + half.string(),
                            &out) == 0,
                        out);
     BOOST_TEST_REQUIRE(run("run " + data("wall-drop.toml") + common + " --restart " +
@@ -152,7 +157,7 @@ BOOST_AUTO_TEST_CASE(restart_is_exact_on_both_backends_and_for_a_drop_on_a_plate
                            &out) == 0,
                        out);
     const auto a = io::read_checkpoint(full / "checkpoint.pfc"), b = io::read_checkpoint(half / "checkpoint.pfc");
-    BOOST_TEST(b.state.step == 40u);
+    BOOST_TEST(b.state.step == std::stoul(total));
     BOOST_TEST(same_particles(a.state.particles, b.state.particles), backend);
     BOOST_TEST((std::string(backend) == "reference") == b.list_anchor.empty());
     fs::remove_all(full);

@@ -44,12 +44,16 @@ BOOST_AUTO_TEST_CASE(restart_is_bit_identical) {
       test::config(box, test::effects({Effect::pressure, Effect::viscosity, Effect::cohesion, Effect::noise}));
   cfg.params.kT = 1e-5;
   cfg.seed = 99;
+#ifdef PFSPH_INSTRUMENTED
+  cfg.steps = 8;  // -O0 builds: the O(N^2) reference with noise costs ~1 s a step under gcov
+#else
   cfg.steps = 20;
+#endif
   Simulation a = test::make_reference(cfg, p);
   a.run({});
   Simulation b = test::make_reference(cfg, p);
   b.initialize();
-  for (int s = 0; s < 10; ++s) b.step();
+  for (std::uint64_t s = 0; s < cfg.steps / 2; ++s) b.step();
   const auto path = std::filesystem::temp_directory_path() / "pfsph_test_restart.pfc";
   io::Checkpoint c;
   c.state = b.state();
@@ -58,7 +62,7 @@ BOOST_AUTO_TEST_CASE(restart_is_bit_identical) {
   Simulation r = test::make_reference(cfg, p);
   r.restore(io::read_checkpoint(path).state);
   r.run({});
-  BOOST_TEST(r.step_index() == 20u);
+  BOOST_TEST(r.step_index() == cfg.steps);
   BOOST_TEST(r.time() == a.time());
   BOOST_TEST(same_state(a.particles(), r.particles()));
   // and the comparison is sharp: one more step differs

@@ -183,7 +183,11 @@ BOOST_AUTO_TEST_CASE(momentum_is_conserved_to_round_off) {
     n_max = std::max(n_max, nj);
   }
   const Vec3 p0 = sim.observe().momentum;
+#ifdef PFSPH_INSTRUMENTED
+  const int steps = 12;  // -O0 builds: the O(N^2) reference with noise costs ~1 s a step under gcov
+#else
   const int steps = 40;
+#endif
   for (int s = 0; s < steps; ++s) sim.step();
   const Vec3 p1 = sim.observe().momentum;
   const double bound = steps * 0.02 * static_cast<double>(n_max) * 2.2e-16 * magnitude;
