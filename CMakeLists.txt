@@ -17,6 +17,7 @@ endif()
 option(PFSPH_WERROR "Treat warnings as errors (CI)" OFF)
 option(PFSPH_COVERAGE "Instrument for gcov/gcovr" OFF)
 option(PFSPH_SANITIZE "AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(PFSPH_FUZZ "libFuzzer targets (clang only; scripts/fuzz): every library built with fuzzer-no-link + ASan + UBSan" OFF)
 option(PFSPH_TESTS "Build the tests" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -36,6 +37,15 @@ if(PFSPH_COVERAGE)
 endif()
 if(PFSPH_SANITIZE)
   target_compile_options(pfsph_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(pfsph_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(PFSPH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PFSPH_FUZZ needs clang (libFuzzer): configure with CXX=clang++ (scripts/fuzz does)")
+  endif()
+  target_compile_options(pfsph_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                                                  -fno-sanitize-recover=undefined)
   target_link_options(pfsph_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
@@ -109,10 +119,31 @@ add_library(pfsph_manufactured STATIC manufactured/analytic.cpp manufactured/ope
             manufactured/channel.cpp manufactured/hydrostatic.cpp manufactured/suite.cpp)
 target_link_libraries(pfsph_manufactured PUBLIC pfsph_verification PRIVATE pfsph_warnings)
 
+# hardcases/: `pfsph hard-cases`, scenes chosen to break a weaker code (docs/hard-cases.md); the same driver.
+add_library(pfsph_hardcases STATIC hardcases/probe.cpp hardcases/scene_text.cpp hardcases/cases.cpp hardcases/suite.cpp)
+target_link_libraries(pfsph_hardcases PUBLIC pfsph_verification PRIVATE pfsph_warnings)
+
+# studies/: `pfsph study`, what accuracy costs in time (docs/accuracy-cost.md); the same driver.
+add_library(pfsph_studies STATIC studies/accuracy_cost.cpp studies/suite.cpp)
+target_link_libraries(pfsph_studies PUBLIC pfsph_manufactured PRIVATE pfsph_warnings)
+
+# fuzz/: the entry points of the fuzz targets (scene parser, CSV reader, checkpoint reader), shared by the
+# libFuzzer executables (PFSPH_FUZZ, clang) and the corpus regression test (tests/test_fuzz_corpus.cpp).
+add_library(pfsph_fuzz_targets STATIC fuzz/targets.cpp)
+target_link_libraries(pfsph_fuzz_targets PUBLIC pfsph_io PRIVATE pfsph_warnings)
+if(PFSPH_FUZZ)
+  foreach(t scene csv checkpoint)
+    add_executable(fuzz_${t} fuzz/fuzz_main.cpp)
+    target_compile_definitions(fuzz_${t} PRIVATE PFSPH_FUZZ_TARGET=${t})
+    target_link_libraries(fuzz_${t} PRIVATE pfsph_fuzz_targets pfsph_warnings)
+    target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()
+
 add_executable(pfsph app/main.cpp)
 target_include_directories(pfsph PRIVATE ${CLI11_INCLUDE_DIR})
 target_compile_definitions(pfsph PRIVATE PFSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(pfsph PRIVATE pfsph_app pfsph_bench pfsph_verification pfsph_manufactured pfsph_warnings)
+target_link_libraries(pfsph PRIVATE pfsph_app pfsph_bench pfsph_verification pfsph_manufactured pfsph_hardcases pfsph_studies pfsph_warnings)
 
 if(PFSPH_TESTS)
   enable_testing()

@@ -1,6 +1,7 @@
-// pfsph: the command-line program. Subcommands: run, check, keys. Library code throws; only this
-// file turns exceptions into messages and exit codes, and only this file installs signal handlers
-// (the one piece of process-wide state: a flag that SIGINT/SIGTERM set and the time loop polls).
+// pfsph: the command-line program. Subcommands: run, check, keys, bench, and the suites verify, manufactured,
+// hard-cases, study. Library code throws; only this file turns exceptions into messages and exit codes, and only this
+// file installs signal handlers (the one piece of process-wide state: a flag that SIGINT/SIGTERM set and the time loop
+// polls).
 #include <CLI/CLI.hpp>
 
 #include <atomic>
@@ -14,10 +15,12 @@
 #include "app/backend_factory.hpp"
 #include "bench/bench.hpp"
 #include "core/simulation.hpp"
+#include "hardcases/suite.hpp"
 #include "io/checkpoint.hpp"
 #include "io/run_output.hpp"
 #include "io/scene.hpp"
 #include "manufactured/suite.hpp"
+#include "studies/suite.hpp"
 #include "verification/case.hpp"
 #include "verification/driver.hpp"
 
@@ -116,6 +119,8 @@ class SuiteCommand {
     for (const auto& c : suite.cases) names += (names.empty() ? "" : ", ") + c.name;
     cmd_->add_option("case", o_.cases, "Cases to run (default: all): " + names);
     cmd_->add_flag("--quick", o_.quick, "Quick variants (small sizes; what the test command runs)");
+    cmd_->add_flag("--smoke", o_.smoke,
+                   "Smoke sizes (implies --quick; what the sanitizer build runs; cases without one run quick)");
     cmd_->add_option("--output", out_, "Output folder (default: " + suite.results.string() + ")");
     cmd_->add_option("--backend", backend_, "Backend of the cases that run one (cases comparing backends run both)")
         ->check(CLI::IsMember({"reference", "optimized"}));
@@ -134,7 +139,8 @@ class SuiteCommand {
     for (const auto& c : o_.cases) suite_.find(c);  // unknown names fail before anything runs
     o_.plot_script = src / "tools" / suite_.plot_script;
     // the committed report comes from the full mode with every case; quick runs write their folder only
-    if ((!o_.quick && o_.cases.empty() && !no_report_) || o_.report_only) o_.report = src / "docs" / suite_.report;
+    if ((!o_.quick && !o_.smoke && o_.cases.empty() && !no_report_) || o_.report_only)
+      o_.report = src / "docs" / suite_.report;
     const int failed = pfsph::verify::run_verify(o_, std::cerr);
     if (failed) std::cerr << suite_.command << ": " << failed << " case(s) failed" << std::endl;
     return failed ? 1 : 0;
@@ -215,6 +221,15 @@ int main(int argc, char** argv) {
       "Run the manufactured and analytic-solution cases (docs/manufactured.md): operator accuracy and convergence "
       "orders, integrator order, Poiseuille, Couette, hydrostatic column. The full mode regenerates "
       "docs/manufactured.md. Exits non-zero when a case fails.");
+  SuiteCommand hard_cmd(
+      app, pfsph::hard::suite(),
+      "Run the hard cases (docs/hard-cases.md): time steps at and beyond the stability bound, extreme "
+      "parameters, random and degenerate starts, the Mach limit, a long closed run. The full mode "
+      "regenerates docs/hard-cases.md. Exits non-zero when a case fails.");
+  SuiteCommand study_cmd(app, pfsph::study::suite(),
+                         "Measure what accuracy costs in time (docs/accuracy-cost.md): error against wall time for "
+                         "resolution, time step, kernel constant, backend and run length. The full mode regenerates "
+                         "docs/accuracy-cost.md. Exits non-zero when a case fails.");
 
   try {
     app.parse(argc, argv);
@@ -238,7 +253,7 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
-    for (SuiteCommand* sc : {&verify_cmd, &manufactured_cmd})
+    for (SuiteCommand* sc : {&verify_cmd, &manufactured_cmd, &hard_cmd, &study_cmd})
       if (sc->parsed()) return sc->run(argc, argv);
     if (run->parsed()) {  // from here on a signal asks for a checkpoint instead of killing the run
       std::signal(SIGINT, on_signal);

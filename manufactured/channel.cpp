@@ -40,6 +40,7 @@ struct Setup {
   Flow flow;
   int cells = 9;  // H = cells * a (2 * cells fluid layers)
   std::string wall_velocity = "mirrored";
+  double dt = kDt;
   double H() const { return cells * verify::fcc_cell(); }
   double nu() const { return kMu / kRho; }
   double tau() const { return H() * H() / (std::numbers::pi * std::numbers::pi * nu()); }
@@ -61,7 +62,7 @@ std::string scene(const Setup& s, std::uint64_t steps) {
   else
     o << "effects = [\"pressure\", \"viscosity\"]\n";
   o << "viscosity = " << toml(kMu) << "\nwall_velocity = \"" << s.wall_velocity
-    << "\"\n[integrator]\ndt = " << toml(kDt) << "\n[run]\nsteps = " << steps << "\n[output]\nvtu = false\n"
+    << "\"\n[integrator]\ndt = " << toml(s.dt) << "\n[run]\nsteps = " << steps << "\n[output]\nvtu = false\n"
     << "[[particles]]\ntype = \"plate\"\nsurface = 0.0\nside = \"below\"\n"
     << "[[particles]]\ntype = \"plate\"\nsurface = " << toml(H) << "\nside = \"above\"\n";
   if (s.flow == Flow::couette) o << "velocity = [" << toml(s.drive()) << ", 0.0, 0.0]\n";
@@ -106,12 +107,12 @@ struct Measured {
 /// measures the first layers only), and averages the last `avg` time units for the steady profile.
 Measured run_width(const Setup& s, double t_end, double avg, const verify::Context& ctx, BackendKind b,
                    verify::Table& t, int tag) {
-  const auto steps = static_cast<std::uint64_t>(std::llround(t_end / kDt));
+  const auto steps = static_cast<std::uint64_t>(std::llround(t_end / s.dt));
   verify::Run r = verify::start_run(scene(s, steps), std::string("channel ") + to_string(b), ctx, b);
   Measured m;
   std::vector<double> mean_u, mean_exact, zref;
   int averaged = 0;
-  const std::uint64_t every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(s.tau() / 20 / kDt)));
+  const std::uint64_t every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(s.tau() / 20 / s.dt)));
   verify::run_sampling(*r.sim, every, [&](const Simulation& sim) {
     const double time = sim.time();
     const Profile p = profile(sim, s.H());
@@ -232,5 +233,14 @@ verify::CaseResult run_channel(const verify::Context& ctx, Flow flow) {
 
 verify::CaseResult run_poiseuille(const verify::Context& ctx) { return run_channel(ctx, Flow::poiseuille); }
 verify::CaseResult run_couette(const verify::Context& ctx) { return run_channel(ctx, Flow::couette); }
+
+double poiseuille_startup_l2(const verify::Context& ctx, int cells, double dt, double tau_fraction, BackendKind b) {
+  Setup s{Flow::poiseuille, cells};
+  s.dt = dt;
+  verify::Table t{{"tag", "H", "t_or_z", "l2_or_u", "u_exact"}, {}};
+  return run_width(s, tau_fraction * s.tau(), 0.0, ctx, b, t, 0).startup_l2;
+}
+
+double poiseuille_tau(int cells) { return Setup{Flow::poiseuille, cells}.tau(); }
 
 }  // namespace pfsph::manufactured

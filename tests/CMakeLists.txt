@@ -69,3 +69,20 @@ foreach(c operators integrator poiseuille couette hydrostatic)
   add_test(NAME manufactured_${c} COMMAND pfsph manufactured --quick --output ${CMAKE_BINARY_DIR}/manufactured-quick ${c})
   set_tests_properties(manufactured_${c} PROPERTIES LABELS manufactured TIMEOUT 900 ENVIRONMENT "${PFSPH_TEST_ENV}")
 endforeach()
+
+# Fuzz targets' kept corpus and crashers (fuzz/README.md): accepted or refused with a message, never a
+# crash (unit: the sanitizer build runs it under ASan + UBSan).
+pfsph_test(test_fuzz_corpus LABEL unit SOURCES test_fuzz_corpus.cpp)
+target_link_libraries(test_fuzz_corpus PRIVATE pfsph_fuzz_targets)
+
+# Hard cases (hard-cases: `pfsph hard-cases --quick CASE`; in the sanitizer build the smoke sizes,
+# --smoke). The full report is `pfsph hard-cases` (docs/hard-cases.md).
+if(PFSPH_SANITIZE)
+  set(pfsph_hard_size --smoke)
+else()
+  set(pfsph_hard_size --quick)
+endif()
+foreach(c timestep high-reynolds strong-adhesion noise slide-impact close-pairs degenerate mach long-run)
+  add_test(NAME hard_${c} COMMAND pfsph hard-cases ${pfsph_hard_size} --output ${CMAKE_BINARY_DIR}/hard-cases-quick ${c})
+  set_tests_properties(hard_${c} PROPERTIES LABELS hard-cases TIMEOUT 900 ENVIRONMENT "${PFSPH_TEST_ENV}")
+endforeach()

@@ -64,6 +64,9 @@ struct NoiseBoxRuns;  // the thermostat and diffusion cases share their runs (th
 /// What a case is run with.
 struct Context {
   bool quick = false;
+  /// smoke sizes (with quick): the sanitizer build's run of suites whose quick variants take minutes
+  /// at -O0 under AddressSanitizer; a case that has no smoke size runs its quick size
+  bool smoke = false;
   std::filesystem::path out;  ///< output folder (CASE.json, CASE-*.csv, CASE.png)
   BackendKind backend = BackendKind::optimized;
   int threads = 0;  ///< <= 0: OMP_NUM_THREADS, else every core

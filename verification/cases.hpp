@@ -16,6 +16,16 @@ CaseResult run_diffusion(const Context& ctx);
 CaseResult run_critical_angle(const Context& ctx);
 CaseResult run_backend_agreement(const Context& ctx);
 
+// --- measurements shared with the accuracy-cost study (studies/) ----------------------------------
+/// sigma of the zero-temperature slab (young-laplace's protocol for ctx.quick), kernel "exact" or "literature".
+BlockMean slab_sigma(const Context& ctx, double s_ff, const std::string& kernel = "exact");
+/// sigma_R = R_eq P0 / 2 of one young-laplace drop of nominal radius R (its settling and sampling).
+struct SigmaDrop {
+  double sigma = 0, error = 0, R_eq = 0;
+  std::size_t n = 0;
+};
+SigmaDrop young_laplace_drop(const Context& ctx, double R);
+
 // --- young-laplace ------------------------------------------------------------------------------
 struct YoungLaplaceEvaluation {
   LineFit pressure_line;  ///< P0 against 1/R
@@ -40,6 +50,19 @@ struct TemperatureRun {
 /// integrator bias of T_kin/T* at the runs' dt (measured by halving dt, or its stated bound).
 std::vector<Check> evaluate_thermostat(const std::vector<TemperatureRun>& runs, double bias,
                                        const std::string& bias_derivation);
+/// One noise box (the thermostat case's protocol, with these numbers): anneal, transient, plateau.
+struct NoiseBoxSpec {
+  int cells = 5;
+  double mu = 0.5, kT = 1e-3, dt = 0.04;
+  std::uint64_t anneal = 1000, transient = 3000, plateau = 2500;  ///< in steps of dt = 0.04 (scaled by 0.04/dt)
+};
+struct NoiseBoxSummary {
+  BlockMean T;        ///< T_kin / T* over the plateau
+  double D = 0, D_err = 0;
+  std::size_t n = 0;  ///< particles
+};
+NoiseBoxSummary noise_box(const Context& ctx, const NoiseBoxSpec& spec);
+
 /// Stated error of the isotropic-pair estimate 10/9 (model.md §7): the excess 1/9 known to a third.
 constexpr double kPaperEstimateError = 1.0 / 27.0;
 
@@ -62,6 +85,8 @@ struct AnglePoint {
   double drift = 0, drift_err = 0;  ///< mean of the last quarter minus the third quarter
 };
 std::vector<Check> evaluate_contact_angle(const std::vector<AnglePoint>& points);
+/// One sessile drop of the contact-angle case (its scene and protocol for ctx.quick).
+AnglePoint contact_angle_point(const Context& ctx, double R, double ratio);
 
 // --- critical angle ------------------------------------------------------------------------------
 /// The ElSherbini-Jacobi fit theta_R/theta_A = 0.01 Bo'^2 - 0.155 Bo' + 0.97 (eq. 10).

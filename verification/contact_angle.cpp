@@ -225,4 +225,9 @@ CaseResult run_contact_angle(const Context& ctx) {
   return r;
 }
 
+AnglePoint contact_angle_point(const Context& ctx, double R, double ratio) {
+  Table series{{"R", "ratio", "t", "theta_fit", "theta_cap", "height", "sphere_R", "kinetic"}, {}};
+  return run_point(ctx, R, ratio, protocol(ctx.quick), series);
+}
+
 }  // namespace pfsph::verify

@@ -168,8 +168,6 @@ std::vector<Check> evaluate_critical_angle(const std::vector<OnsetPoint>& pts, d
   return c;
 }
 
-BlockMean slab_sigma(const Context& ctx, double s_ff);  // young_laplace.cpp
-
 CaseResult run_critical_angle(const Context& ctx) {
   CaseResult r = start_case(ctx, "critical-angle");
   const Protocol p = protocol(ctx.quick);

@@ -125,7 +125,8 @@ int run_verify(const VerifyOptions& o, std::ostream& log) {
       for (const auto& n : o.cases) todo.push_back(&suite.find(n));
     Context ctx;
     ctx.suite = suite.command;
-    ctx.quick = o.quick;
+    ctx.quick = o.quick || o.smoke;
+    ctx.smoke = o.smoke;
     ctx.out = o.out;
     ctx.backend = o.backend;
     ctx.threads = o.threads;
@@ -140,7 +141,7 @@ int run_verify(const VerifyOptions& o, std::ostream& log) {
       } catch (const std::exception& e) {
         r = CaseResult{};
         r.name = c->name;
-        r.mode = o.quick ? "quick" : "full";
+        r.mode = o.smoke ? "smoke" : o.quick ? "quick" : "full";
         r.notes.push_back(std::string("the case stopped with an error: ") + e.what());
         log << "error: " << c->name << ": " << e.what() << std::endl;
       }

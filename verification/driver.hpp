@@ -14,6 +14,7 @@ namespace pfsph::verify {
 struct VerifyOptions {
   const Suite* suite = &verification_suite();
   bool quick = false;
+  bool smoke = false;  ///< smoke sizes (implies quick; Context::smoke)
   std::filesystem::path out = "verification/results";
   std::vector<std::string> cases;  ///< empty: every case
   BackendKind backend = BackendKind::optimized;

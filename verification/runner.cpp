@@ -29,7 +29,7 @@ std::string fmt(double v) {
 CaseResult start_case(const Context& ctx, const char* name) {
   CaseResult r;
   r.name = name;
-  r.mode = ctx.quick ? "quick" : "full";
+  r.mode = ctx.smoke ? "smoke" : ctx.quick ? "quick" : "full";
   return r;
 }
 
@@ -57,8 +57,11 @@ void run_sampling(Simulation& sim, std::uint64_t every, const std::function<void
 
 void Table::write(const Context& ctx, CaseResult& r, const std::string& file, const std::string& comment) const {
   io::write_atomically(ctx.out / file, [&](std::ostream& o) {
-    o << "# pfsph " << ctx.suite << " " << r.name << " (" << (ctx.quick ? "quick" : "full") << "), "
-      << io::build_version() << ", backend " << to_string(ctx.backend) << "\n";
+    o << "# pfsph " << ctx.suite << " " << r.name << " ("
+      << (ctx.smoke   ? "smoke"
+          : ctx.quick ? "quick"
+                      : "full")
+      << "), " << io::build_version() << ", backend " << to_string(ctx.backend) << "\n";
     if (!comment.empty()) o << "# " << comment << "\n";
     for (std::size_t c = 0; c < columns.size(); ++c) o << (c ? "," : "") << columns[c];
     o << "\n" << std::setprecision(12);

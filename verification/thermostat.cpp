@@ -391,4 +391,16 @@ CaseResult run_diffusion(const Context& ctx) {
   return r;
 }
 
+NoiseBoxSummary noise_box(const Context& ctx, const NoiseBoxSpec& spec) {
+  Protocol p = protocol(true);
+  p.cells = spec.cells;
+  p.mu = spec.mu;
+  p.anneal = spec.anneal;
+  p.transient = spec.transient;
+  p.plateau = spec.plateau;
+  p.kTs = {spec.kT};
+  const NoiseBoxRun b = run_box(ctx, p, spec.kT, false, spec.dt);
+  return {b.T, b.diffusion.D, b.diffusion.D_err, b.n};
+}
+
 }  // namespace pfsph::verify

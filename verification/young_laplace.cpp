@@ -63,14 +63,14 @@ std::string drop_scene(double R, const Protocol& p, double s_ff) {
   return s.str();
 }
 
-std::string slab_scene(int cells_xy, int cells_z, const Protocol& p, double s_ff) {
+std::string slab_scene(int cells_xy, int cells_z, const Protocol& p, double s_ff, const std::string& kernel) {
   const double a = fcc_cell(), Lxy = cells_xy * a, T = cells_z * a;
   std::ostringstream s;
   s << "[scene]\nname = \"yl-slab\"\nseed = 1\n[domain]\nlo = [0.0, 0.0, " << toml(-3.0) << "]\nhi = [" << toml(Lxy)
     << ", " << toml(Lxy) << ", " << toml(T + 3.0) << "]\nperiodic = [true, true, false]\n"
-    << "[physics]\neffects = [\"pressure\", \"viscosity\", \"cohesion\"]\ns_ff = " << toml(s_ff)
-    << "\nviscosity = 0.1\n[integrator]\ndt = 0.04\n[settle]\nsteps = " << p.settle << "\ndamping = " << toml(p.damping)
-    << "\n[run]\nsteps = " << p.measure << "\n[output]\nvtu = false\n"
+    << "[physics]\neffects = [\"pressure\", \"viscosity\", \"cohesion\"]\ns_ff = " << toml(s_ff) << "\nkernel = \""
+    << kernel << "\"\nviscosity = 0.1\n[integrator]\ndt = 0.04\n[settle]\nsteps = " << p.settle
+    << "\ndamping = " << toml(p.damping) << "\n[run]\nsteps = " << p.measure << "\n[output]\nvtu = false\n"
     << "[[particles]]\ntype = \"block\"\nlo = [0.0, 0.0, 0.0]\nhi = [" << toml(Lxy) << ", " << toml(Lxy) << ", "
     << toml(T) << "]\n";
   return s.str();
@@ -131,9 +131,10 @@ DropResult run_drop(const Context& ctx, double R, const Protocol& p, Table& seri
   return d;
 }
 
-BlockMean run_slab(const Context& ctx, double s_ff, const Protocol& p, Table* series) {
+BlockMean run_slab(const Context& ctx, double s_ff, const Protocol& p, Table* series,
+                   const std::string& kernel = "exact") {
   const int cxy = 8, cz = 12;  // 3.74 h x 3.74 h periodic, 5.6 h thick: a bulk region between two interfaces
-  Run run = start_run(slab_scene(cxy, cz, p, s_ff), "young-laplace slab s_ff=" + fmt(s_ff), ctx);
+  Run run = start_run(slab_scene(cxy, cz, p, s_ff, kernel), "young-laplace slab s_ff=" + fmt(s_ff), ctx);
   const double A = std::pow(cxy * fcc_cell(), 2);
   std::vector<double> sig, raw, aniso;
   run_sampling(*run.sim, p.every, [&](const Simulation& s) {
@@ -151,7 +152,15 @@ BlockMean run_slab(const Context& ctx, double s_ff, const Protocol& p, Table* se
 
 }  // namespace
 
-BlockMean slab_sigma(const Context& ctx, double s_ff) { return run_slab(ctx, s_ff, protocol(ctx.quick), nullptr); }
+BlockMean slab_sigma(const Context& ctx, double s_ff, const std::string& kernel) {
+  return run_slab(ctx, s_ff, protocol(ctx.quick), nullptr, kernel);
+}
+
+SigmaDrop young_laplace_drop(const Context& ctx, double R) {
+  Table series{{"R", "t", "P0", "sigma", "R_eq", "kinetic"}, {}};
+  const DropResult d = run_drop(ctx, R, drop_protocol(R, ctx.quick), series);
+  return {d.sigma.mean, d.sigma.error, d.R_eq, d.n};
+}
 
 namespace {
 /// |intercept| of the weighted line that the fit would put through y = f(x) at the same x and
