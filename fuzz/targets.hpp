@@ -1,0 +1,26 @@
+// Entry points of the fuzz targets (fuzz/README.md): the scene parser, the CSV particle reader and the
+// checkpoint reader, each fed arbitrary bytes. Every input must either be accepted or be refused with a
+// std::exception carrying a message; anything else (a crash, a hang, a sanitizer report, an exception
+// without a message) is a bug. The same functions drive libFuzzer (fuzz/fuzz_main.cpp, clang) and the
+// regression test over the kept corpus and crashers (tests/test_fuzz_corpus.cpp, any compiler).
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace pfsph::fuzz {
+
+struct Outcome {
+  bool accepted = false;
+  std::string message;  ///< the refusal's message ("" when accepted)
+};
+
+/// io::parse_scene on the bytes as scene text; an accepted scene is also built into particles when it
+/// asks for at most kMaxBuild of them (io::build_particles), so the generators are fuzzed too.
+Outcome scene(const std::uint8_t* data, std::size_t size);
+/// io::parse_particles_csv on the bytes.
+Outcome csv(const std::uint8_t* data, std::size_t size);
+/// io::read_checkpoint on the bytes written to a temporary file.
+Outcome checkpoint(const std::uint8_t* data, std::size_t size);
+
+}  // namespace pfsph::fuzz

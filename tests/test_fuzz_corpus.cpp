@@ -1,0 +1,73 @@
+// The fuzz targets' kept inputs as regression tests (fuzz/README.md): every file of fuzz/corpus/TARGET
+// and fuzz/crashers/TARGET is fed to the same entry point libFuzzer drives. Each must be accepted or
+// refused with a message; a crash or a sanitizer report (this test runs in the sanitizer build too)
+// fails the test. The targets' checkers are tested on inputs with a known verdict.
+#define BOOST_TEST_MODULE fuzz_corpus
+#include <boost/test/unit_test.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <map>
+
+#include "fuzz/targets.hpp"
+#include "tests/helpers.hpp"
+
+namespace fs = std::filesystem;
+using pfsph::fuzz::Outcome;
+
+namespace {
+
+std::string bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+Outcome feed(const std::function<Outcome(const std::uint8_t*, std::size_t)>& f, const std::string& s) {
+  return f(reinterpret_cast<const std::uint8_t*>(s.data()), s.size());
+}
+
+const std::map<std::string, std::function<Outcome(const std::uint8_t*, std::size_t)>> targets{
+    {"scene", pfsph::fuzz::scene}, {"csv", pfsph::fuzz::csv}, {"checkpoint", pfsph::fuzz::checkpoint}};
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(targets_accept_good_input_and_refuse_bad_input_with_a_message) {
+  const std::string scene = bytes(pfsph::test::source_path("tests/data/tiny.toml"));
+  BOOST_TEST(feed(pfsph::fuzz::scene, scene).accepted);
+  const Outcome bad = feed(pfsph::fuzz::scene, scene + "\n[physics]\nviscosity = -1.0\n");
+  BOOST_TEST(!bad.accepted);
+  BOOST_TEST(!bad.message.empty());
+  BOOST_TEST(feed(pfsph::fuzz::csv, "x,y,z\n0,0,0\n1,2,3\n").accepted);
+  const Outcome csv = feed(pfsph::fuzz::csv, "x,y\n0,0\n");
+  BOOST_TEST(!csv.accepted);
+  BOOST_TEST(csv.message.find("z") != std::string::npos, csv.message);
+  const Outcome cp = feed(pfsph::fuzz::checkpoint, "PFSPH not a checkpoint");
+  BOOST_TEST(!cp.accepted);
+  BOOST_TEST(!cp.message.empty());
+  // a scene asking for more particles than the fuzz cap is refused before any is generated
+  const Outcome big = feed(pfsph::fuzz::scene,
+                           "[scene]\nname=\"big\"\n[domain]\nlo=[0.0,0.0,0.0]\nhi=[1e6,1e6,1e6]\n[physics]\n"
+                           "effects=[\"pressure\"]\n[run]\nsteps=1\n[[particles]]\ntype=\"block\"\n"
+                           "lo=[0.0,0.0,0.0]\nhi=[1e6,1e6,1e6]\n");
+  BOOST_TEST(!big.accepted);
+  BOOST_TEST(big.message.find("beyond the limit") != std::string::npos, big.message);
+}
+
+BOOST_AUTO_TEST_CASE(every_kept_input_is_accepted_or_refused_with_a_message) {
+  std::size_t files = 0;
+  for (const auto& [name, target] : targets)
+    for (const char* dir : {"fuzz/corpus/", "fuzz/crashers/"}) {
+      const fs::path d = pfsph::test::source_path(std::string(dir) + name);
+      if (!fs::exists(d)) continue;
+      for (const auto& e : fs::directory_iterator(d)) {
+        if (!e.is_regular_file() || e.path().filename() == ".gitkeep") continue;
+        ++files;
+        const Outcome o = feed(target, bytes(e.path()));
+        BOOST_TEST((o.accepted || !o.message.empty()), name << ": " << e.path().filename().string());
+      }
+    }
+  BOOST_TEST_MESSAGE(files << " kept inputs");
+  BOOST_TEST(files > 0u);
+}
