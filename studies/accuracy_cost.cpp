@@ -216,11 +216,12 @@ CaseResult run_thermostat_dt(const Context& ctx) {
     spec.transient = 1000;
     spec.plateau = 1000;
   }
-  const double bound = 0.25 / 3.0 / std::sqrt(1.0);  // sound bound at c ~ 1
+  // dt = 0.08 (0.96 of the sound bound 0.25 h_M / c0 = 0.0833), halved: the protocol's sampling
+  // cadences (multiples of 0.04-steps) stay whole numbers of steps
   const int n = ctx.quick ? 2 : 4;
   std::vector<double> bias, bias_e;
   for (int k = 0; k < n; ++k) {
-    spec.dt = 0.9 * bound / std::pow(2.0, k);
+    spec.dt = 0.08 / std::pow(2.0, k);
     verify::NoiseBoxSummary b;
     const double s = timed([&] { b = verify::noise_box(ctx, spec); });
     const double e = std::abs(b.T.mean - 1.0), ee = b.T.error;
@@ -321,7 +322,7 @@ CaseResult run_statistics(const Context& ctx) {
     spec.transient = 1000;
   }
   const std::vector<std::uint64_t> plateaus =
-      ctx.quick ? std::vector<std::uint64_t>{500, 1000} : std::vector<std::uint64_t>{625, 1250, 2500, 5000};
+      ctx.quick ? std::vector<std::uint64_t>{1000, 2000} : std::vector<std::uint64_t>{625, 1250, 2500, 5000};
   std::vector<double> lx, lT, lD;
   for (auto L : plateaus) {
     spec.plateau = L;
@@ -336,8 +337,15 @@ CaseResult run_statistics(const Context& ctx) {
                          "D = " + fmt(b.D) + " +- " + fmt(b.D_err)});
     lx.push_back(std::log(static_cast<double>(L)));
     lT.push_back(std::log(eT));
-    lD.push_back(std::log(eD));
+    lD.push_back(std::isfinite(eD) && eD > 0 ? std::log(eD) : std::nan(""));
   }
+  // D's error bar needs enough MSD frames; lengths where it could not be fitted are left out of its fit
+  std::vector<double> lxD, lDf;
+  for (std::size_t k = 0; k < lx.size(); ++k)
+    if (std::isfinite(lD[k])) {
+      lxD.push_back(lx[k]);
+      lDf.push_back(lD[k]);
+    }
   // a priori: an error bar from 10 blocks is itself uncertain by 1/sqrt(2 x 9) = 24 % (log: 0.24); the
   // slope of 0.24-uncertain points over these run lengths
   double sxx = 0, mx = 0;
@@ -350,9 +358,12 @@ CaseResult run_statistics(const Context& ctx) {
                                 "independent blocks: error ~ L^(-1/2); each error bar from 10 blocks is itself "
                                 "uncertain by 24 %, which gives the slope's a-priori error " +
                                     fmt(slope_err) + " (3 of them)"));
-  const auto fD = verify::fit_line(lx, lD);
+  verify::LineFit fD;
+  fD.slope = std::nan("");
+  if (lxD.size() >= 2) fD = verify::fit_line(lxD, lDf);
   r.reports.push_back({"D: slope of log(error bar) against log(run length)", fD.slope, 0.0,
-                       "D's error bar comes from 4 particle groups and 2 halves: L^(-1/2) expected, noisier"});
+                       "D's error bar comes from 4 particle groups and 2 halves: L^(-1/2) expected, noisier (" +
+                           std::to_string(lxD.size()) + " run lengths with a fitted D)"});
   // run length for each level from the fit, error = exp(a) L^b
   for (double level : {0.01, 0.05, 0.10}) {
     const double LT = std::exp((std::log(level) - fT.intercept) / fT.slope);
