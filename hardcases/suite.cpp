@@ -40,7 +40,8 @@ const verify::Suite& suite() {
            "compression against Mach, refusal at Mach > 1",
            "", "", run_mach},
           {"long-run", "model.md §9", "A closed periodic box for 10^5 steps: momentum, energy", "", "", run_long_run},
-      }};
+      },
+      ""};
   return s;
 }
 

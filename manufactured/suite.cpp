@@ -61,7 +61,8 @@ const verify::Suite& suite() {
            "free surface, where the clamped EOS leaves the top layer at P = 0 and free to rearrange; bins of one "
            "lattice constant average it out and give dP/dz within 1.2 % of -ρ̄ g.",
            run_hydrostatic},
-      }};
+      },
+      ""};
   return s;
 }
 

@@ -11,7 +11,7 @@ const verify::Suite& suite() {
       "affordable run, beside the wall time of each setting on this machine (named in each case's notes). The "
       "plots put error against wall time on log axes, one curve per knob (work-precision). Each case lists the "
       "cheapest setting that reaches 1 %, 5 % and 10 % (error plus its statistical uncertainty at most the level); "
-      "the summary table at the top of the closing note of issue 6 collects them. Times are whole runs of the "
+      "the summary table below collects them. Times are whole runs of the "
       "verification suites' own protocols (settling included), measured once each: ratios within one run are "
       "meaningful, absolute seconds depend on the machine's load.",
       "accuracy-cost",
@@ -29,7 +29,8 @@ const verify::Suite& suite() {
            run_kernel},
           {"backend", "model.md §12", "Reference against optimised backend at equal error", "", "", run_backend},
           {"statistics", "VI", "Statistical error bars of T_kin and D against run length", "", "", run_statistics},
-      }};
+      },
+      "cheapest setting for "};
   return s;
 }
 

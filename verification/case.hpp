@@ -100,6 +100,9 @@ struct Suite {
   std::string report;             ///< the report's file name under docs/
   std::string plot_script;        ///< under tools/
   std::vector<CaseInfo> cases;    ///< in report order
+  /// Reports whose quantity starts with this are also collected into a summary table at the top of
+  /// the report ("" : none); the accuracy-cost study's "cheapest setting for" lines.
+  std::string summary_prefix;
   /// throws std::invalid_argument naming the known cases
   const CaseInfo& find(const std::string& name) const;
 };

@@ -61,7 +61,8 @@ const Suite& verification_suite() {
           {"backend-agreement", "-", "Reference against optimised backend on physics",
            "3 min on one core (measured; the reference backend is O(N^2))",
            "Walls are `summed` (docs/paper-departures.md E2).", run_backend_agreement},
-      }};
+      },
+      ""};
   return suite;
 }
 
@@ -226,6 +227,15 @@ void write_report(const Suite& suite, const fs::path& results, const fs::path& r
       o << "| [" << c->name << "](#" << c->name << ") | " << c->section << " | " << r->mode << " | "
         << (r->pass() ? "**pass**" : "**FAIL**") << " | " << passed << "/" << r->checks.size() << " | "
         << (c->name == "diffusion" ? "(in thermostat)" : seconds(r->seconds)) << " | " << c->full_cost << " |\n";
+    }
+    if (!suite.summary_prefix.empty()) {
+      o << "\n## Summary\n\n| case | " << md(suite.summary_prefix) << " | value |\n|---|---|---|\n";
+      for (const auto& [c, r] : all)
+        if (r)
+          for (const auto& q : r->reports)
+            if (q.quantity.rfind(suite.summary_prefix, 0) == 0)
+              o << "| [" << c->name << "](#" << c->name << ") | " << md(q.quantity.substr(suite.summary_prefix.size()))
+                << " | " << md(q.note) << " |\n";
     }
     for (const auto& [c, r] : all) {
       o << "\n## " << c->name << "\n\n" << c->title << " (paper " << c->section << ").\n\n";
