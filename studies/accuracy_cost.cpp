@@ -142,7 +142,10 @@ CaseResult run_angle_resolution(const Context& ctx) {
   std::vector<double> secs;
   for (double R : radii) {
     verify::AnglePoint p;
-    secs.push_back(timed([&] { p = verify::contact_angle_point(ctx, R, ratio); }));
+    // the case's protocol is sized for R <= 3 h (3000 + 5000 steps); the slowest shape mode's time grows
+    // as R^(3/2) (capillary: omega^2 ~ sigma / (rho R^3)), so larger drops get proportionally longer
+    const double scale = R > 3.0 ? std::pow(R / 3.0, 1.5) : 1.0;
+    secs.push_back(timed([&] { p = verify::contact_angle_point(ctx, R, ratio, scale); }));
     a.push_back(p);
   }
   const auto& ref = a.back();
@@ -158,6 +161,10 @@ CaseResult run_angle_resolution(const Context& ctx) {
   // the reference's own cost is the price of its accuracy, whatever it is: listed at zero error against itself
   pts.add({"drop radius, theta", ref.radius, 0.0, ref.theta_err / ref.theta, secs.back(),
            "R = " + fmt(ref.radius) + " h (the reference)"});
+  r.checks.push_back(make_check("reference drop equilibrated: angle drift, last minus third quarter [deg]", ref.drift,
+                                ref.drift_err, 0.0, 3.0 * ref.drift_err + 1.0, Relation::within,
+                                "the contact-angle case's drift gate (3 standard errors + the 1 degree asked of the "
+                                "calibration): a reference that still moves is no reference"));
   for (std::size_t k = 0; k < a.size(); ++k)
     r.checks.push_back(make_check("R = " + fmt(a[k].radius) + " h: theta finite and in (0, 180)",
                                   std::isfinite(a[k].theta) && a[k].theta > 0 && a[k].theta < 180 ? 1.0 : 0.0, 0.0, 1.0,
@@ -291,7 +298,7 @@ CaseResult run_kernel(const Context& ctx) {
 CaseResult run_backend(const Context& ctx) {
   CaseResult r = verify::start_case(ctx, "backend");
   Points pts(r);
-  const int cells = ctx.quick ? 5 : 6;
+  const int cells = ctx.quick ? 5 : 9;
   const double frac = ctx.quick ? 0.25 : 0.5;
   double e[2] = {0, 0}, secs[2] = {0, 0};
   const BackendKind kinds[2] = {BackendKind::reference, BackendKind::optimized};
@@ -322,7 +329,7 @@ CaseResult run_statistics(const Context& ctx) {
     spec.transient = 1000;
   }
   const std::vector<std::uint64_t> plateaus =
-      ctx.quick ? std::vector<std::uint64_t>{1000, 2000} : std::vector<std::uint64_t>{625, 1250, 2500, 5000};
+      ctx.quick ? std::vector<std::uint64_t>{1000, 2000} : std::vector<std::uint64_t>{1250, 2500, 5000, 10000};
   std::vector<double> lx, lT, lD;
   for (auto L : plateaus) {
     spec.plateau = L;

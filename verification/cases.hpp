@@ -57,7 +57,7 @@ struct NoiseBoxSpec {
   std::uint64_t anneal = 1000, transient = 3000, plateau = 2500;  ///< in steps of dt = 0.04 (scaled by 0.04/dt)
 };
 struct NoiseBoxSummary {
-  BlockMean T;        ///< T_kin / T* over the plateau
+  BlockMean T;  ///< T_kin / T* over the plateau
   double D = 0, D_err = 0;
   std::size_t n = 0;  ///< particles
 };
@@ -85,8 +85,9 @@ struct AnglePoint {
   double drift = 0, drift_err = 0;  ///< mean of the last quarter minus the third quarter
 };
 std::vector<Check> evaluate_contact_angle(const std::vector<AnglePoint>& points);
-/// One sessile drop of the contact-angle case (its scene and protocol for ctx.quick).
-AnglePoint contact_angle_point(const Context& ctx, double R, double ratio);
+/// One sessile drop of the contact-angle case (its scene and protocol for ctx.quick), the protocol's
+/// settling and sampling times multiplied by `time_scale` (larger drops relax more slowly).
+AnglePoint contact_angle_point(const Context& ctx, double R, double ratio, double time_scale = 1.0);
 
 // --- critical angle ------------------------------------------------------------------------------
 /// The ElSherbini-Jacobi fit theta_R/theta_A = 0.01 Bo'^2 - 0.155 Bo' + 0.97 (eq. 10).

@@ -225,9 +225,12 @@ CaseResult run_contact_angle(const Context& ctx) {
   return r;
 }
 
-AnglePoint contact_angle_point(const Context& ctx, double R, double ratio) {
+AnglePoint contact_angle_point(const Context& ctx, double R, double ratio, double time_scale) {
   Table series{{"R", "ratio", "t", "theta_fit", "theta_cap", "height", "sphere_R", "kinetic"}, {}};
-  return run_point(ctx, R, ratio, protocol(ctx.quick), series);
+  Protocol p = protocol(ctx.quick);
+  p.settle = static_cast<std::uint64_t>(std::llround(static_cast<double>(p.settle) * time_scale / 100.0)) * 100;
+  p.run = static_cast<std::uint64_t>(std::llround(static_cast<double>(p.run) * time_scale / 100.0)) * 100;
+  return run_point(ctx, R, ratio, p, series);
 }
 
 }  // namespace pfsph::verify
