@@ -158,9 +158,7 @@ CaseResult run_angle_resolution(const Context& ctx) {
   }
   r.reports.push_back({"theta at the largest R = " + fmt(ref.radius) + " h (the reference)", ref.theta, ref.theta_err,
                        fmt(secs.back()) + " s"});
-  // the reference's own cost is the price of its accuracy, whatever it is: listed at zero error against itself
-  pts.add({"drop radius, theta", ref.radius, 0.0, ref.theta_err / ref.theta, secs.back(),
-           "R = " + fmt(ref.radius) + " h (the reference)"});
+  // the reference is the truth here by construction: it is reported with its cost, not offered as a setting
   r.checks.push_back(make_check("reference drop equilibrated: angle drift, last minus third quarter [deg]", ref.drift,
                                 ref.drift_err, 0.0, 3.0 * ref.drift_err + 1.0, Relation::within,
                                 "the contact-angle case's drift gate (3 standard errors + the 1 degree asked of the "
@@ -289,7 +287,6 @@ CaseResult run_kernel(const Context& ctx) {
   pts.add({"kernel constant, sigma", 1, e, ee, secs[1], "literature 81/(359 pi)"});
   r.reports.push_back({"wall time, literature / exact", secs[1] / secs[0], 0.0,
                        "the constant is one multiply either way: the same cost up to the machine's noise"});
-  pts.levels("kernel constant, sigma", "slab surface tension, error of the literature constant against the exact");
   pts.write(ctx);
   return r;
 }

@@ -86,3 +86,11 @@ foreach(c timestep high-reynolds strong-adhesion noise slide-impact close-pairs 
   add_test(NAME hard_${c} COMMAND pfsph hard-cases ${pfsph_hard_size} --output ${CMAKE_BINARY_DIR}/hard-cases-quick ${c})
   set_tests_properties(hard_${c} PROPERTIES LABELS hard-cases TIMEOUT 900 ENVIRONMENT "${PFSPH_TEST_ENV}")
 endforeach()
+
+# The accuracy-cost study (accuracy-cost: the quick variants of its cheap cases, Release only; the
+# resolution, thermostat and statistics cases reuse the verification cases' measurements, whose quick
+# variants run under the verification label). The full report is `pfsph study` (docs/accuracy-cost.md).
+if(NOT PFSPH_SANITIZE AND NOT PFSPH_COVERAGE)
+  add_test(NAME study_quick COMMAND pfsph study --quick --output ${CMAKE_BINARY_DIR}/study-quick poiseuille-dt kernel backend)
+  set_tests_properties(study_quick PROPERTIES LABELS accuracy-cost TIMEOUT 900 ENVIRONMENT "${PFSPH_TEST_ENV}")
+endif()
