@@ -148,28 +148,42 @@ CaseResult run_angle_resolution(const Context& ctx) {
     secs.push_back(timed([&] { p = verify::contact_angle_point(ctx, R, ratio, scale); }));
     a.push_back(p);
   }
-  const auto& ref = a.back();
-  for (std::size_t k = 0; k + 1 < a.size(); ++k) {
+  // the reference: the largest drop that passed the contact-angle case's drift gate (3 standard errors
+  // plus the 1 degree asked of the calibration); a larger one that still moves is reported, not used
+  auto settled = [](const verify::AnglePoint& p) { return std::abs(p.drift) <= 3.0 * p.drift_err + 1.0; };
+  std::size_t ir = a.size() - 1;
+  while (ir > 0 && !settled(a[ir])) --ir;
+  const auto& ref = a[ir];
+  for (std::size_t k = ir + 1; k < a.size(); ++k)
+    r.reports.push_back({"R = " + fmt(a[k].radius) + " h: still drifting, not used as the reference (drift, deg)",
+                         a[k].drift, a[k].drift_err,
+                         "theta = " + fmt(a[k].theta) + " +- " + fmt(a[k].theta_err) + " deg after " + fmt(secs[k]) +
+                             " s; its protocol was scaled by (R/3)^1.5"});
+  for (std::size_t k = 0; k < ir; ++k) {
     const double e = std::abs(a[k].theta - ref.theta) / ref.theta;
     const double ee = std::hypot(a[k].theta_err, ref.theta_err) / ref.theta;
     pts.add({"drop radius, theta", a[k].radius, e, ee, secs[k], "R = " + fmt(a[k].radius) + " h"});
-    r.reports.push_back({"R = " + fmt(a[k].radius) + " h: |theta_R - theta_Rmax| / theta_Rmax", e, ee,
+    r.reports.push_back({"R = " + fmt(a[k].radius) + " h: |theta_R - theta_ref| / theta_ref", e, ee,
                          "theta = " + fmt(a[k].theta) + " +- " + fmt(a[k].theta_err) + " deg, " + fmt(secs[k]) + " s"});
   }
-  r.reports.push_back({"theta at the largest R = " + fmt(ref.radius) + " h (the reference)", ref.theta, ref.theta_err,
-                       fmt(secs.back()) + " s"});
+  r.reports.push_back({"theta at the reference R = " + fmt(ref.radius) + " h (the largest settled drop)", ref.theta,
+                       ref.theta_err, fmt(secs[ir]) + " s"});
   // the reference is the truth here by construction: it is reported with its cost, not offered as a setting
-  r.checks.push_back(make_check("reference drop equilibrated: angle drift, last minus third quarter [deg]", ref.drift,
-                                ref.drift_err, 0.0, 3.0 * ref.drift_err + 1.0, Relation::within,
-                                "the contact-angle case's drift gate (3 standard errors + the 1 degree asked of the "
-                                "calibration): a reference that still moves is no reference"));
+  r.checks.push_back(make_check(
+      "reference drop (R = " + fmt(ref.radius) + " h) equilibrated: angle drift, last minus third quarter [deg]",
+      ref.drift, ref.drift_err, 0.0, 3.0 * ref.drift_err + 1.0, Relation::within,
+      "the contact-angle case's drift gate (3 standard errors + the 1 degree asked of the "
+      "calibration): a reference that still moves is no reference"));
+  r.checks.push_back(make_check("settled drops available as a reference and a setting", static_cast<double>(ir), 0.0,
+                                1.0, 0.0, Relation::at_least,
+                                "at least one drop below the reference: otherwise there is nothing to compare"));
   for (std::size_t k = 0; k < a.size(); ++k)
     r.checks.push_back(make_check("R = " + fmt(a[k].radius) + " h: theta finite and in (0, 180)",
                                   std::isfinite(a[k].theta) && a[k].theta > 0 && a[k].theta < 180 ? 1.0 : 0.0, 0.0, 1.0,
                                   0.0, Relation::within, "a sessile drop at s_sf = 0.5 s_ff (~84 degrees)"));
   pts.levels("drop radius, theta", "static contact angle at s_sf = 0.5 s_ff");
   r.notes.push_back(
-      "error against the most resolved drop (the largest affordable), sphere-fit angle of the "
+      "error against the most resolved settled drop (the largest that passes the drift gate), sphere-fit angle of the "
       "contact-angle case's protocol; below the reference's own statistical error (" +
       fmt(ref.theta_err) + " deg) differences are not resolved");
   pts.write(ctx);
