@@ -303,8 +303,9 @@ CaseResult run_strong_adhesion(const Context& ctx) {
   c.r.reports.push_back(
       {"unsettled landing: steps run before the guards stopped it (0: it ran to the end)",
        q.finished() ? 0.0 : static_cast<double>(q.steps), 0.0,
-       "a drop cut from the lattice and released 0.12 h above the plate at s_sf >= 0.8 s_ff lands at Mach ~0.2 and "
-       "pushes one particle between the top solid layer's particles (docs/hard-cases.md); the guard names it"});
+       "a drop cut from the lattice, released 0.12 h above the plate without settling; seen at the quick size (R = "
+       "1.2 h, also at s_sf = 0.8 s_ff): the landing pushes one particle between the top solid layer's particles "
+       "at step ~330 and the wall guard names it (docs/hard-cases.md)"});
   c.r.checks.push_back(make_check(
       "unsettled landing: ran to the end, or stopped by the wall-entry guard",
       (q.finished() || q.failure.find("entered wall") != std::string::npos) ? 1.0 : 0.0, 0.0, 1.0, 0.0,
