@@ -3,6 +3,7 @@
 #include "fuzz/targets.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  pfsph::fuzz::PFSPH_FUZZ_TARGET(data, size);  // refusals are fine; crashes and sanitizer reports are not
+  // refusals are fine; crashes, sanitizer reports and refusals without a message are not
+  if (pfsph::fuzz::PFSPH_FUZZ_TARGET(data, size).empty_message) __builtin_trap();
   return 0;
 }

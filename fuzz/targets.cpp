@@ -1,11 +1,13 @@
 #include "fuzz/targets.hpp"
 
+#include <stdlib.h>
 #include <unistd.h>
 
 #include <exception>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "io/checkpoint.hpp"
 #include "io/csv.hpp"
@@ -25,7 +27,7 @@ Outcome guarded(F&& f) {
     o.accepted = true;
   } catch (const std::exception& e) {
     o.message = e.what();
-    if (o.message.empty()) o.message = "(an exception without a message)";  // the regression test fails on it
+    o.empty_message = o.message.empty();  // the regression test and the fuzz driver fail on it
   }
   return o;
 }
@@ -37,6 +39,8 @@ Outcome scene(const std::uint8_t* data, std::size_t size) {
   return guarded([&] {
     io::Scene s = io::parse_scene(text, "fuzz.toml", {}, std::filesystem::temp_directory_path());
     s.max_particles = kMaxBuild;
+    for (const auto& g : s.generators)
+      if (g.type == "csv") return;
     io::build_particles(s);
   });
 }
@@ -47,14 +51,19 @@ Outcome csv(const std::uint8_t* data, std::size_t size) {
 }
 
 Outcome checkpoint(const std::uint8_t* data, std::size_t size) {
-  const auto file = std::filesystem::temp_directory_path() / ("pfsph_fuzz_" + std::to_string(::getpid()) + ".pfc");
-  {
-    std::ofstream out(file, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  // a fresh file of our own (mkstemp: no predictable name in the shared temporary folder)
+  std::string name = (std::filesystem::temp_directory_path() / "pfsph_fuzz_XXXXXX").string();
+  const int fd = ::mkstemp(name.data());
+  if (fd < 0) throw std::runtime_error("fuzz checkpoint: cannot create a temporary file");
+  for (std::size_t done = 0; done < size;) {
+    const auto w = ::write(fd, data + done, size - done);
+    if (w <= 0) break;
+    done += static_cast<std::size_t>(w);
   }
-  Outcome o = guarded([&] { io::read_checkpoint(file); });
+  ::close(fd);
+  Outcome o = guarded([&] { io::read_checkpoint(name); });
   std::error_code ec;
-  std::filesystem::remove(file, ec);
+  std::filesystem::remove(name, ec);
   return o;
 }
 

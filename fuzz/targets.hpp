@@ -12,11 +12,14 @@ namespace pfsph::fuzz {
 
 struct Outcome {
   bool accepted = false;
-  std::string message;  ///< the refusal's message ("" when accepted)
+  std::string message;         ///< the refusal's message ("" when accepted)
+  bool empty_message = false;  ///< refused with an exception whose what() is empty: a bug
 };
 
 /// io::parse_scene on the bytes as scene text; an accepted scene is also built into particles when it
-/// asks for at most kMaxBuild of them (io::build_particles), so the generators are fuzzed too.
+/// asks for at most kMaxBuild of them (io::build_particles), so the generators are fuzzed too, unless
+/// it names a CSV file (reading arbitrary paths such as /dev/zero is not the parser's job; the CSV
+/// reader is its own target).
 Outcome scene(const std::uint8_t* data, std::size_t size);
 /// io::parse_particles_csv on the bytes.
 Outcome csv(const std::uint8_t* data, std::size_t size);

@@ -188,6 +188,7 @@ CaseResult run_timestep(const Context& ctx) {
     hi *= 2.0;
     hi_ok = stable(hi);
   }
+  if (hi_ok) lo = hi;  // stable up to the top of the search: no unstable dt found
   if (lo_ok && !hi_ok)
     for (int k = 0; k < iterations; ++k) {
       const double mid = std::sqrt(lo * hi);
@@ -200,7 +201,8 @@ CaseResult run_timestep(const Context& ctx) {
       "that ran " +
           std::to_string(horizon) + " steps with the guards holding and the energy bounded (bisection in log dt, " +
           std::to_string(iterations) + " halvings; bracket [" + fmt(lo) + ", " + fmt(hi) + "])"));
-  c.r.reports.push_back({"smallest unstable dt found / bound", hi, 0.0, "the measured limit lies in [lo, hi]"});
+  c.r.reports.push_back({"smallest unstable dt found / bound", hi_ok ? std::nan("") : hi, 0.0,
+                         hi_ok ? "none up to the search's top (NaN)" : "the measured limit lies in [lo, hi]"});
 
   // 3. beyond the bound without force: refused
   c.refused(
@@ -227,16 +229,20 @@ CaseResult run_timestep(const Context& ctx) {
     } catch (const InvariantViolation& e) {
       msg = e.what();
     }
-    bool good = true;
-    for (std::size_t i = 0; i < run.sim->particles().size(); ++i)
-      good = good && run.sim->particles().x[i].allFinite() && run.sim->particles().v[i].allFinite();
+    // the state left must be the one before the failing step: the same scene stepped as far again
+    // (the run is deterministic) gives it bit for bit
+    verify::Run again = verify::start_run(t.str(), "timestep forced, again", quiet);
+    while (again.sim->step_index() < run.sim->step_index()) again.sim->step();
+    const auto &left = run.sim->particles(), &before = again.sim->particles();
+    const bool good = left.x == before.x && left.v == before.v;
     c.r.checks.push_back(make_check(
         "dt = " + fmt(2.0 * hi) + " bound, forced: stopped by the guards", msg.empty() ? 0 : 1, 0.0, 1.0, 0.0,
         Relation::within,
         "1 = an InvariantViolation naming step, particle and quantity before " + std::to_string(t.steps) + " steps"));
-    c.r.checks.push_back(make_check("forced run: the state left is the last good one (finite)", good ? 1 : 0, 0.0, 1.0,
-                                    0.0, Relation::within,
-                                    "Simulation::run rolls back to the state before the failing step"));
+    c.r.checks.push_back(make_check("forced run: the state left is the last good one", good ? 1 : 0, 0.0, 1.0, 0.0,
+                                    Relation::within,
+                                    "Simulation::run rolls back to the state before the failing step: 1 = positions "
+                                    "and velocities equal bit for bit to a rerun stopped at that step"));
     c.r.notes.push_back("forced dt = " + fmt(2.0 * hi) + " bound: \"" + msg + "\"; left at step " +
                         std::to_string(run.sim->step_index()));
   }
@@ -348,10 +354,10 @@ CaseResult run_noise(const Context& ctx) {
     c.margins(p, "box", false);
     const double T = tn ? tsum / tn : 0.0;
     if (ctx.smoke)  // 100 steps (4 t) from a cold lattice: still heating
-      c.r.checks.push_back(make_check("box: mean T_kin / T* over the second half (smoke: heating)", T, 0.0, 0.75, 0.75,
-                                      Relation::within,
+      c.r.checks.push_back(make_check("box: mean T_kin / T* over the second half (smoke: heating)", T, 0.0, 0.775,
+                                      0.725, Relation::within,
                                       "the smoke run is 4 t long, shorter than the rise to T*: the noise must have "
-                                      "heated the box (T > 0) and not run away (T <= 1.5 T*)"));
+                                      "heated the box (T >= 0.05 T*) and not run away (T <= 1.5 T*)"));
     else
       c.r.checks.push_back(make_check(
           "box: mean T_kin / T* over the second half", T, 0.0, 1.0, 0.5, Relation::within,
@@ -406,29 +412,36 @@ CaseResult run_slide_impact(const Context& ctx) {
     c.energy(p, "alpha = 90");
     c.margins(p, "alpha = 90", true);
     const double v = t1 > t0 ? (com1.x() - com0.x()) / (t1 - t0) : 0.0;
-    c.r.checks.push_back(make_check("alpha = 90: mean downhill speed of the centre of mass (h/t)", v, 0.0, 0.0, 0.0,
-                                    Relation::at_least,
-                                    "gravity along the plate (+x) moves the drop downhill: the speed must be > 0"));
+    c.r.checks.push_back(
+        make_check("alpha = 90: mean downhill speed of the centre of mass (h/t)", v, 0.0, 1e-4, 0.0, Relation::at_least,
+                   "gravity along the plate (+x, g = 1.1e-4) moves the drop downhill: at least 1e-4 h/t (free "
+                   "fall would reach 1.3e-3 h/t in the smoke run's 12 t)"));
     c.r.reports.push_back({"alpha = 90: centre of mass off the plate (z, h)", com1.z(), 0.0,
                            "the drop stays attached (s_sf = 0.5 s_ff); started at " + fmt(com0.z())});
   }
   {
-    const double h0 = pick(ctx, 0.8, 1.5, 2.0), v0 = 0.05;
+    const double h0 = pick(ctx, 1.5, 1.5, 2.0), v0 = 0.05;
     SceneText s = plate_scene("impact", n, n, 2 * R + h0 + 3);
     s.set("s_sf_ratio", "0.5").set("viscosity", "0.1").set("gravity", "1.1e-4").set("alpha", "0.0");
     s.particles += drop(Vec3(0.5 * n * a, 0.5 * n * a, R + h0), R, Vec3(0, 0, -v0));
     s.steps = pick<std::uint64_t>(ctx, 400, 1500, 3000);
-    const Probe p = c.run(s, "impact at 0.05 h/t from " + fmt(h0) + " h", o);
+    double z_end = std::numeric_limits<double>::infinity();
+    ProbeOptions oi = o;
+    oi.on_sample = [&](const Simulation& sim, const Observables& ob, const Probe& pr) {
+      o.on_sample(sim, ob, pr);
+      z_end = std::numeric_limits<double>::infinity();
+      const auto& q = sim.particles();
+      for (std::size_t k = 0; k < q.size(); ++k)
+        if (q.is_fluid(k)) z_end = std::min(z_end, q.x[k].z());
+    };
+    const Probe p = c.run(s, "impact at 0.05 h/t from " + fmt(h0) + " h", oi);
     c.finished(p, "impact");
     c.energy(p, "impact");
     c.margins(p, "impact", true);
-    c.r.checks.push_back(make_check(
-        "impact: the drop reached the plate (lowest fluid z, h)", p.z_min, 0.0, h0 - 0.2, h0 - 0.2, Relation::at_most,
-        "it starts " + fmt(h0) +
-            " h above the surface (lowest particle ~0.12 h above its cut) and falls at 0.05 h/t "
-            "for " +
-            fmt(s.steps * s.dt) +
-            " t; within the interaction range (h) of the wall by the end: z_min <= h0 - 0.2 + tol"));
+    c.r.checks.push_back(make_check("impact: lowest fluid z at the end (h)", z_end, 0.0, 1.0, 0.0, Relation::at_most,
+                                    "it starts " + fmt(h0) + " h above the surface and falls at 0.05 h/t (and g) for " +
+                                        fmt(s.steps * s.dt) +
+                                        " t: by the end it must be within the interaction range h of the wall"));
   }
   return c.done();
 }
@@ -680,7 +693,7 @@ CaseResult run_mach(const Context& ctx) {
     if (p.finished())
       held = std::max(held, mach);
     else
-      broke = std::min(broke, p.mach_max);
+      broke = std::min(broke, p.mach_max);  // every step, settling included (the guard's own view)
   }
   t.write(ctx, c.r, "mach-speeds.csv",
           "drops settled on the 45 degree plate, then sliding at mu = 0.01; mach_flow: top max|v|/c after settling");

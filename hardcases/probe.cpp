@@ -63,8 +63,16 @@ Probe probe(const std::string& toml, const std::string& name, const verify::Cont
   };
   sample();
   try {
+    const auto step_mach = [&] {  // the monitor checks every step; so does the probe
+      const auto& p = sim.particles();
+      double v2 = 0.0;
+      for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.is_fluid(i)) v2 = std::max(v2, p.v[i].squaredNorm());
+      if (pr.c > 0.0) pr.mach_max = std::max(pr.mach_max, std::sqrt(v2) / pr.c);
+    };
     while (!sim.done()) {
       sim.step();
+      step_mach();
       if (o.every && (sim.step_index() - start) % o.every == 0) sample();
     }
     pr.steps = sim.step_index() - start;

@@ -47,7 +47,8 @@ void fill_block(Lattice l, double a, const Vec3& lo, const Vec3& hi, const Vec3&
                 const std::string& what) {
   const auto b = basis(l);
   double sites = static_cast<double>(b.size());
-  for (int d = 0; d < 3; ++d) sites *= std::ceil((hi[d] - origin[d]) / a) - std::floor((lo[d] - origin[d]) / a) + 3.0;
+  for (int d = 0; d < 3; ++d)  // an empty extent (hi <= lo) counts 0, never a negative factor
+    sites *= std::max(0.0, std::ceil((hi[d] - origin[d]) / a) - std::floor((lo[d] - origin[d]) / a) + 3.0);
   check_sites(sites, room, what);
   Eigen::Vector3i first, last;
   for (int d = 0; d < 3; ++d) {

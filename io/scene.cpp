@@ -351,6 +351,7 @@ GeneratorSpec read_generator(const Table& t, const Scene& s) {
       const double d = layer_spacing(g.lattice, g.spacing);
       const auto auto_layers = std::max<std::int64_t>(4, static_cast<std::int64_t>(std::ceil(P.h / d - 1e-9)));
       const auto layers = t.integer("layers", auto_layers);
+      if (layers > 1000000) t.error("layers", "at most 10^6 layers, got " + std::to_string(layers));
       if (layers < 4 || layers * d < P.h - 1e-9)
         t.error("layers", "a wall needs at least 4 layers and a thickness of at least h (model.md §8): " +
                               std::to_string(layers) + " layers of " + std::to_string(d) + " h");

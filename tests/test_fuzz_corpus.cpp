@@ -46,6 +46,7 @@ BOOST_AUTO_TEST_CASE(targets_accept_good_input_and_refuse_bad_input_with_a_messa
   const Outcome cp = feed(pfsph::fuzz::checkpoint, "PFSPH not a checkpoint");
   BOOST_TEST(!cp.accepted);
   BOOST_TEST(!cp.message.empty());
+  BOOST_TEST(!cp.empty_message);
   // a scene asking for more particles than the fuzz cap is refused before any is generated
   const Outcome big = feed(pfsph::fuzz::scene,
                            "[scene]\nname=\"big\"\n[domain]\nlo=[0.0,0.0,0.0]\nhi=[1e6,1e6,1e6]\n[physics]\n"
@@ -65,7 +66,11 @@ BOOST_AUTO_TEST_CASE(every_kept_input_is_accepted_or_refused_with_a_message) {
         if (!e.is_regular_file() || e.path().filename() == ".gitkeep") continue;
         ++files;
         const Outcome o = feed(target, bytes(e.path()));
-        BOOST_TEST((o.accepted || !o.message.empty()), name << ": " << e.path().filename().string());
+        BOOST_TEST((o.accepted || !o.empty_message), name << ": " << e.path().filename().string());
+        // the crashers must stay refused for the reason that was fixed (without ASan an over-read
+        // need not crash, so "no crash" alone would not guard them in a Release build)
+        if (std::string(dir) == "fuzz/crashers/" && name == "scene")
+          BOOST_TEST(o.message.find("UTF-8") != std::string::npos, e.path().filename().string() << ": " << o.message);
       }
     }
   BOOST_TEST_MESSAGE(files << " kept inputs");
