@@ -22,7 +22,8 @@ const verify::Suite& suite() {
           {"timestep", "model.md §9",
            "Time step: 0.9 of the bound for 10^4 steps, the true limit by bisection, "
            "refusal beyond the bound, a forced divergent step caught",
-           "84 s on one core (measured: 10^4 steps of a 2566-particle drop, 9 trials of 2000 steps)",
+           "84 s on a quiet core (10^4 steps of a 2566-particle drop, 9 trials of 2000 steps); the run shown ran "
+           "beside a CI job",
            "The bound is conservative by a factor of 7.7 for a free drop (sound-speed bound 0.0833 at c = 1): dt = "
            "7.74 x "
            "bound ran 2000 steps with the guards holding and no energy gain, 8 x bound diverged (Mach 0.6 within 300 "
@@ -56,7 +57,7 @@ const verify::Suite& suite() {
            "lattice cut, with no wall entry.",
            run_noise},
           {"slide-impact", "model.md §8", "A drop sliding at alpha = 90 and a drop hitting the plate",
-           "29 s on one core",
+           "29 s on a quiet core; the run shown ran beside a CI job",
            "At alpha = 90 the drop slides at 5.5e-3 h/t and stays attached; the impact at 0.05 h/t reaches the plate "
            "with "
            "the energy only falling and no wall entry (lowest fluid particle 0.004 h below the surface plane, above "
@@ -79,7 +80,7 @@ const verify::Suite& suite() {
           {"mach", "model.md §10",
            "Sliding drops launched towards the Mach limit: the monitor's warning, "
            "compression against Mach, refusal at Mach > 1",
-           "42 s on one core",
+           "42 s on a quiet core; the run shown ran beside a CI job",
            "At mu = 0.01 a drop settled on the 45 degree plate and released under g up to 0.04 holds up to Mach 0.50; "
            "at "
            "g = 0.04 (Mach 0.65) a fluid particle is driven into the wall and the guard stops the run. The monitor "
