@@ -50,7 +50,6 @@ Probe probe(const std::string& toml, const std::string& name, const verify::Cont
     }
     pr.e_rise = std::max(pr.e_rise, ob.total - e_low);  // a gain after any loss counts
     e_low = std::min(e_low, ob.total);
-    pr.ke_max = std::max(pr.ke_max, ob.kinetic);
     pr.ke_last = ob.kinetic;
     pr.p_drift = std::max(pr.p_drift, (ob.momentum - pr.p0).norm());
     if (ob.fluid) {

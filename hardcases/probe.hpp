@@ -33,7 +33,7 @@ struct Probe {
   double rho_min = std::numeric_limits<double>::infinity(), rho_max = 0.0;
   double mach_max = 0.0;          ///< max|v|/c over every step (what the monitor sees), not only the samples
   double e0 = 0.0, e_rise = 0.0;  ///< total energy at the start; max over samples of E(t) - min_{s<=t} E(s)
-  double ke0 = 0.0, ke_max = 0.0, ke_last = 0.0;
+  double ke0 = 0.0, ke_last = 0.0;
   Vec3 p0 = Vec3::Zero();
   double p_drift = 0.0;     ///< max |P(t) - P(0)| over samples (fluid momentum)
   double p_roundoff = 0.0;  ///< its round-off bound: 8 eps sum over steps of dt sum_i m |a_i| (sampled maximum)

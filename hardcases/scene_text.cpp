@@ -26,8 +26,7 @@ std::string SceneText::str() const {
   o << "]\n";
   for (const auto& [k, v] : physics) o << k << " = " << v << "\n";
   o << "[integrator]\ndt = " << toml(dt) << "\nforce = " << (force ? "true" : "false")
-    << "\nadaptive = " << (adaptive ? "true" : "false") << "\n[settle]\nsteps = " << settle
-    << "\ndamping = " << toml(damping) << "\n[run]\nsteps = " << steps << "\n"
+    << "\n[settle]\nsteps = " << settle << "\ndamping = " << toml(damping) << "\n[run]\nsteps = " << steps << "\n"
     << run_extra << "[output]\nvtu = false\n"
     << particles;
   return o.str();

@@ -19,7 +19,6 @@ struct SceneText {
   std::vector<std::pair<std::string, std::string>> physics;  ///< extra [physics] keys, values as TOML text
   double dt = 0.04;
   bool force = false;
-  bool adaptive = false;
   std::uint64_t settle = 0;
   double damping = 0.02;
   std::uint64_t steps = 100;
