@@ -91,6 +91,9 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/data/contact-angle-calibration.csv)
 else()
   set(PFSPH_CALIBRATION_TEXT "")  # no table: physics.contact_angle is refused with a message
 endif()
+# ... and sigma(s_ff) of the flat slab (pfsph verify young-laplace), for the sliding drops' Ca, Bo
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/data/surface-tension-calibration.csv)
+file(READ ${CMAKE_SOURCE_DIR}/data/surface-tension-calibration.csv PFSPH_SIGMA_CALIBRATION_TEXT)
 configure_file(cmake/calibration.hpp.in ${CMAKE_BINARY_DIR}/generated/pfsph_calibration.hpp @ONLY)
 
 add_library(pfsph_io STATIC io/scene.cpp io/calibration.cpp io/scene_keys.cpp io/generators.cpp io/csv.cpp io/vtu.cpp io/atomic_file.cpp io/checkpoint.cpp
@@ -127,6 +130,11 @@ target_link_libraries(pfsph_hardcases PUBLIC pfsph_verification PRIVATE pfsph_wa
 add_library(pfsph_studies STATIC studies/accuracy_cost.cpp studies/suite.cpp)
 target_link_libraries(pfsph_studies PUBLIC pfsph_manufactured PRIVATE pfsph_warnings)
 
+# sliding/: sliding drops and sweeps (`pfsph sweep`, docs/sliding-drops.md): the drop's measurements, the
+# dimensionless groups and the Podgorski fit, sweep expansion, resumable runs, manifests, the report.
+add_library(pfsph_sliding STATIC sliding/measure.cpp sliding/dimensionless.cpp sliding/sweep.cpp sliding/report.cpp)
+target_link_libraries(pfsph_sliding PUBLIC pfsph_app nlohmann_json::nlohmann_json PRIVATE pfsph_warnings)
+
 # fuzz/: the entry points of the fuzz targets (scene parser, CSV reader, checkpoint reader), shared by the
 # libFuzzer executables (PFSPH_FUZZ, clang) and the corpus regression test (tests/test_fuzz_corpus.cpp).
 add_library(pfsph_fuzz_targets STATIC fuzz/targets.cpp)
@@ -143,7 +151,7 @@ endif()
 add_executable(pfsph app/main.cpp)
 target_include_directories(pfsph PRIVATE ${CLI11_INCLUDE_DIR})
 target_compile_definitions(pfsph PRIVATE PFSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(pfsph PRIVATE pfsph_app pfsph_bench pfsph_verification pfsph_manufactured pfsph_hardcases pfsph_studies pfsph_warnings)
+target_link_libraries(pfsph PRIVATE pfsph_app pfsph_bench pfsph_verification pfsph_manufactured pfsph_hardcases pfsph_studies pfsph_sliding pfsph_warnings)
 
 if(PFSPH_TESTS)
   enable_testing()

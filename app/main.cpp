@@ -4,6 +4,7 @@
 // polls).
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -16,10 +17,12 @@
 #include "bench/bench.hpp"
 #include "core/simulation.hpp"
 #include "hardcases/suite.hpp"
+#include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
 #include "io/run_output.hpp"
 #include "io/scene.hpp"
 #include "manufactured/suite.hpp"
+#include "sliding/sweep.hpp"
 #include "studies/suite.hpp"
 #include "verification/case.hpp"
 #include "verification/driver.hpp"
@@ -154,6 +157,46 @@ class SuiteCommand {
   bool no_report_ = false;
 };
 
+/// `pfsph sweep`: signals checkpoint the running run (a scheduler's time limit), as for `pfsph run`.
+int run_sweep_command(int argc, char** argv, const std::string& file, const std::string& only,
+                      const std::string& out_opt, int threads, bool manifest, bool collect, bool retry) {
+  namespace sl = pfsph::sliding;
+  const sl::SweepSpec spec = sl::load_sweep(file);
+  const std::filesystem::path out = out_opt.empty() ? spec.output : std::filesystem::path(out_opt);
+  sl::RunOptions o;
+  o.threads = threads > 0 ? threads : spec.threads;
+  o.backend = spec.backend;
+  o.stop = &g_stop;
+  o.retry_failed = retry;
+  for (int i = 0; i < argc; ++i) o.command += (i ? " " : "") + std::string(argv[i]);
+  o.plot_script = std::filesystem::path(PFSPH_SOURCE_DIR) / "tools" / "sliding_plot.py";
+  o.log = [](const std::string& m) { std::cerr << m << std::endl; };
+  if (manifest) {
+    std::filesystem::create_directories(out);
+    const std::string text = sl::manifest(spec, out, std::filesystem::canonical("/proc/self/exe"), threads);
+    pfsph::io::write_atomically(out / "manifest.txt", [&](std::ostream& f) { f << text; });
+    std::cout << text;
+    std::cerr << "manifest of " << std::count(text.begin(), text.end(), '\n') << " run(s) written to "
+              << (out / "manifest.txt").string() << std::endl;
+    return 0;
+  }
+  if (collect) {
+    const auto sum = sl::collect(spec, out, o.command, o.plot_script, std::cerr);
+    return sum.done == sum.total ? 0 : 1;
+  }
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  if (!only.empty()) {
+    const auto it = std::find_if(spec.runs.begin(), spec.runs.end(), [&](const auto& r) { return r.id == only; });
+    if (it == spec.runs.end()) throw std::invalid_argument("sweep " + file + " has no run '" + only + "'");
+    const auto st = sl::run_one(spec, *it, out, o);
+    return st == sl::RunStage::done ? 0 : st == sl::RunStage::interrupted ? 130 : 1;
+  }
+  const auto sum = sl::run_sweep(spec, out, o, std::cerr);
+  if (g_stop.load()) return 130;
+  return sum.done == sum.total ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -231,6 +274,24 @@ int main(int argc, char** argv) {
                          "resolution, time step, kernel constant, backend and run length. The full mode regenerates "
                          "docs/accuracy-cost.md. Exits non-zero when a case fails.");
 
+  std::string sweep_file, sweep_run, sweep_out;
+  int sweep_threads = 0;
+  bool sweep_manifest = false, sweep_collect = false, sweep_retry = false;
+  auto* sweep = app.add_subcommand(
+      "sweep",
+      "Expand a sweep file into runs and run them (resumable: a finished run is never redone), then collect "
+      "results.csv, the Podgorski fits and the report (docs/sliding-drops.md)");
+  sweep->add_option("sweep", sweep_file, "Sweep file (TOML; sweeps/)")->required();
+  sweep->add_flag("--manifest", sweep_manifest,
+                  "Write OUTPUT/manifest.txt, one command per run not done (GNU Parallel, a Slurm array), and "
+                  "print it; run nothing");
+  sweep->add_option("--run", sweep_run, "Run only this run (what a manifest line does); resumes from its checkpoint");
+  sweep->add_flag("--collect", sweep_collect, "Run nothing: collect the results and write the report");
+  sweep->add_flag("--retry-failed", sweep_retry, "Run failed runs again from scratch (default: report and skip them)");
+  sweep->add_option("--output", sweep_out, "Output folder (default: the sweep's output key)");
+  sweep->add_option("--threads", sweep_threads, "Threads per run (default: the sweep's threads key)")
+      ->check(CLI::PositiveNumber);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -255,6 +316,9 @@ int main(int argc, char** argv) {
     }
     for (SuiteCommand* sc : {&verify_cmd, &manufactured_cmd, &hard_cmd, &study_cmd})
       if (sc->parsed()) return sc->run(argc, argv);
+    if (sweep->parsed())
+      return run_sweep_command(argc, argv, sweep_file, sweep_run, sweep_out, sweep_threads, sweep_manifest,
+                               sweep_collect, sweep_retry);
     if (run->parsed()) {  // from here on a signal asks for a checkpoint instead of killing the run
       std::signal(SIGINT, on_signal);
       std::signal(SIGTERM, on_signal);

@@ -323,7 +323,12 @@ Simulation::Outcome Simulation::run(const std::vector<Observer*>& observers, con
   if (!initialized_) initialize();
   for (auto* o : observers) o->on_start(*this);
   RunState last_good;
-  while (!done()) {
+  const auto measurement_complete = [&] {
+    for (auto* o : observers)
+      if (o->complete(*this)) return true;
+    return false;
+  };
+  while (!done() && !measurement_complete()) {
     if (stop && stop->load()) {
       for (auto* o : observers) o->on_abort(*this, "interrupted by a signal");
       return Outcome::interrupted;

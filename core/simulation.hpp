@@ -52,6 +52,10 @@ class Observer {
   virtual void on_finish(const Simulation&) {}
   /// The run is stopping early: `reason` says why; the simulation holds the last good state.
   virtual void on_abort(const Simulation&, const std::string& /*reason*/) {}
+  /// The observer's measurement is complete (a sliding drop reached the end of its first lap): the
+  /// run ends before its last step as if finished (on_finish, Outcome::finished). Asked before
+  /// every step, also before the first one of a restarted run.
+  virtual bool complete(const Simulation&) const { return false; }
 };
 
 class Simulation {
@@ -71,8 +75,8 @@ class Simulation {
   void step();
 
   enum class Outcome { finished, interrupted };
-  /// Runs to the end (settling, then the measured steps). `stop` (may be null) is polled every step;
-  /// when it becomes true, observers get on_abort("interrupted") and the run returns `interrupted`.
+  /// Runs to the end (settling, then the measured steps, or until an observer's complete()). `stop` (may be null) is
+  /// polled every step; when it becomes true, observers get on_abort("interrupted") and the run returns `interrupted`.
   /// On an invariant violation the state is rolled back to the last good step, observers get
   /// on_abort(message), and the InvariantViolation is rethrown.
   Outcome run(const std::vector<Observer*>& observers, const std::atomic<bool>* stop = nullptr);

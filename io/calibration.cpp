@@ -79,4 +79,78 @@ RatioForAngle ratio_for_angle(const AngleCalibration& c, double th) {
   throw std::invalid_argument(m.str());
 }
 
+AngleForRatio angle_for_ratio(const AngleCalibration& c, double ratio) {
+  for (std::size_t k = 0; k + 1 < c.ratio.size(); ++k) {
+    if (ratio < c.ratio[k] || ratio > c.ratio[k + 1]) continue;
+    const double t = (ratio - c.ratio[k]) / (c.ratio[k + 1] - c.ratio[k]);
+    return {c.theta[k] + t * (c.theta[k + 1] - c.theta[k]), std::hypot((1.0 - t) * c.u[k], t * c.u[k + 1])};
+  }
+  std::ostringstream m;
+  m << "s_sf/s_ff = " << ratio << " is outside the contact-angle calibration's range " << c.ratio.front() << " .. "
+    << c.ratio.back();
+  throw std::invalid_argument(m.str());
+}
+
+SigmaCalibration parse_sigma_calibration(const std::string& text, const std::string& name) {
+  SigmaCalibration c;
+  std::istringstream in(text);
+  std::string line;
+  int n = 0;
+  bool header = false;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.empty()) continue;
+    if (line[0] == '#') {
+      c.comment += line + "\n";
+      continue;
+    }
+    if (!header) {
+      if (line.rfind("s_ff,sigma,u_stat,u_sys", 0) != 0)
+        throw std::invalid_argument(name + ":" + std::to_string(n) + ": expected the header s_ff,sigma,u_stat,u_sys");
+      header = true;
+      continue;
+    }
+    double v[4];
+    const char* q = line.c_str();
+    bool ok = true;
+    for (int k = 0; k < 4 && ok; ++k) {
+      char* end = nullptr;
+      v[k] = std::strtod(q, &end);
+      ok = end != q && std::isfinite(v[k]) && (k == 3 ? (*end == '\0' || *end == '\r') : *end == ',');
+      q = end + 1;
+    }
+    if (!ok) throw std::invalid_argument(name + ":" + std::to_string(n) + ": expected four numbers");
+    if (!c.s_ff.empty() && !(v[0] > c.s_ff.back()))
+      throw std::invalid_argument(name + ":" + std::to_string(n) + ": s_ff must rise from row to row");
+    if (!(v[1] > 0.0) || v[2] < 0.0 || v[3] < 0.0)
+      throw std::invalid_argument(name + ":" + std::to_string(n) + ": sigma must be positive, uncertainties >= 0");
+    c.s_ff.push_back(v[0]);
+    c.sigma.push_back(v[1]);
+    c.u_stat.push_back(v[2]);
+    c.u_sys.push_back(v[3]);
+  }
+  if (c.s_ff.size() < 2) throw std::invalid_argument(name + ": needs at least 2 rows");
+  return c;
+}
+
+const SigmaCalibration& sigma_calibration() {
+  static const SigmaCalibration c =
+      parse_sigma_calibration(kSurfaceTensionCalibration, "data/surface-tension-calibration.csv");
+  return c;
+}
+
+SigmaForSff sigma_for_sff(const SigmaCalibration& c, double s_ff) {
+  for (std::size_t k = 0; k + 1 < c.s_ff.size(); ++k) {
+    if (s_ff < c.s_ff[k] || s_ff > c.s_ff[k + 1]) continue;
+    const double t = (s_ff - c.s_ff[k]) / (c.s_ff[k + 1] - c.s_ff[k]);
+    const double us = std::hypot((1.0 - t) * c.u_stat[k], t * c.u_stat[k + 1]);
+    const double uy = (1.0 - t) * c.u_sys[k] + t * c.u_sys[k + 1];  // a systematic: interpolated, not averaged down
+    return {c.sigma[k] + t * (c.sigma[k + 1] - c.sigma[k]), std::hypot(us, uy)};
+  }
+  std::ostringstream m;
+  m << "s_ff = " << s_ff << " is outside the surface-tension calibration's range " << c.s_ff.front() << " .. "
+    << c.s_ff.back() << " (data/surface-tension-calibration.csv)";
+  throw std::invalid_argument(m.str());
+}
+
 }  // namespace pfsph::io

@@ -30,4 +30,27 @@ struct RatioForAngle {
 /// table's range (naming the range).
 RatioForAngle ratio_for_angle(const AngleCalibration& c, double theta_deg);
 
+/// theta (degrees) and its uncertainty at s_sf/s_ff = ratio: linear interpolation of the table (the
+/// forward direction). Throws std::invalid_argument outside the table's range.
+struct AngleForRatio {
+  double theta = 0.0, u = 0.0;
+};
+AngleForRatio angle_for_ratio(const AngleCalibration& c, double ratio);
+
+/// The surface tension of the flat slab against s_ff (`pfsph verify young-laplace`, full mode),
+/// shipped as data/surface-tension-calibration.csv (header s_ff,sigma,u_stat,u_sys) and compiled in.
+struct SigmaCalibration {
+  std::vector<double> s_ff, sigma, u_stat, u_sys;
+  std::string comment;
+};
+/// Throws std::invalid_argument naming `name` and the line for a malformed table, fewer than 2 rows
+/// or an s_ff that does not rise from row to row.
+SigmaCalibration parse_sigma_calibration(const std::string& text, const std::string& name);
+const SigmaCalibration& sigma_calibration();
+struct SigmaForSff {
+  double sigma = 0.0, u = 0.0;  ///< u: statistical and systematic combined
+};
+/// Linear interpolation; throws std::invalid_argument outside the table's s_ff range.
+SigmaForSff sigma_for_sff(const SigmaCalibration& c, double s_ff);
+
 }  // namespace pfsph::io

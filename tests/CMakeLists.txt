@@ -94,3 +94,13 @@ if(NOT PFSPH_SANITIZE AND NOT PFSPH_COVERAGE)
   add_test(NAME study_quick COMMAND pfsph study --quick --output ${CMAKE_BINARY_DIR}/study-quick poiseuille-dt kernel backend)
   set_tests_properties(study_quick PROPERTIES LABELS accuracy-cost TIMEOUT 900 ENVIRONMENT "${PFSPH_TEST_ENV}")
 endif()
+
+# Sliding drops and sweeps (issue 7; docs/sliding-drops.md): the measurements, groups, fit and sweep
+# bookkeeping on synthetic data and a tiny scene (unit), and the quick sliding-drop case (sliding:
+# sweeps/sliding-quick.toml through the sweep engine, Release only).
+pfsph_test(test_sliding LABEL unit SOURCES test_sliding.cpp)
+target_link_libraries(test_sliding PRIVATE pfsph_sliding)
+if(NOT PFSPH_SANITIZE AND NOT PFSPH_COVERAGE)
+  pfsph_test(test_sliding_quick LABEL sliding SOURCES test_sliding_quick.cpp TIMEOUT 900)
+  target_link_libraries(test_sliding_quick PRIVATE pfsph_sliding)
+endif()

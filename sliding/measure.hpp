@@ -1,0 +1,109 @@
+// Measurements of a drop sliding down an inclined plate (issue 7; docs/sliding-drops.md): the drop's
+// body, its front and centre along the downhill direction +x; the steady interval of the front's
+// motion and the velocity fitted over it; the drop's footprint and shape class; the fluid it left
+// behind as a trailing film. Each is tested on synthetic particle sets and series of known answer
+// (tests/test_sliding.cpp).
+//
+// Plate coordinates (model.md §8): the wall surface is z = `surface`, downhill is +x, x and y are
+// periodic. All lengths in h, times in t.
+#pragma once
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "core/particles.hpp"
+#include "model/box.hpp"
+
+namespace pfsph::sliding {
+
+struct Geometry {
+  model::Box box;
+  double surface = 0.0;   ///< wall surface height
+  double film = 0.0;      ///< thickness of a prewetting film on the plate (0: dry plate)
+  double body_cut = 0.5;  ///< the body is the fluid higher than surface + film + body_cut
+  double rim = 1.0;       ///< fluid below the cut within this horizontal distance of the body is the drop's rim
+  double mass = 1.0;
+  double body_height() const { return surface + film + body_cut; }
+};
+
+/// The drop's body along x: every fluid particle above Geometry::body_height(), by minimum image
+/// about `ref` (an unwrapped x), so that neither the periodic boundary nor film particles far away
+/// move it. `ref` is replaced by the new centre (track it from sample to sample: the drop moves far
+/// less than half the cell between samples).
+struct BodySample {
+  double front = 0.0, com = 0.0, rear = 0.0;  ///< unwrapped x: largest, mean, smallest
+  std::size_t count = 0;
+};
+BodySample measure_body(const ParticleSet& p, const Geometry& g, double& ref);
+
+/// Mean of positions on a periodic axis of length L starting at lo (the circular mean; the plain mean
+/// when the axis is not periodic). Throws std::invalid_argument for no values.
+double periodic_mean(const std::vector<double>& x, double lo, double L, bool periodic);
+
+/// The steady interval of a front series x(t) and the velocity fitted over it.
+///
+/// Definition: for candidate starts t_k on a grid of 1/20 of the record, a quadratic
+/// x = a + b s + c s^2 (s = t - t_k) is fitted over [t_k, t_end]; the interval is steady when the
+/// velocity change it implies across the interval, |2 c (t_end - t_k)|, is below `tolerance` of the
+/// mean velocity there (plus twice the change's fit uncertainty). The earliest such t_k (the longest
+/// steady interval, at least `min_fraction` of the record) is taken. The velocity is the slope of a
+/// straight line fitted over it; its uncertainty is the spread of the slopes of 4 blocks of the
+/// interval (standard error of their mean), combined with half the difference between the front's
+/// and the centre's velocity (a shape change inside the interval).
+/// Pinned: the centre moved less than `pinned_travel` over the record. The early velocity is the
+/// slope of the centre over the record's first `early_fraction` (the drop starts at rest: it must be
+/// slower; the centre, not the front, which jumps ahead as the released drop leans downhill).
+struct SteadyOptions {
+  double tolerance = 0.1;
+  double min_fraction = 0.25;
+  double early_fraction = 0.1;
+  double pinned_travel = 0.25;  ///< h: below one lattice spacing (0.33 h) the drop has not moved
+  std::size_t min_samples = 20;
+};
+struct SteadyFit {
+  bool pinned = false, steady = false;
+  double t_start = 0.0, t_end = 0.0;
+  double v = 0.0, u_v = 0.0;  ///< front velocity over the steady interval and its uncertainty
+  double v_com = 0.0;         ///< the centre's over the same interval
+  double v_early = 0.0;       ///< front velocity over the first early_fraction of the record
+  double change = 0.0;        ///< relative velocity change across the chosen (or last tried) interval
+  std::size_t samples = 0;
+  std::string verdict;  ///< "steady", "pinned", "accelerating" (no interval qualified), "too short"
+};
+SteadyFit fit_steady(const std::vector<double>& t, const std::vector<double>& front, const std::vector<double>& com,
+                     const SteadyOptions& o = {});
+
+/// Straight-line least squares y = a + b x (unweighted); returns {a, b}.
+std::pair<double, double> line_fit(const double* x, const double* y, std::size_t n);
+
+enum class ShapeClass { rounded, cornered, rivulet };
+const char* to_string(ShapeClass c);
+
+/// The drop's footprint and the fluid left behind, from one state.
+///
+/// The drop is the body plus its rim (fluid below the cut within Geometry::rim of a body particle,
+/// horizontally); on a prewetted plate only the body (the rim would take in the film). Lengths along
+/// x and y are extents of the drop's particles by minimum image about the body's centre.
+/// Shape class (definitions, not fitted): rivulet when the footprint is at least twice as long as
+/// wide (aspect >= 2: a drop drawn into a tail); otherwise cornered when its width a quarter of its
+/// length from the rear is below 0.7 of its largest width (an elliptic footprint has 0.866 there at any
+/// aspect, a footprint whose rear half is a triangle 0.5); otherwise rounded. Widths are y-extents in
+/// slabs of 0.5 h along x.
+/// Trailing film (dry plate): every fluid particle outside the drop; its volume N m / rho_bulk, rho_bulk
+/// the median density of the body; its thickness that volume over the area of the 0.5 h columns it
+/// occupies. Coverage: the fraction of the plate's 0.5 h columns holding fluid below the cut.
+struct Footprint {
+  double length = 0.0, width = 0.0, aspect = 0.0;
+  double rear_width = 0.0;  ///< width at a quarter of the length from the rear / largest width
+  double tail = 0.0;        ///< from the rear to the widest slab, h
+  ShapeClass shape = ShapeClass::rounded;
+  std::size_t fluid = 0, body = 0, drop = 0, left = 0;  ///< left: fluid outside the drop
+  double rho_bulk = 0.0;
+  double drop_volume = 0.0, left_volume = 0.0, left_thickness = 0.0;
+  double coverage = 0.0;
+  double com_x = 0.0, com_y = 0.0;  ///< the body's centre (wrapped)
+  std::vector<int> part;            ///< per fluid particle in slot order: 2 body, 1 rim, 0 left
+};
+Footprint analyse_footprint(const ParticleSet& p, const Geometry& g);
+
+}  // namespace pfsph::sliding

@@ -1,0 +1,627 @@
+#include "sliding/sweep.hpp"
+
+#include <toml.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "app/backend_factory.hpp"
+#include "core/simulation.hpp"
+#include "io/atomic_file.hpp"
+#include "io/calibration.hpp"
+#include "io/checkpoint.hpp"
+#include "io/run_output.hpp"
+#include "io/scene.hpp"
+#include "sliding/dimensionless.hpp"
+#include "sliding/measure.hpp"
+
+namespace pfsph::sliding {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace {
+
+[[noreturn]] void bad(const fs::path& file, const std::string& key, const std::string& msg) {
+  throw std::invalid_argument(file.string() + ": " + key + ": " + msg);
+}
+
+/// A TOML scalar as --set text (integers stay integers, floats round-trip, strings quoted).
+std::string value_text(const toml::value& v, const fs::path& file, const std::string& key) {
+  std::ostringstream s;
+  switch (v.type()) {
+    case toml::value_t::integer:
+      s << v.as_integer();
+      break;
+    case toml::value_t::floating:
+      s << std::setprecision(17) << v.as_floating();
+      if (s.str().find_first_of(".eE") == std::string::npos) s << ".0";
+      break;
+    case toml::value_t::boolean:
+      s << (v.as_boolean() ? "true" : "false");
+      break;
+    case toml::value_t::string:
+      s << '"' << v.as_string().str << '"';
+      break;
+    default:
+      bad(file, key, "axis values must be numbers, booleans or strings");
+  }
+  return s.str();
+}
+
+/// Short label of a value for run ids: numbers as %g, strings without quotes, '/' and ' ' replaced.
+std::string label_text(const toml::value& v) {
+  std::ostringstream s;
+  if (v.is_floating())
+    s << std::setprecision(6) << v.as_floating();
+  else if (v.is_integer())
+    s << v.as_integer();
+  else if (v.is_boolean())
+    s << (v.as_boolean() ? "yes" : "no");
+  else if (v.is_string())
+    s << v.as_string().str;
+  std::string t = s.str();
+  for (char& c : t)
+    if (c == '/' || c == ' ' || c == '"' || c == '=') c = '_';
+  return t;
+}
+
+const std::map<std::string, std::string>& alias_prefix() {
+  static const std::map<std::string, std::string> m = {
+      {"radius", "R"}, {"alpha", "a"}, {"viscosity", "mu"}, {"s_sf_ratio", "w"}, {"gravity", "g"}};
+  return m;
+}
+int axis_rank(const std::string& k) {
+  static const std::vector<std::string> order = {"radius", "alpha", "viscosity", "s_sf_ratio", "gravity"};
+  const auto it = std::find(order.begin(), order.end(), k);
+  return it == order.end() ? static_cast<int>(order.size()) : static_cast<int>(it - order.begin());
+}
+
+std::string num17(double v) {
+  std::ostringstream s;
+  s << std::setprecision(17) << v;
+  if (s.str().find_first_of(".eE") == std::string::npos) s << ".0";
+  return s.str();
+}
+
+/// The --set strings an axis value stands for, given the group's base scene.
+std::vector<std::string> axis_overrides(const std::string& key, const toml::value& v, const io::Scene& base,
+                                        const fs::path& file) {
+  const std::string text = value_text(v, file, key);
+  if (key == "viscosity" || key == "s_sf_ratio" || key == "gravity") return {"physics." + key + "=" + text};
+  if (key == "alpha") {
+    for (std::size_t j = 0; j < base.run.schedules.size(); ++j)
+      if (base.run.schedules[j].param == ScheduledParam::alpha)
+        return {"schedule." + std::to_string(j) + ".to=" + text};
+    return {"physics.alpha=" + text};
+  }
+  if (key == "radius") {
+    if (!v.is_floating() && !v.is_integer()) bad(file, "axes.radius", "expects numbers");
+    const double R = v.is_floating() ? v.as_floating() : static_cast<double>(v.as_integer());
+    for (std::size_t k = 0; k < base.generators.size(); ++k) {
+      const auto& g = base.generators[k];
+      if (g.type != "drop") continue;
+      const std::string p = "particles." + std::to_string(k) + ".";
+      return {p + "radius=" + num17(R), p + "centre=[" + num17(g.centre[0]) + ", " + num17(g.centre[1]) + ", " +
+                                            num17(g.centre[2] - g.radius + R) + "]"};
+    }
+    bad(file, "axes.radius", "the base scene " + base.file.string() + " has no drop generator");
+  }
+  if (key.find('.') == std::string::npos)
+    bad(file, "axes." + key,
+        "unknown axis (known: radius, alpha, viscosity, s_sf_ratio, gravity, or a dotted scene key such as "
+        "physics.kT)");
+  return {key + "=" + text};
+}
+
+}  // namespace
+
+SweepSpec parse_sweep(const std::string& text, const fs::path& file) {
+  toml::value root;
+  try {
+    std::istringstream in(text);
+    root = toml::parse(in, file.string());
+  } catch (const toml::exception& e) {
+    throw std::invalid_argument(file.string() + ": not a valid TOML sweep file: " + e.what());
+  }
+  if (!root.is_table()) bad(file, "(root)", "expected a table");
+  for (const auto& [k, v] : root.as_table())
+    if (k != "sweep" && k != "group") bad(file, k, "unknown section (expected [sweep] and [[group]])");
+  SweepSpec s;
+  s.file = file;
+  const fs::path dir = file.parent_path();
+  if (!root.contains("sweep") || !root.at("sweep").is_table()) bad(file, "sweep", "missing [sweep] table");
+  for (const auto& [k, v] : root.at("sweep").as_table()) {
+    if (k == "name" && v.is_string())
+      s.name = v.as_string().str;
+    else if (k == "description" && v.is_string())
+      s.description = v.as_string().str;
+    else if (k == "output" && v.is_string())
+      s.output = v.as_string().str;
+    else if (k == "report" && v.is_string())
+      s.report = dir / v.as_string().str;
+    else if (k == "threads" && v.is_integer() && v.as_integer() >= 0)
+      s.threads = static_cast<int>(v.as_integer());
+    else if (k == "backend" && v.is_string())
+      s.backend = parse_backend(v.as_string().str);
+    else
+      bad(file, "sweep." + k,
+          "unknown key or wrong type (name, description, output, report: strings; threads: integer >= 0; "
+          "backend: reference or optimized)");
+  }
+  if (s.name.empty()) bad(file, "sweep.name", "required");
+  if (s.name.find_first_of("/ ") != std::string::npos) bad(file, "sweep.name", "must not contain '/' or spaces");
+  if (s.output.empty()) s.output = fs::path("sweeps") / "results" / s.name;
+  if (!root.contains("group") || !root.at("group").is_array() || root.at("group").as_array().empty())
+    bad(file, "group", "needs at least one [[group]]");
+  std::set<std::string> ids, names;
+  for (const auto& gv : root.at("group").as_array()) {
+    if (!gv.is_table()) bad(file, "group", "each [[group]] must be a table");
+    std::string name;
+    fs::path base;
+    std::vector<std::string> set;
+    std::vector<std::pair<std::string, std::vector<toml::value>>> axes;
+    for (const auto& [k, v] : gv.as_table()) {
+      if (k == "name" && v.is_string())
+        name = v.as_string().str;
+      else if (k == "base" && v.is_string())
+        base = dir / v.as_string().str;
+      else if (k == "set" && v.is_array()) {
+        for (const auto& e : v.as_array()) {
+          if (!e.is_string()) bad(file, "group.set", "expects strings \"key=value\"");
+          set.push_back(e.as_string().str);
+        }
+      } else if (k == "axes" && v.is_table()) {
+        for (const auto& [ak, av] : v.as_table()) {
+          if (!av.is_array() || av.as_array().empty()) bad(file, "group.axes." + ak, "expects a non-empty array");
+          axes.emplace_back(ak, std::vector<toml::value>(av.as_array().begin(), av.as_array().end()));
+        }
+      } else {
+        bad(file, "group." + k, "unknown key or wrong type (name, base: strings; set: array of strings; axes: table)");
+      }
+    }
+    if (name.empty()) bad(file, "group.name", "required");
+    if (!names.insert(name).second) bad(file, "group.name", "'" + name + "' appears twice");
+    if (base.empty()) bad(file, "group " + name + ": base", "required (a scene file)");
+    io::Scene scene;
+    try {
+      scene = io::load_scene(base, set);
+    } catch (const std::exception& e) {
+      bad(file, "group " + name + ": base", e.what());
+    }
+    std::stable_sort(axes.begin(), axes.end(), [](const auto& a, const auto& b) {
+      const int ra = axis_rank(a.first), rb = axis_rank(b.first);
+      return ra != rb ? ra < rb : a.first < b.first;
+    });
+    // Cartesian product, the first axis slowest
+    std::vector<std::size_t> idx(axes.size(), 0);
+    while (true) {
+      RunSpec r;
+      r.group = name;
+      r.base = base;
+      r.overrides = set;
+      r.id = name;
+      for (std::size_t a = 0; a < axes.size(); ++a) {
+        const auto& [key, vals] = axes[a];
+        const toml::value& v = vals[idx[a]];
+        for (auto& o : axis_overrides(key, v, scene, file)) r.overrides.push_back(o);
+        const auto al = alias_prefix().find(key);
+        r.id += "-" + (al != alias_prefix().end() ? al->second : label_text(toml::value(key)) + "_") + label_text(v);
+        r.labels.emplace_back(key, value_text(v, file, key));
+      }
+      if (!ids.insert(r.id).second) bad(file, "group " + name, "run id '" + r.id + "' appears twice");
+      s.runs.push_back(std::move(r));
+      std::size_t a = axes.size();
+      while (a > 0) {
+        --a;
+        if (++idx[a] < axes[a].second.size()) break;
+        idx[a] = 0;
+        if (a == 0) {
+          a = axes.size() + 1;
+          break;
+        }
+      }
+      if (axes.empty() || a == axes.size() + 1) break;
+    }
+  }
+  return s;
+}
+
+SweepSpec load_sweep(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::invalid_argument("cannot read sweep file " + file.string());
+  std::ostringstream t;
+  t << in.rdbuf();
+  return parse_sweep(t.str(), file);
+}
+
+const char* to_string(RunStage s) {
+  switch (s) {
+    case RunStage::pending:
+      return "pending";
+    case RunStage::running:
+      return "running";
+    case RunStage::interrupted:
+      return "interrupted";
+    case RunStage::failed:
+      return "failed";
+    case RunStage::done:
+      return "done";
+  }
+  return "?";
+}
+
+namespace {
+
+fs::path run_dir(const fs::path& out, const RunSpec& r) { return out / "runs" / r.id; }
+
+void write_status(const fs::path& dir, RunStage st, const std::string& msg) {
+  io::write_atomically(dir / "status", [&](std::ostream& o) {
+    o << to_string(st) << "\n";
+    if (!msg.empty()) o << msg << "\n";
+  });
+}
+
+std::string spec_text(const RunSpec& r) {
+  std::string t = "base: " + r.base.lexically_normal().string() + "\n";
+  for (const auto& o : r.overrides) t += "set: " + o + "\n";
+  return t;
+}
+
+}  // namespace
+
+RunStatus read_status(const fs::path& out, const RunSpec& r) {
+  RunStatus s;
+  std::ifstream in(run_dir(out, r) / "status");
+  if (!in) return s;
+  std::string st, msg, line;
+  std::getline(in, st);
+  while (std::getline(in, line)) msg += (msg.empty() ? "" : "\n") + line;
+  for (RunStage k : {RunStage::pending, RunStage::running, RunStage::interrupted, RunStage::failed, RunStage::done})
+    if (st == to_string(k)) s.state = k;
+  s.message = msg;
+  return s;
+}
+
+namespace {
+
+/// The drop's body along x after every series_every-th step (track.csv), and the first-lap limit: the
+/// run is complete when the front comes within `gap` of where the drop's rear was when settling
+/// ended, one periodic length on (it would run over its own trailing film).
+class Tracker final : public Observer {
+ public:
+  Tracker(fs::path dir, Geometry g, std::uint64_t every, bool restarted)
+      : dir_(std::move(dir)), g_(std::move(g)), every_(every), restarted_(restarted) {}
+
+  void on_start(const Simulation& sim) override {
+    const fs::path path = dir_ / "track.csv";
+    std::string kept;
+    bool have_ref = false;
+    if (restarted_ && fs::exists(path)) {
+      std::ifstream in(path);
+      std::string line;
+      std::getline(in, line);  // header
+      kept = line + "\n";
+      while (std::getline(in, line)) {
+        std::istringstream r(line);
+        std::string f[6];
+        for (auto& x : f) std::getline(r, x, ',');
+        if (std::stoull(f[0]) > sim.step_index()) break;
+        kept += line + "\n";
+        ref_ = std::stod(f[4]);
+        front_ = std::stod(f[3]);
+        have_ref = true;
+      }
+      std::ifstream lap(dir_ / "lap.txt");
+      if (lap >> front0_ >> rear0_ >> limit_) lap_ = true;
+    }
+    if (!have_ref) {
+      std::vector<double> xs;
+      for (std::size_t i = 0; i < sim.particles().size(); ++i)
+        if (sim.particles().is_fluid(i) && sim.particles().x[i][2] > g_.body_height())
+          xs.push_back(sim.particles().x[i][0]);
+      if (xs.empty()) throw std::runtime_error("sliding drop: no fluid above the body height at the start");
+      ref_ = periodic_mean(xs, g_.box.lo[0], g_.box.length()[0], g_.box.periodic[0]);
+      kept = "step,time,phase,front,com,rear,body\n";
+    }
+    io::write_atomically(path, [&](std::ostream& o) { o << kept; });
+    file_.open(path, std::ios::app);
+    if (!have_ref) sample(sim);
+    complete_ = lap_ && front_ >= limit_;
+  }
+  void on_step(const Simulation& sim) override {
+    if (sim.step_index() % every_ == 0) sample(sim);
+  }
+  void on_finish(const Simulation&) override { file_.flush(); }
+  void on_abort(const Simulation&, const std::string&) override { file_.flush(); }
+  bool complete(const Simulation&) const override { return complete_; }
+
+ private:
+  void sample(const Simulation& sim) {
+    const BodySample b = measure_body(sim.particles(), g_, ref_);
+    front_ = b.front;
+    file_ << sim.step_index() << ',' << std::setprecision(17) << sim.time() << ','
+          << (sim.settling() ? "settle" : "run") << ',' << b.front << ',' << b.com << ',' << b.rear << ',' << b.count
+          << '\n';
+    file_.flush();
+    if (!sim.settling() && !lap_) {
+      lap_ = true;
+      front0_ = b.front;
+      rear0_ = b.rear;
+      limit_ = b.rear + g_.box.length()[0] - 1.0;  // 1 h: the interaction range
+      io::write_atomically(dir_ / "lap.txt", [&](std::ostream& o) {
+        o << std::setprecision(17) << front0_ << ' ' << rear0_ << ' ' << limit_ << '\n';
+      });
+    }
+    if (lap_ && g_.box.periodic[0] && b.front >= limit_) complete_ = true;
+  }
+  fs::path dir_;
+  Geometry g_;
+  std::uint64_t every_;
+  bool restarted_;
+  std::ofstream file_;
+  double ref_ = 0.0, front_ = 0.0, front0_ = 0.0, rear0_ = 0.0, limit_ = 0.0;
+  bool lap_ = false, complete_ = false;
+};
+
+Geometry geometry_of(const io::Scene& sc) {
+  Geometry g;
+  g.box = sc.run.box;
+  g.mass = sc.run.params.mass;
+  bool plate = false;
+  for (const auto& gen : sc.generators) {
+    if (gen.type == "plate" && !plate) {
+      g.surface = gen.surface;
+      plate = true;
+    }
+    if (gen.type == "film") {
+      const double d = io::layer_spacing(
+          gen.lattice,
+          gen.spacing > 0 ? gen.spacing : io::default_spacing(gen.lattice, sc.run.params.n0, sc.run.params.mass));
+      const int layers = static_cast<int>(std::floor(gen.thickness / d + 0.5));
+      g.film = layers * d;
+    }
+  }
+  if (!plate) throw std::invalid_argument(sc.file.string() + ": a sliding-drop run needs a plate generator");
+  return g;
+}
+
+struct Timer {
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+  double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
+};
+
+/// Measures a finished run and writes result.json and final.csv.
+void measure_run(const fs::path& dir, const io::Scene& sc, const Simulation& sim, const Geometry& geo, double seconds,
+                 std::uint64_t steps_this_process) {
+  std::vector<double> t, front, com;
+  double body_first = 0.0, body_last = 0.0;  // body particles at the release and at the end
+  {
+    std::ifstream in(dir / "track.csv");
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      std::istringstream r(line);
+      std::string f[7];
+      for (auto& x : f) std::getline(r, x, ',');
+      if (f[2] != "run") continue;
+      if (t.empty()) body_first = std::stod(f[6]);
+      body_last = std::stod(f[6]);
+      t.push_back(std::stod(f[1]));
+      front.push_back(std::stod(f[3]));
+      com.push_back(std::stod(f[4]));
+    }
+  }
+  const SteadyFit fit = fit_steady(t, front, com);
+  const Footprint fp = analyse_footprint(sim.particles(), geo);
+  const auto& prm = sc.run.params;
+  std::size_t drop_n = 0;
+  double R = 0.0;
+  for (std::size_t k = 0; k < sc.generators.size(); ++k)
+    if (sc.generators[k].type == "drop") {
+      drop_n += sc.generated.at(k);
+      R = sc.generators[k].radius;
+    }
+  const double ratio = prm.s_sf / prm.s_ff;
+  const auto sigma = io::sigma_for_sff(io::sigma_calibration(), prm.s_ff);
+  io::AngleForRatio theta{NAN, NAN};
+  std::string theta_note;
+  try {
+    theta = io::angle_for_ratio(io::angle_calibration(), ratio);
+  } catch (const std::exception& e) {
+    theta_note = e.what();
+  }
+  const double alpha = sim.alpha_deg();  // the final inclination (a schedule may have tilted the plate)
+  const double rho = fp.rho_bulk;
+  const double V = static_cast<double>(drop_n) * prm.mass / rho;
+  const double u_V = V * std::abs(rho - sim.eos().params().rho0) / rho;
+  const double v = fit.pinned ? 0.0 : fit.v;
+  const double u_v = fit.pinned ? 0.0 : fit.u_v;
+  const Groups gr = groups(prm.mu, {v, u_v}, {sigma.sigma, sigma.u}, rho, prm.g, {V, u_V}, alpha);
+  json j;
+  j["R"] = R;
+  j["alpha"] = alpha;
+  j["mu"] = prm.mu;
+  j["g"] = prm.g;
+  j["s_ff"] = prm.s_ff;
+  j["ratio"] = ratio;
+  j["film"] = geo.film;
+  j["drop_particles"] = drop_n;
+  j["fluid_particles"] = fp.fluid;
+  j["steps"] = sim.step_index();
+  j["time"] = sim.time();
+  j["settle_end"] = sim.settle_end_time();
+  j["lap_complete"] = sim.step_index() < sim.total_steps();
+  // a drop whose body shrank to less than half of itself spread into the film (or a film on a dry
+  // plate): its front is no longer a drop's
+  j["body_fraction"] = body_first > 0.0 ? body_last / body_first : 0.0;
+  j["verdict"] = body_first > 0.0 && body_last < 0.5 * body_first ? std::string("spread") : fit.verdict;
+  j["steady"] = fit.steady && body_last >= 0.5 * body_first;
+  j["pinned"] = fit.pinned;
+  j["t_start"] = fit.t_start;
+  j["t_end"] = fit.t_end;
+  j["v"] = v;
+  j["u_v"] = u_v;
+  j["v_com"] = fit.v_com;
+  j["v_early"] = fit.v_early;
+  j["change"] = std::isfinite(fit.change) ? fit.change : -1.0;
+  j["samples"] = fit.samples;
+  j["shape"] = to_string(fp.shape);
+  j["length"] = fp.length;
+  j["width"] = fp.width;
+  j["aspect"] = fp.aspect;
+  j["rear_width"] = fp.rear_width;
+  j["tail"] = fp.tail;
+  j["rho_bulk"] = rho;
+  j["drop_volume"] = fp.drop_volume;
+  j["left_particles"] = fp.left;
+  j["left_volume"] = fp.left_volume;
+  j["left_fraction"] = fp.fluid ? static_cast<double>(fp.left) / static_cast<double>(fp.fluid) : 0.0;
+  j["left_thickness"] = fp.left_thickness;
+  j["coverage"] = fp.coverage;
+  j["sigma"] = sigma.sigma;
+  j["u_sigma"] = sigma.u;
+  j["theta"] = theta.theta;
+  j["u_theta"] = theta.u;
+  if (!theta_note.empty()) j["theta_note"] = theta_note;
+  j["V"] = V;
+  j["u_V"] = u_V;
+  j["Ca"] = gr.Ca.value;
+  j["u_Ca"] = gr.Ca.u;
+  j["Bo"] = gr.Bo.value;
+  j["u_Bo"] = gr.Bo.u;
+  j["Bo_sin"] = gr.Bo_sin.value;
+  j["u_Bo_sin"] = gr.Bo_sin.u;
+  j["Re"] = gr.Re.value;
+  j["u_Re"] = gr.Re.u;
+  j["seconds"] = seconds;
+  j["steps_this_process"] = steps_this_process;
+  j["version"] = io::build_version();
+  io::write_atomically(dir / "result.json", [&](std::ostream& o) { o << j.dump(1) << "\n"; });
+  // the final state for the film pictures: offsets from the body's centre, height above the plate
+  const Vec3 L = geo.box.length();
+  io::write_atomically(dir / "final.csv", [&](std::ostream& o) {
+    o << "dx,dy,z,part\n" << std::setprecision(6);
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < sim.particles().size(); ++i) {
+      if (!sim.particles().is_fluid(i)) continue;
+      const Vec3& x = sim.particles().x[i];
+      double dx = x[0] - fp.com_x, dy = x[1] - fp.com_y;
+      if (geo.box.periodic[0]) dx -= L[0] * std::round(dx / L[0]);
+      if (geo.box.periodic[1]) dy -= L[1] * std::round(dy / L[1]);
+      o << dx << ',' << dy << ',' << x[2] - geo.surface << ',' << fp.part[k++] << '\n';
+    }
+  });
+}
+
+}  // namespace
+
+RunStage run_one(const SweepSpec& /*s*/, const RunSpec& r, const fs::path& out, const RunOptions& o) {
+  const fs::path dir = run_dir(out, r);
+  const RunStatus st = read_status(out, r);
+  auto say = [&](const std::string& m) {
+    if (o.log) o.log(r.id + ": " + m);
+  };
+  if (st.state == RunStage::done) return RunStage::done;
+  if (st.state == RunStage::failed && !o.retry_failed) {
+    say("failed before (" + st.message + "); not retried (--retry-failed)");
+    return RunStage::failed;
+  }
+  if (st.state == RunStage::failed) fs::remove_all(dir);  // a retry starts from scratch
+  fs::create_directories(dir);
+  const std::string spec = spec_text(r);
+  if (fs::exists(dir / "spec.txt")) {
+    std::ifstream in(dir / "spec.txt");
+    std::ostringstream old;
+    old << in.rdbuf();
+    if (old.str() != spec)
+      throw std::invalid_argument("run " + r.id + " in " + dir.string() +
+                                  " was started with other settings than the sweep file now gives; use another "
+                                  "output folder or remove that run\n  before:\n" +
+                                  old.str() + "  now:\n" + spec);
+  } else {
+    io::write_atomically(dir / "spec.txt", [&](std::ostream& f) { f << spec; });
+  }
+  Timer timer;
+  try {
+    io::Scene scene = io::load_scene(r.base, r.overrides);
+    ParticleSet particles = io::build_particles(scene);
+    const Geometry geo = geometry_of(scene);
+    auto engine = make_backend(o.backend, o.threads);
+    io::Provenance prov;
+    prov.version = io::build_version();
+    prov.build_type = io::build_description();
+    prov.backend = to_string(o.backend);
+    prov.threads = engine->threads();
+    prov.scene_file = r.base.string();
+    prov.seed = scene.run.seed;
+    prov.command = o.command + " (run " + r.id + ")";
+    Simulation sim(scene.run, std::move(particles), std::move(engine), [&](const std::string& m) { say(m); });
+    const fs::path cp = dir / "checkpoint.pfc";
+    const bool restarted = fs::exists(cp);
+    if (restarted) {
+      auto c = io::read_checkpoint(cp);
+      sim.restore(std::move(c.state), std::move(c.list_anchor));
+      say("resumed from its checkpoint at step " + std::to_string(sim.step_index()));
+    }
+    const std::uint64_t step0 = sim.step_index();
+    write_status(dir, RunStage::running, "");
+    io::RunOutput output(dir, scene, prov, restarted);
+    Tracker tracker(dir, geo, std::max<std::uint64_t>(1, scene.output.series_every), restarted);
+    const auto outcome = sim.run({&output, &tracker}, o.stop);
+    if (outcome == Simulation::Outcome::interrupted) {
+      write_status(dir, RunStage::interrupted, "at step " + std::to_string(sim.step_index()));
+      say("interrupted at step " + std::to_string(sim.step_index()) + "; checkpoint " + cp.string());
+      return RunStage::interrupted;
+    }
+    measure_run(dir, scene, sim, geo, timer.seconds(), sim.step_index() - step0);
+    write_status(dir, RunStage::done, "");
+    std::ifstream in(dir / "result.json");
+    const json j = json::parse(in);
+    std::ostringstream m;
+    m << std::setprecision(4) << "done in " << timer.seconds() << " s: " << j["verdict"].get<std::string>()
+      << ", v = " << j["v"].get<double>() << " h/t, " << j["shape"].get<std::string>()
+      << ", Ca = " << j["Ca"].get<double>();
+    say(m.str());
+    return RunStage::done;
+  } catch (const std::exception& e) {
+    write_status(dir, RunStage::failed, e.what());
+    say(std::string("failed: ") + e.what());
+    return RunStage::failed;
+  }
+}
+
+std::string manifest(const SweepSpec& s, const fs::path& out, const fs::path& program, int threads) {
+  const auto q = [](const fs::path& p) {
+    std::string t = fs::absolute(p).lexically_normal().string(), r = "'";
+    for (char c : t) r += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return r + "'";
+  };
+  std::ostringstream m;
+  for (const auto& r : s.runs) {
+    if (read_status(out, r).state == RunStage::done) continue;
+    m << q(program) << " sweep " << q(s.file) << " --run " << r.id << " --output " << q(out);
+    if (threads > 0) m << " --threads " << threads;
+    m << "\n";
+  }
+  return m.str();
+}
+
+SweepSummary run_sweep(const SweepSpec& s, const fs::path& out, const RunOptions& o, std::ostream& log) {
+  for (std::size_t k = 0; k < s.runs.size(); ++k) {
+    if (read_status(out, s.runs[k]).state == RunStage::done) continue;
+    if (o.log) o.log("run " + std::to_string(k + 1) + "/" + std::to_string(s.runs.size()) + ": " + s.runs[k].id);
+    if (run_one(s, s.runs[k], out, o) == RunStage::interrupted) break;
+  }
+  return collect(s, out, o.command, o.plot_script, log);
+}
+
+}  // namespace pfsph::sliding
