@@ -159,7 +159,8 @@ class SuiteCommand {
 
 /// `pfsph sweep`: signals checkpoint the running run (a scheduler's time limit), as for `pfsph run`.
 int run_sweep_command(int argc, char** argv, const std::string& file, const std::string& only,
-                      const std::string& out_opt, int threads, bool manifest, bool collect, bool retry) {
+                      const std::string& out_opt, int threads, bool manifest, bool collect, bool retry,
+                      bool remeasure) {
   namespace sl = pfsph::sliding;
   const sl::SweepSpec spec = sl::load_sweep(file);
   const std::filesystem::path out = out_opt.empty() ? spec.output : std::filesystem::path(out_opt);
@@ -168,6 +169,7 @@ int run_sweep_command(int argc, char** argv, const std::string& file, const std:
   o.backend = spec.backend;
   o.stop = &g_stop;
   o.retry_failed = retry;
+  o.remeasure = remeasure;
   for (int i = 0; i < argc; ++i) o.command += (i ? " " : "") + std::string(argv[i]);
   o.plot_script = std::filesystem::path(PFSPH_SOURCE_DIR) / "tools" / "sliding_plot.py";
   o.log = [](const std::string& m) { std::cerr << m << std::endl; };
@@ -288,6 +290,9 @@ int main(int argc, char** argv) {
   sweep->add_option("--run", sweep_run, "Run only this run (what a manifest line does); resumes from its checkpoint");
   sweep->add_flag("--collect", sweep_collect, "Run nothing: collect the results and write the report");
   sweep->add_flag("--retry-failed", sweep_retry, "Run failed runs again from scratch (default: report and skip them)");
+  bool sweep_remeasure = false;
+  sweep->add_flag("--remeasure", sweep_remeasure,
+                  "Measure done runs again from their final checkpoints (after a change of the analysis; no steps)");
   sweep->add_option("--output", sweep_out, "Output folder (default: the sweep's output key)");
   sweep->add_option("--threads", sweep_threads, "Threads per run (default: the sweep's threads key)")
       ->check(CLI::PositiveNumber);
@@ -318,7 +323,7 @@ int main(int argc, char** argv) {
       if (sc->parsed()) return sc->run(argc, argv);
     if (sweep->parsed())
       return run_sweep_command(argc, argv, sweep_file, sweep_run, sweep_out, sweep_threads, sweep_manifest,
-                               sweep_collect, sweep_retry);
+                               sweep_collect, sweep_retry, sweep_remeasure);
     if (run->parsed()) {  // from here on a signal asks for a checkpoint instead of killing the run
       std::signal(SIGINT, on_signal);
       std::signal(SIGTERM, on_signal);

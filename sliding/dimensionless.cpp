@@ -17,6 +17,7 @@ Groups groups(double mu, Uncertain v, Uncertain sigma, double rho, double g, Unc
   o.Ca.value = mu * v.value / sigma.value;
   o.Ca.u = std::abs(o.Ca.value) * std::hypot(v.value != 0.0 ? v.u / v.value : 0.0, rs);
   if (v.value == 0.0) o.Ca.u = mu * v.u / sigma.value;
+  o.Ca_stat = {o.Ca.value, mu * v.u / sigma.value};
   o.Bo.value = rho * g * std::pow(V.value, 2.0 / 3.0) / sigma.value;
   o.Bo.u = o.Bo.value * std::hypot(rs, 2.0 / 3.0 * rV);
   const double s = std::sin(alpha_deg * std::numbers::pi / 180.0);

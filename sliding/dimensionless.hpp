@@ -15,8 +15,11 @@ struct Uncertain {
 /// Ca = mu v / sigma; Bo = rho g V^(2/3) / sigma; Re = rho v V^(1/3) / mu. Uncertainties are
 /// propagated to first order from v, sigma and V (mu, g, alpha and rho are set, not measured; rho and V
 /// enter Bo and Re through the drop's mass rho V, which is exact, and V's own uncertainty).
+/// Ca_stat: Ca with the velocity's uncertainty only. sigma's uncertainty is common to every run of one
+/// s_ff (one calibration value) and scales Ca and Bo alike, so it does not belong in the fit's
+/// weights: gamma does not depend on it, Delta_theta scales with 1/sigma (collect adds it there).
 struct Groups {
-  Uncertain Ca, Bo, Bo_sin, Re;
+  Uncertain Ca, Ca_stat, Bo, Bo_sin, Re;
 };
 Groups groups(double mu, Uncertain v, Uncertain sigma, double rho, double g, Uncertain V, double alpha_deg);
 

@@ -147,7 +147,7 @@ SteadyFit fit_steady(const std::vector<double>& t, const std::vector<double>& fr
   f.t_end = t.back();
   const std::size_t ne = std::max<std::size_t>(5, static_cast<std::size_t>(o.early_fraction * static_cast<double>(n)));
   f.v_early = line_fit(t.data(), com.data(), std::min(ne, n)).second;
-  if (std::abs(com.back() - com.front()) < o.pinned_travel) {
+  if (std::abs(com.back() - com[n / 2]) < o.pinned_travel) {
     f.pinned = true;
     f.verdict = "pinned";
     f.v = line_fit(t.data(), front.data(), n).second;

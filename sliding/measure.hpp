@@ -50,14 +50,15 @@ double periodic_mean(const std::vector<double>& x, double lo, double L, bool per
 /// straight line fitted over it; its uncertainty is the spread of the slopes of 4 blocks of the
 /// interval (standard error of their mean), combined with half the difference between the front's
 /// and the centre's velocity (a shape change inside the interval).
-/// Pinned: the centre moved less than `pinned_travel` over the record. The early velocity is the
-/// slope of the centre over the record's first `early_fraction` (the drop starts at rest: it must be
-/// slower; the centre, not the front, which jumps ahead as the released drop leans downhill).
+/// Pinned: the centre moved less than `pinned_travel` over the record's second half (the first holds
+/// the drop's lean downhill after the release, a few tenths of h even for a drop that then stops). The early velocity
+/// is the slope of the centre over the record's first `early_fraction` (the drop starts at rest: it must be slower; the
+/// centre, not the front, which jumps ahead as the released drop leans downhill).
 struct SteadyOptions {
   double tolerance = 0.1;
   double min_fraction = 0.25;
   double early_fraction = 0.1;
-  double pinned_travel = 0.25;  ///< h: below one lattice spacing (0.33 h) the drop has not moved
+  double pinned_travel = 0.05;  ///< h: 1/6 of the lattice spacing (0.33 h); 3e-4 h/t over a 320 t record
   std::size_t min_samples = 20;
 };
 struct SteadyFit {

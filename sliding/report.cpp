@@ -43,7 +43,7 @@ struct Row {
     if (b("pinned")) return "pinned";
     if (!b("steady")) return s("verdict");
     if (s("shape") == "rivulet") return "rivulet";
-    if (!(d("u_Ca") > 0.0)) return "no uncertainty";
+    if (!(d("u_Ca_stat") > 0.0)) return "no uncertainty";
     return "";
   }
 };
@@ -104,6 +104,8 @@ struct FitOut {
   std::string problem;
   std::size_t used = 0, excluded = 0;
   double theta = NAN, u_theta = NAN;
+  double u_sigma_rel = 0.0;  ///< sigma's relative uncertainty: Delta_theta scales with 1/sigma
+  double u_dtheta() const { return std::hypot(fit.u_intercept, fit.intercept * u_sigma_rel); }
 };
 
 }  // namespace
@@ -186,7 +188,8 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
       }
       x.push_back(r->d("Bo_sin"));
       y.push_back(r->d("Ca"));
-      u.push_back(r->d("u_Ca"));
+      u.push_back(r->d("u_Ca_stat"));
+      f.u_sigma_rel = r->d("u_sigma") / r->d("sigma");
     }
     f.used = x.size();
     try {
@@ -207,8 +210,8 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
         o << k.mu;
       o << ',' << f.used << ',' << f.excluded << ',';
       if (f.problem.empty())
-        o << f.fit.slope << ',' << f.fit.u_slope << ',' << -f.fit.intercept << ',' << f.fit.u_intercept << ','
-          << f.fit.r2 << ',' << f.fit.chi2_dof << ',' << -f.fit.intercept / f.fit.slope << ',';
+        o << f.fit.slope << ',' << f.fit.u_slope << ',' << -f.fit.intercept << ',' << f.u_dtheta() << ',' << f.fit.r2
+          << ',' << f.fit.chi2_dof << ',' << -f.fit.intercept / f.fit.slope << ',';
       else
         o << ",,,,,,," << '"' << f.problem << '"';
       o << "\n";
@@ -222,13 +225,13 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
   };
   std::vector<Pair> pairs;
   for (const auto& w : rows) {
-    if (!w.done() || w.plate() != "prewetted" || w.b("pinned")) continue;
+    if (!w.done() || w.plate() != "prewetted" || w.b("pinned") || !w.b("steady")) continue;
     for (const auto& d : rows) {
       if (!d.done() || d.plate() != "dry") continue;
       if (std::abs(d.d("R") - w.d("R")) > 1e-9 || std::abs(d.d("alpha") - w.d("alpha")) > 1e-9 ||
           std::abs(d.d("mu") - w.d("mu")) > 1e-12 || std::abs(d.d("ratio") - w.d("ratio")) > 1e-9)
         continue;
-      if (!(d.d("v") > 0.0)) continue;
+      if (d.b("pinned") || !d.b("steady")) continue;  // both steady and moving
       const double q = w.d("v") / d.d("v");
       pairs.push_back({&d, &w, q, q * std::hypot(w.d("u_v") / w.d("v"), d.d("u_v") / d.d("v"))});
     }
@@ -330,9 +333,11 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
        "velocity (plus twice its fit error), with at least a quarter of the record left, begins the steady "
        "interval. The velocity is a straight-line fit over it; its uncertainty combines the spread of four block "
        "slopes with half the front-centre velocity difference (a shape still changing). A drop whose centre moved "
-       "less than 0.25 h is **pinned**; one without a steady interval is **accelerating**; one whose body shrank "
-       "below half of what it was at the release has **spread** (into the film, or into a film of its own). None "
-       "of these enters the fit.\n"
+       "less than 0.05 h over the second half of the record is **pinned**; one without a steady interval is "
+       "**accelerating**; one whose body still shrinks by more than 20 % across the steady interval is "
+       "**spreading** (into a film of its own, or into the prewetting film). None of these enters the fit or a "
+       "speed ratio. A drop that merges with the prewetting film and then slides as a lower bump of constant "
+       "size is not spreading.\n"
        "- **Shape class** (final state): **rivulet** when the footprint is at least twice as long as wide; else "
        "**cornered** when its width a quarter of its length from the rear is below 0.7 of its largest width (an "
        "elliptic footprint has 0.87 there, a triangular rear 0.5); else **rounded**. Rivulets are excluded from the "
@@ -344,9 +349,11 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
        "includes the slab-against-drops difference, 4.7 %) and θ(s_sf/s_ff) from "
        "`data/contact-angle-calibration.csv`; ρ is the body's median density, V the drop's particles over ρ (its "
        "uncertainty |ρ − ρ0|/ρ). Uncertainties are propagated to first order.\n"
-       "- **Fit** (GSL `gsl_fit_wlinear`): Ca against Bo sin α with weights 1/u_Ca², per plate and wettability "
-       "over every viscosity (the law has no viscosity in it) and per viscosity; parameter errors scaled by "
-       "√(χ²/dof) when above 1.\n\n";
+       "- **Fit** (GSL `gsl_fit_wlinear`): Ca against Bo sin α, per plate and wettability over every viscosity "
+       "(the law has no viscosity in it) and per viscosity. Weights 1/u², u the velocity's part of u_Ca only: "
+       "σ's uncertainty is one number for every run (one s_ff) and scales Ca and Bo alike, so γ does not depend "
+       "on it and Δθ scales with 1/σ; it is added to Δθ's error. Parameter errors are scaled by √(χ²/dof) when "
+       "that is above 1.\n\n";
 
   m << "## Podgorski fits\n\n";
   if (plotted) m << "![Ca against Bo sin α](" << rel << "ca-bo.png)\n\n";
@@ -356,9 +363,8 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
     m << "| " << k.plate << " | " << num(k.ratio) << " | " << pm(f.theta, f.u_theta, 3) << " | "
       << (std::isnan(k.mu) ? std::string("all") : num(k.mu)) << " | " << f.used << " | " << f.excluded << " | ";
     if (f.problem.empty())
-      m << pm(f.fit.slope, f.fit.u_slope) << " | " << pm(-f.fit.intercept, f.fit.u_intercept) << " | "
-        << num(f.fit.r2, 3) << " | " << num(f.fit.chi2_dof, 3) << " | " << num(-f.fit.intercept / f.fit.slope)
-        << " |\n";
+      m << pm(f.fit.slope, f.fit.u_slope) << " | " << pm(-f.fit.intercept, f.u_dtheta()) << " | " << num(f.fit.r2, 3)
+        << " | " << num(f.fit.chi2_dof, 3) << " | " << num(-f.fit.intercept / f.fit.slope) << " |\n";
     else
       m << "not fitted: " << f.problem << " | | | | |\n";
   }
@@ -367,7 +373,7 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
 
   m << "## Prewetted against dry plates\n\n";
   if (pairs.empty()) {
-    m << "No prewetted run has a dry partner (same R, α, μ, wettability) that slid.\n\n";
+    m << "No prewetted run that slid steadily has a dry partner (same R, α, μ, wettability) that did.\n\n";
   } else {
     double lo = 1e300, hi = 0.0;
     m << "| R | α | μ | s_sf/s_ff | v dry (h/t) | v prewetted (h/t) | ratio |\n|---|---|---|---|---|---|---|\n";

@@ -218,6 +218,11 @@ SweepSpec parse_sweep(const std::string& text, const fs::path& file) {
         r.labels.emplace_back(key, value_text(v, file, key));
       }
       if (!ids.insert(r.id).second) bad(file, "group " + name, "run id '" + r.id + "' appears twice");
+      try {  // every run's scene is validated before anything runs
+        io::load_scene(r.base, r.overrides);
+      } catch (const std::exception& e) {
+        bad(file, "run " + r.id, e.what());
+      }
       s.runs.push_back(std::move(r));
       std::size_t a = axes.size();
       while (a > 0) {
@@ -402,8 +407,7 @@ struct Timer {
 /// Measures a finished run and writes result.json and final.csv.
 void measure_run(const fs::path& dir, const io::Scene& sc, const Simulation& sim, const Geometry& geo, double seconds,
                  std::uint64_t steps_this_process) {
-  std::vector<double> t, front, com;
-  double body_first = 0.0, body_last = 0.0;  // body particles at the release and at the end
+  std::vector<double> t, front, com, body;
   {
     std::ifstream in(dir / "track.csv");
     std::string line;
@@ -413,8 +417,7 @@ void measure_run(const fs::path& dir, const io::Scene& sc, const Simulation& sim
       std::string f[7];
       for (auto& x : f) std::getline(r, x, ',');
       if (f[2] != "run") continue;
-      if (t.empty()) body_first = std::stod(f[6]);
-      body_last = std::stod(f[6]);
+      body.push_back(std::stod(f[6]));
       t.push_back(std::stod(f[1]));
       front.push_back(std::stod(f[3]));
       com.push_back(std::stod(f[4]));
@@ -460,11 +463,22 @@ void measure_run(const fs::path& dir, const io::Scene& sc, const Simulation& sim
   j["time"] = sim.time();
   j["settle_end"] = sim.settle_end_time();
   j["lap_complete"] = sim.step_index() < sim.total_steps();
-  // a drop whose body shrank to less than half of itself spread into the film (or a film on a dry
-  // plate): its front is no longer a drop's
-  j["body_fraction"] = body_first > 0.0 ? body_last / body_first : 0.0;
-  j["verdict"] = body_first > 0.0 && body_last < 0.5 * body_first ? std::string("spread") : fit.verdict;
-  j["steady"] = fit.steady && body_last >= 0.5 * body_first;
+  // A drop whose body still shrinks by more than 20 % across its steady interval is spreading into a
+  // film (its own, or the prewetting one): its front is no longer a drop's. (Settling into a lower
+  // shape after the release, as a drop merging with a prewetting film does, is not spreading.)
+  double body_start = 0.0;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= fit.t_start) {
+      body_start = body[k];
+      break;
+    }
+  const double body_fraction = body_start > 0.0 && !body.empty() ? body.back() / body_start : 0.0;
+  const bool spreading = fit.steady && body_fraction < 0.8;
+  j["body_fraction"] = body_fraction;
+  j["body_release"] = body.empty() ? 0.0 : body.front();
+  j["body_end"] = body.empty() ? 0.0 : body.back();
+  j["verdict"] = spreading ? std::string("spreading") : fit.verdict;
+  j["steady"] = fit.steady && !spreading;
   j["pinned"] = fit.pinned;
   j["t_start"] = fit.t_start;
   j["t_end"] = fit.t_end;
@@ -496,6 +510,7 @@ void measure_run(const fs::path& dir, const io::Scene& sc, const Simulation& sim
   j["u_V"] = u_V;
   j["Ca"] = gr.Ca.value;
   j["u_Ca"] = gr.Ca.u;
+  j["u_Ca_stat"] = gr.Ca_stat.u;
   j["Bo"] = gr.Bo.value;
   j["u_Bo"] = gr.Bo.u;
   j["Bo_sin"] = gr.Bo_sin.value;
@@ -504,7 +519,7 @@ void measure_run(const fs::path& dir, const io::Scene& sc, const Simulation& sim
   j["u_Re"] = gr.Re.u;
   j["seconds"] = seconds;
   j["steps_this_process"] = steps_this_process;
-  j["version"] = io::build_version();
+  j["measured_by"] = io::build_version();  // the run itself: run.toml's provenance
   io::write_atomically(dir / "result.json", [&](std::ostream& o) { o << j.dump(1) << "\n"; });
   // the final state for the film pictures: offsets from the body's centre, height above the plate
   const Vec3 L = geo.box.length();
@@ -530,7 +545,24 @@ RunStage run_one(const SweepSpec& /*s*/, const RunSpec& r, const fs::path& out, 
   auto say = [&](const std::string& m) {
     if (o.log) o.log(r.id + ": " + m);
   };
-  if (st.state == RunStage::done) return RunStage::done;
+  if (st.state == RunStage::done && !o.remeasure) return RunStage::done;
+  if (st.state == RunStage::done) {
+    json old;
+    {
+      std::ifstream in(dir / "result.json");
+      old = json::parse(in);
+    }
+    io::Scene scene = io::load_scene(r.base, r.overrides);
+    ParticleSet particles = io::build_particles(scene);
+    const Geometry geo = geometry_of(scene);
+    Simulation sim(scene.run, std::move(particles), make_backend(o.backend, 1));
+    auto c = io::read_checkpoint(dir / "checkpoint.pfc");
+    sim.restore(std::move(c.state), std::move(c.list_anchor));
+    measure_run(dir, scene, sim, geo, old.at("seconds").get<double>(),
+                old.at("steps_this_process").get<std::uint64_t>());
+    say("measured again from its final checkpoint (step " + std::to_string(sim.step_index()) + ")");
+    return RunStage::done;
+  }
   if (st.state == RunStage::failed && !o.retry_failed) {
     say("failed before (" + st.message + "); not retried (--retry-failed)");
     return RunStage::failed;
@@ -617,7 +649,7 @@ std::string manifest(const SweepSpec& s, const fs::path& out, const fs::path& pr
 
 SweepSummary run_sweep(const SweepSpec& s, const fs::path& out, const RunOptions& o, std::ostream& log) {
   for (std::size_t k = 0; k < s.runs.size(); ++k) {
-    if (read_status(out, s.runs[k]).state == RunStage::done) continue;
+    if (read_status(out, s.runs[k]).state == RunStage::done && !o.remeasure) continue;
     if (o.log) o.log("run " + std::to_string(k + 1) + "/" + std::to_string(s.runs.size()) + ": " + s.runs[k].id);
     if (run_one(s, s.runs[k], out, o) == RunStage::interrupted) break;
   }

@@ -64,6 +64,7 @@ struct RunOptions {
   BackendKind backend = BackendKind::optimized;
   const std::atomic<bool>* stop = nullptr;  ///< SIGTERM/SIGINT: checkpoint and return interrupted
   bool retry_failed = false;                ///< a failed run starts again from scratch
+  bool remeasure = false;                   ///< done runs: measure again from their final checkpoint
   std::string command;                      ///< the command line, for provenance
   std::filesystem::path plot_script;        ///< tools/sliding_plot.py ("" : no plots)
   std::function<void(const std::string&)> log;
@@ -73,6 +74,8 @@ struct RunOptions {
 /// retry_failed). Resumes from OUTPUT/runs/ID/checkpoint.pfc when present. When the run ends it is
 /// measured (sliding/measure.hpp): OUTPUT/runs/ID/result.json, final.csv, and status "done".
 /// A run whose folder holds other overrides than the spec's is refused (the sweep file changed).
+/// With remeasure, a done run is measured again from its final checkpoint (the analysis changed; no
+/// step is run), keeping its recorded cost.
 RunStage run_one(const SweepSpec& s, const RunSpec& r, const std::filesystem::path& out, const RunOptions& o);
 
 /// The manifest: one shell command per run that is not done, each `PROGRAM sweep FILE --run ID

@@ -104,3 +104,7 @@ if(NOT PFSPH_SANITIZE AND NOT PFSPH_COVERAGE)
   pfsph_test(test_sliding_quick LABEL sliding SOURCES test_sliding_quick.cpp TIMEOUT 900)
   target_link_libraries(test_sliding_quick PRIVATE pfsph_sliding)
 endif()
+# `pfsph sweep` from the shell: GNU Parallel executing the manifest, collect-only, SIGTERM and resume.
+add_test(NAME sweep_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli.sh $<TARGET_FILE:pfsph> ${CMAKE_SOURCE_DIR}
+                                 ${CMAKE_BINARY_DIR}/sweep-cli)
+set_tests_properties(sweep_cli PROPERTIES LABELS cli TIMEOUT 600 ENVIRONMENT "${PFSPH_TEST_ENV}")

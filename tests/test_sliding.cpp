@@ -266,8 +266,6 @@ BOOST_AUTO_TEST_CASE(calibration_tables_forward) {
 
 namespace {
 
-
-
 struct TinySweep {
   fs::path dir, out;
   SweepSpec spec;
@@ -368,6 +366,15 @@ BOOST_AUTO_TEST_CASE(runs_are_done_once_and_interruptions_resume_to_the_same_res
   BOOST_TEST(again.empty());
   BOOST_TEST((fs::last_write_time(t.out / "runs" / r.id / "result.json") == stamp));
   BOOST_TEST(manifest(t.spec, t.out, "/usr/bin/pfsph", 1).empty());  // nothing left to run
+  // measured again from the final checkpoint: no step is run, and the same state gives the same numbers
+  o.remeasure = true;
+  std::string re;
+  o.log = [&](const std::string& m) { re += m; };
+  BOOST_TEST((run_one(t.spec, r, t.out, o) == RunStage::done));
+  BOOST_TEST(re.find("measured again from its final checkpoint (step 200)") != std::string::npos, re);
+  const auto again_res = t.result(r);
+  for (const char* k : {"v", "v_com", "aspect", "Ca", "Re", "left_volume", "steps", "seconds"})
+    BOOST_TEST(again_res[k].dump() == res[k].dump(), k);
 }
 
 BOOST_AUTO_TEST_CASE(a_failed_run_is_kept_reported_and_retried_on_request) {
@@ -434,6 +441,9 @@ BOOST_AUTO_TEST_CASE(collect_fits_ratios_and_regimes_from_results) {
                         {"shape", a > 80 ? "rivulet" : "rounded"},
                         {"Ca", ca},
                         {"u_Ca", 1e-4},
+                        {"u_Ca_stat", 1e-4},
+                        {"sigma", 0.25},
+                        {"u_sigma", 0.0},
                         {"Bo_sin", bs},
                         {"Re", ca * 100},
                         {"u_Re", 0.01},

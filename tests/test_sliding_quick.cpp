@@ -50,6 +50,6 @@ BOOST_AUTO_TEST_CASE(a_drop_on_45_and_90_degree_plates) {
   const double ca45 = r[0]["Ca"], ca90 = r[1]["Ca"];
   // Ca = mu v / sigma with the same mu and sigma: the order and its significance are the velocities'
   BOOST_TEST(ca90 > ca45);
-  BOOST_TEST(v90 - v45 > 3.0 * std::hypot(u45, u90), "v(90) = " << v90 << " ± " << u90 << ", v(45) = " << v45
-                                                                  << " ± " << u45);
+  BOOST_TEST(v90 - v45 > 3.0 * std::hypot(u45, u90),
+             "v(90) = " << v90 << " ± " << u90 << ", v(45) = " << v45 << " ± " << u45);
 }
