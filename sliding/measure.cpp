@@ -172,9 +172,9 @@ SteadyFit fit_steady(const std::vector<double>& t, const std::vector<double>& fr
     }
   }
   if (chosen == n) {
-    f.verdict = "accelerating";
     const std::size_t k = n - min_len;  // report the last part's velocity anyway
     f.v = line_fit(t.data() + k, front.data() + k, min_len).second;
+    f.verdict = f.v > 0.0 ? "accelerating" : "not sliding";
     f.v_com = line_fit(t.data() + k, com.data() + k, min_len).second;
     f.t_start = t[k];
     return f;

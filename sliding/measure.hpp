@@ -69,7 +69,9 @@ struct SteadyFit {
   double v_early = 0.0;       ///< front velocity over the first early_fraction of the record
   double change = 0.0;        ///< relative velocity change across the chosen (or last tried) interval
   std::size_t samples = 0;
-  std::string verdict;  ///< "steady", "pinned", "accelerating" (no interval qualified), "too short"
+  /// "steady", "pinned", "accelerating" (no interval qualified), "not sliding" (none qualified and the
+  /// last part's velocity is not downhill: a drop reshaping in place), "too short"
+  std::string verdict;
 };
 SteadyFit fit_steady(const std::vector<double>& t, const std::vector<double>& front, const std::vector<double>& com,
                      const SteadyOptions& o = {});

@@ -318,6 +318,7 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
     << sum.interrupted + sum.pending << " not run), " << num(steps, 6) << " steps in " << num(seconds / 60.0, 3)
     << " min of run time (the sum of the runs' wall times; provenance per run in `runs/ID/run.toml`, version "
     << io::build_version() << ").\n\n";
+  if (!s.notes.empty()) m << "## What the runs showed\n\n" << s.notes << "\n\n";
   m << "## How a run is measured\n\n"
        "- **Protocol.** The drop is settled on the level plate (damped steps), then the plate is tilted to α in one "
        "step and the drop is released. Gravity turns with the plate (model.md §8); x is downhill and periodic, so a "
@@ -334,7 +335,8 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
        "interval. The velocity is a straight-line fit over it; its uncertainty combines the spread of four block "
        "slopes with half the front-centre velocity difference (a shape still changing). A drop whose centre moved "
        "less than 0.05 h over the second half of the record is **pinned**; one without a steady interval is "
-       "**accelerating**; one whose body still shrinks by more than 20 % across the steady interval is "
+       "**accelerating**, or **not sliding** when its velocity there is not downhill; one whose body still "
+       "shrinks by more than 10 % across the second half of the steady interval is "
        "**spreading** (into a film of its own, or into the prewetting film). None of these enters the fit or a "
        "speed ratio. A drop that merges with the prewetting film and then slides as a lower bump of constant "
        "size is not spreading.\n"

@@ -144,6 +144,8 @@ SweepSpec parse_sweep(const std::string& text, const fs::path& file) {
       s.name = v.as_string().str;
     else if (k == "description" && v.is_string())
       s.description = v.as_string().str;
+    else if (k == "notes" && v.is_string())
+      s.notes = v.as_string().str;
     else if (k == "output" && v.is_string())
       s.output = v.as_string().str;
     else if (k == "report" && v.is_string())
@@ -154,7 +156,7 @@ SweepSpec parse_sweep(const std::string& text, const fs::path& file) {
       s.backend = parse_backend(v.as_string().str);
     else
       bad(file, "sweep." + k,
-          "unknown key or wrong type (name, description, output, report: strings; threads: integer >= 0; "
+          "unknown key or wrong type (name, description, notes, output, report: strings; threads: integer >= 0; "
           "backend: reference or optimized)");
   }
   if (s.name.empty()) bad(file, "sweep.name", "required");
@@ -463,17 +465,19 @@ void measure_run(const fs::path& dir, const io::Scene& sc, const Simulation& sim
   j["time"] = sim.time();
   j["settle_end"] = sim.settle_end_time();
   j["lap_complete"] = sim.step_index() < sim.total_steps();
-  // A drop whose body still shrinks by more than 20 % across its steady interval is spreading into a
+  // A drop whose body still shrinks by more than 10 % across the second half of its steady interval is spreading into a
   // film (its own, or the prewetting one): its front is no longer a drop's. (Settling into a lower
   // shape after the release, as a drop merging with a prewetting film does, is not spreading.)
-  double body_start = 0.0;
+  // The comparison is over the interval's second half: its first may hold the drop's reshaping after
+  // the release when the interval starts there.
+  double body_mid = 0.0;
   for (std::size_t k = 0; k < t.size(); ++k)
-    if (t[k] >= fit.t_start) {
-      body_start = body[k];
+    if (t[k] >= 0.5 * (fit.t_start + fit.t_end)) {
+      body_mid = body[k];
       break;
     }
-  const double body_fraction = body_start > 0.0 && !body.empty() ? body.back() / body_start : 0.0;
-  const bool spreading = fit.steady && body_fraction < 0.8;
+  const double body_fraction = body_mid > 0.0 && !body.empty() ? body.back() / body_mid : 0.0;
+  const bool spreading = fit.steady && body_fraction < 0.9;
   j["body_fraction"] = body_fraction;
   j["body_release"] = body.empty() ? 0.0 : body.front();
   j["body_end"] = body.empty() ? 0.0 : body.back();

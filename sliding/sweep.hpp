@@ -7,7 +7,8 @@
 // over ssh) or a Slurm job array executes; `pfsph sweep FILE` afterwards only collects.
 //
 // Sweep file (TOML):
-//   [sweep]  name, description, output (default sweeps/results/NAME, relative to the working
+//   [sweep]  name, description, notes (Markdown for the report), output (default sweeps/results/NAME, relative to the
+//   working
 //            directory), report (a Markdown file written by the collect step, relative to the sweep
 //            file; optional), threads (per run; 0: OMP_NUM_THREADS, else every core), backend
 //   [[group]] name, base (scene file, relative to the sweep file), set (array of "key=value"
@@ -38,6 +39,7 @@ struct RunSpec {
 struct SweepSpec {
   std::filesystem::path file;
   std::string name, description;
+  std::string notes;             ///< what the runs showed (Markdown), printed in the report
   std::filesystem::path output;  ///< default output folder
   std::filesystem::path report;  ///< Markdown report ("" : none), absolute or relative to the working directory
   int threads = 0;

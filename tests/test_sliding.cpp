@@ -135,6 +135,14 @@ BOOST_AUTO_TEST_CASE(a_drop_that_keeps_accelerating_has_no_steady_interval) {
   std::vector<double> t2, x2, c2;
   relaxing_series(0.02, 400.0, 0.0, t2, x2, c2);
   BOOST_TEST(!fit_steady(t2, x2, c2).steady);
+  // a front that drifts back (a drop reshaping in place) is not sliding, whatever its curvature
+  std::vector<double> t3, x3, c3;
+  for (double s = 0.0; s <= 200.0; s += 0.4) {
+    t3.push_back(s);
+    c3.push_back(0.3 - 1e-5 * s * s);
+    x3.push_back(c3.back() + 2.0);
+  }
+  BOOST_TEST(fit_steady(t3, x3, c3).verdict == "not sliding");
 }
 
 BOOST_AUTO_TEST_CASE(a_pinned_drop_and_a_short_record) {
