@@ -281,6 +281,7 @@ Footprint analyse_footprint(const ParticleSet& p, const Geometry& g) {
   }
   f.length = xmax - xmin;
   f.width = ymax - ymin;
+  f.spans_cell = (g.box.periodic[0] && f.length >= L[0] - 0.5) || (g.box.periodic[1] && f.width >= L[1] - 0.5);
   f.aspect = f.width > 0.0 ? f.length / f.width : INFINITY;
   // widths in 0.5 h slabs from the rear
   const double slab = 0.5;

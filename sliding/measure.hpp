@@ -104,6 +104,9 @@ struct Footprint {
   double rho_bulk = 0.0;
   double drop_volume = 0.0, left_volume = 0.0, left_thickness = 0.0;
   double coverage = 0.0;
+  /// the drop reaches across a periodic axis of the cell (its extent there is within 0.5 h of the
+  /// period): it touches its own image and is a band, not a drop; its shape and speed are the cell's
+  bool spans_cell = false;
   double com_x = 0.0, com_y = 0.0;  ///< the body's centre (wrapped)
   std::vector<int> part;            ///< per fluid particle in slot order: 2 body, 1 rim, 0 left
 };

@@ -40,6 +40,7 @@ struct Row {
   /// in the Podgorski fit: steady, moving, and not a rivulet (the scaling assumes a rounded or
   /// cornered drop, as the paper's Fig. 4)
   std::string excluded() const {
+    if (b("spans_cell")) return "spans the cell";
     if (b("pinned")) return "pinned";
     if (!b("steady")) return s("verdict");
     if (s("shape") == "rivulet") return "rivulet";
@@ -225,13 +226,13 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
   };
   std::vector<Pair> pairs;
   for (const auto& w : rows) {
-    if (!w.done() || w.plate() != "prewetted" || w.b("pinned") || !w.b("steady")) continue;
+    if (!w.done() || w.plate() != "prewetted" || w.b("pinned") || !w.b("steady") || w.b("spans_cell")) continue;
     for (const auto& d : rows) {
       if (!d.done() || d.plate() != "dry") continue;
       if (std::abs(d.d("R") - w.d("R")) > 1e-9 || std::abs(d.d("alpha") - w.d("alpha")) > 1e-9 ||
           std::abs(d.d("mu") - w.d("mu")) > 1e-12 || std::abs(d.d("ratio") - w.d("ratio")) > 1e-9)
         continue;
-      if (d.b("pinned") || !d.b("steady")) continue;  // both steady and moving
+      if (d.b("pinned") || !d.b("steady") || d.b("spans_cell")) continue;  // both steady, moving, drops
       const double q = w.d("v") / d.d("v");
       pairs.push_back({&d, &w, q, q * std::hypot(w.d("u_v") / w.d("v"), d.d("u_v") / d.d("v"))});
     }
@@ -343,7 +344,9 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
        "- **Shape class** (final state): **rivulet** when the footprint is at least twice as long as wide; else "
        "**cornered** when its width a quarter of its length from the rear is below 0.7 of its largest width (an "
        "elliptic footprint has 0.87 there, a triangular rear 0.5); else **rounded**. Rivulets are excluded from the "
-       "fit, as in the paper.\n"
+       "fit, as in the paper. A drop whose footprint reaches across the periodic cell (to within 0.5 h of its "
+       "period) touches its own image: it **spans the cell**, a band whose shape and speed are the cell's, and is "
+       "excluded too.\n"
        "- **Trailing film**: the fluid outside the drop (the body and its rim, fluid within 1 h of the body) at the "
        "end: its volume N m/ρ, its fraction of the fluid, its mean thickness over the 0.5 h columns it covers.\n"
        "- **Dimensionless groups** (eq. 8, 12, 14): Ca = μv/σ, Bo = ρgV^{2/3}/σ, Re = ρvV^{1/3}/μ with σ(s_ff) "

@@ -493,6 +493,7 @@ void measure_run(const fs::path& dir, const io::Scene& sc, const Simulation& sim
   j["change"] = std::isfinite(fit.change) ? fit.change : -1.0;
   j["samples"] = fit.samples;
   j["shape"] = to_string(fp.shape);
+  j["spans_cell"] = fp.spans_cell;
   j["length"] = fp.length;
   j["width"] = fp.width;
   j["aspect"] = fp.aspect;

@@ -168,6 +168,13 @@ BOOST_AUTO_TEST_CASE(shape_classes_of_synthetic_footprints) {
     BOOST_TEST(f.rear_width > 0.75);
     BOOST_TEST(f.left == 0u);
     BOOST_TEST(f.rho_bulk == 38.0);
+    BOOST_TEST(!f.spans_cell);
+    // the same drop in a cell only 4.2 h wide reaches across it (and touches its image)
+    ParticleSet q;
+    const auto narrow = plate_box(20.0, 4.2);
+    add_footprint(
+        q, narrow, 10.0, 2.1, -2.0, 2.0, [](double s) { return 2.0 * std::sqrt(std::max(0.0, 1 - s * s / 4)); }, 1.5);
+    BOOST_TEST(analyse_footprint(q, geometry(narrow)).spans_cell);
   }
   {  // front half an ellipse, rear half a triangle (a corner): cornered
     ParticleSet p;
