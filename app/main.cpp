@@ -175,7 +175,7 @@ int run_sweep_command(int argc, char** argv, const std::string& file, const std:
   o.log = [](const std::string& m) { std::cerr << m << std::endl; };
   if (manifest) {
     std::filesystem::create_directories(out);
-    const std::string text = sl::manifest(spec, out, std::filesystem::canonical("/proc/self/exe"), threads);
+    const std::string text = sl::manifest(spec, out, std::filesystem::canonical("/proc/self/exe"), threads, retry);
     pfsph::io::write_atomically(out / "manifest.txt", [&](std::ostream& f) { f << text; });
     std::cout << text;
     std::cerr << "manifest of " << std::count(text.begin(), text.end(), '\n') << " run(s) written to "

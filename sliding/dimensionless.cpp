@@ -19,11 +19,12 @@ Groups groups(double mu, Uncertain v, Uncertain sigma, double rho, double g, Unc
   if (v.value == 0.0) o.Ca.u = mu * v.u / sigma.value;
   o.Ca_stat = {o.Ca.value, mu * v.u / sigma.value};
   o.Bo.value = rho * g * std::pow(V.value, 2.0 / 3.0) / sigma.value;
-  o.Bo.u = o.Bo.value * std::hypot(rs, 2.0 / 3.0 * rV);
+  // rho V = N m is exact (V = N m / rho): Bo = (rho V) g V^(-1/3) / sigma, Re = (rho V) v V^(-2/3) / mu
+  o.Bo.u = o.Bo.value * std::hypot(rs, rV / 3.0);
   const double s = std::sin(alpha_deg * std::numbers::pi / 180.0);
   o.Bo_sin = {o.Bo.value * s, o.Bo.u * s};
   o.Re.value = rho * v.value * std::cbrt(V.value) / mu;
-  o.Re.u = rho * std::cbrt(V.value) / mu * std::hypot(v.u, v.value * rV / 3.0);
+  o.Re.u = rho * std::cbrt(V.value) / mu * std::hypot(v.u, v.value * 2.0 * rV / 3.0);
   return o;
 }
 

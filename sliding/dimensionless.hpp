@@ -13,8 +13,9 @@ struct Uncertain {
 
 /// Inputs in model units: mu [m/(h t)], v [h/t], sigma [m/t^2], rho [m/h^3], g [h/t^2], V [h^3].
 /// Ca = mu v / sigma; Bo = rho g V^(2/3) / sigma; Re = rho v V^(1/3) / mu. Uncertainties are
-/// propagated to first order from v, sigma and V (mu, g, alpha and rho are set, not measured; rho and V
-/// enter Bo and Re through the drop's mass rho V, which is exact, and V's own uncertainty).
+/// propagated to first order from v, sigma and V (mu, g and alpha are set, not measured). The drop's
+/// mass rho V = N m is exact (V is N m / rho), so Bo = (rho V) g V^(-1/3) / sigma carries V's relative
+/// uncertainty times 1/3 and Re = (rho V) v V^(-2/3) / mu times 2/3.
 /// Ca_stat: Ca with the velocity's uncertainty only. sigma's uncertainty is common to every run of one
 /// s_ff (one calibration value) and scales Ca and Bo alike, so it does not belong in the fit's
 /// weights: gamma does not depend on it, Delta_theta scales with 1/sigma (collect adds it there).

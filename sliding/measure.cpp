@@ -166,7 +166,7 @@ SteadyFit fit_steady(const std::vector<double>& t, const std::vector<double>& fr
     const double vmean = line_fit(t.data() + k, front.data() + k, m).second;
     const double dv = std::abs(2.0 * q.c * T), u_dv = 2.0 * q.u_c * T;
     f.change = vmean != 0.0 ? dv / std::abs(vmean) : INFINITY;
-    if (dv <= o.tolerance * std::abs(vmean) + 2.0 * u_dv && vmean > 0.0) {
+    if (dv + 2.0 * u_dv <= o.tolerance * std::abs(vmean) && vmean > 0.0) {
       chosen = k;
       break;
     }

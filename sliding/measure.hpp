@@ -26,10 +26,10 @@ struct Geometry {
   double body_height() const { return surface + film + body_cut; }
 };
 
-/// The drop's body along x: every fluid particle above Geometry::body_height(), by minimum image
-/// about `ref` (an unwrapped x), so that neither the periodic boundary nor film particles far away
-/// move it. `ref` is replaced by the new centre (track it from sample to sample: the drop moves far
-/// less than half the cell between samples).
+/// The drop's body along x: every fluid particle above Geometry::body_height() (the cut keeps film
+/// and trailing-film particles out), by minimum image about `ref` (an unwrapped x), so that the
+/// periodic boundary does not move it. `ref` is replaced by the new centre (track it from sample to sample: the drop
+/// moves far less than half the cell between samples).
 struct BodySample {
   double front = 0.0, com = 0.0, rear = 0.0;  ///< unwrapped x: largest, mean, smallest
   std::size_t count = 0;
@@ -44,8 +44,9 @@ double periodic_mean(const std::vector<double>& x, double lo, double L, bool per
 ///
 /// Definition: for candidate starts t_k on a grid of 1/20 of the record, a quadratic
 /// x = a + b s + c s^2 (s = t - t_k) is fitted over [t_k, t_end]; the interval is steady when the
-/// velocity change it implies across the interval, |2 c (t_end - t_k)|, is below `tolerance` of the
-/// mean velocity there (plus twice the change's fit uncertainty). The earliest such t_k (the longest
+/// velocity change it implies across the interval, |2 c (t_end - t_k)|, plus twice that change's fit
+/// uncertainty, is below `tolerance` of the mean velocity there (steadiness must be shown: a noisy
+/// front does not pass for lack of evidence). The earliest such t_k (the longest
 /// steady interval, at least `min_fraction` of the record) is taken. The velocity is the slope of a
 /// straight line fitted over it; its uncertainty is the spread of the slopes of 4 blocks of the
 /// interval (standard error of their mean), combined with half the difference between the front's
@@ -66,7 +67,7 @@ struct SteadyFit {
   double t_start = 0.0, t_end = 0.0;
   double v = 0.0, u_v = 0.0;  ///< front velocity over the steady interval and its uncertainty
   double v_com = 0.0;         ///< the centre's over the same interval
-  double v_early = 0.0;       ///< front velocity over the first early_fraction of the record
+  double v_early = 0.0;       ///< the centre's velocity over the first early_fraction of the record
   double change = 0.0;        ///< relative velocity change across the chosen (or last tried) interval
   std::size_t samples = 0;
   /// "steady", "pinned", "accelerating" (no interval qualified), "not sliding" (none qualified and the

@@ -89,6 +89,11 @@ const char* kColumns[] = {"R",
                           "steps",
                           "seconds"};
 
+/// A dry run has left a trailing film when more than 2 % of its fluid lies outside the drop: 26
+/// particles of a 1289-particle drop, a patch of about 2.5 h^2 at one lattice layer, where a few
+/// particles shed at the release (seen: up to 0.4 %) are not a film. A definition, not fitted.
+constexpr double kFilmFraction = 0.02;
+
 struct FitKey {
   std::string plate;
   double ratio;
@@ -102,6 +107,7 @@ struct FitKey {
 };
 struct FitOut {
   LineFit fit;
+  std::vector<const Row*> rows;  ///< the fitted runs, in the fit's order
   std::string problem;
   std::size_t used = 0, excluded = 0;
   double theta = NAN, u_theta = NAN;
@@ -140,6 +146,9 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
         break;
       case RunStage::interrupted:
         ++sum.interrupted;
+        break;
+      case RunStage::running:
+        ++sum.running;
         break;
       default:
         ++sum.pending;
@@ -187,6 +196,7 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
         ++f.excluded;
         continue;
       }
+      f.rows.push_back(r);
       x.push_back(r->d("Bo_sin"));
       y.push_back(r->d("Ca"));
       u.push_back(r->d("u_Ca_stat"));
@@ -216,6 +226,23 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
       else
         o << ",,,,,,," << '"' << f.problem << '"';
       o << "\n";
+    }
+  });
+
+  io::write_atomically(out / "residuals.csv", [&](std::ostream& o) {
+    o << "plate,ratio,mu,id,Bo_sin,Ca,u_Ca_stat,fit,residual\n" << std::setprecision(8);
+    for (const auto& [k, f] : fits) {
+      if (!f.problem.empty()) continue;
+      for (std::size_t i = 0; i < f.rows.size(); ++i) {
+        const Row* r = f.rows[i];
+        o << k.plate << ',' << k.ratio << ',';
+        if (std::isnan(k.mu))
+          o << "all";
+        else
+          o << k.mu;
+        o << ',' << r->spec->id << ',' << r->d("Bo_sin") << ',' << r->d("Ca") << ',' << r->d("u_Ca_stat") << ','
+          << r->d("Ca") - f.fit.residuals[i] << ',' << f.fit.residuals[i] << "\n";
+      }
     }
   });
 
@@ -275,7 +302,7 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
   const auto regime_label = [](const Regime& g) {
     if (g.re_max < 0.0) return std::string("pinned");
     std::string l = g.shape_at_max;
-    if (g.left_max > 0.02) l += ", trailing film";
+    if (g.left_max > kFilmFraction) l += ", trailing film";
     return l;
   };
   io::write_atomically(out / "regimes.csv", [&](std::ostream& o) {
@@ -287,8 +314,8 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
   });
 
   log << "sweep " << s.name << ": " << sum.done << " of " << sum.total << " runs done, " << sum.failed << " failed, "
-      << sum.interrupted << " interrupted, " << sum.pending << " pending; results in " << (out / "results.csv").string()
-      << "\n";
+      << sum.interrupted << " interrupted, " << sum.running << " running (or killed), " << sum.pending
+      << " pending; results in " << (out / "results.csv").string() << "\n";
   for (const auto& f : sum.failures) log << "  failed: " << f << "\n";
   if (s.report.empty()) return sum;
 
@@ -303,10 +330,14 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
     if (!plotted) log << "warning: the plots failed (see " << (out / "plot.log").string() << ")\n";
   }
   double seconds = 0.0, steps = 0.0;
+  std::string first, last;  // UTC ISO times compare as strings
   for (const auto& row : rows)
     if (row.done()) {
       seconds += row.d("seconds");
       steps += row.d("steps");
+      const std::string a = row.s("started"), b = row.s("finished");
+      if (!a.empty() && (first.empty() || a < first)) first = a;
+      if (!b.empty() && (last.empty() || b > last)) last = b;
     }
   const std::string rel = s.report.stem().string() + "/";
   std::ostringstream m;
@@ -317,8 +348,11 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
     << "Sweep `" << s.file.filename().string() << "`: " << s.description << "\n\n"
     << "**Size and cost:** " << sum.done << " of " << sum.total << " runs done (" << sum.failed << " failed, "
     << sum.interrupted + sum.pending << " not run), " << num(steps, 6) << " steps in " << num(seconds / 60.0, 3)
-    << " min of run time (the sum of the runs' wall times; provenance per run in `runs/ID/run.toml`, version "
-    << io::build_version() << ").\n\n";
+    << " min of run time (the sum of the runs' wall times, across interruptions); the runs started at " << first
+    << " and the last finished at " << last
+    << " (the wall-clock span, gaps between batches included). Provenance per run in `runs/ID/run.toml`; "
+       "measured by "
+    << io::build_version() << ".\n\n";
   if (!s.notes.empty()) m << "## What the runs showed\n\n" << s.notes << "\n\n";
   m << "## How a run is measured\n\n"
        "- **Protocol.** The drop is settled on the level plate (damped steps), then the plate is tilted to α in one "
@@ -373,8 +407,8 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
     else
       m << "not fitted: " << f.problem << " | | | | |\n";
   }
-  m << "\nResiduals per run: `fits.csv` has the parameters, `results.csv` every run's Ca, Bo sin α and why it was "
-       "excluded.\n\n";
+  m << "\nResiduals of every fitted run: `residuals.csv` (Ca, the fit, the residual); `fits.csv` has the parameters, "
+       "`results.csv` every run's Ca, Bo sin α and why it was excluded.\n\n";
 
   m << "## Prewetted against dry plates\n\n";
   if (pairs.empty()) {
@@ -389,13 +423,52 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
         << num(p.dry->d("ratio")) << " | " << pm(p.dry->d("v"), p.dry->d("u_v")) << " | "
         << pm(p.wet->d("v"), p.wet->d("u_v")) << " | " << pm(p.ratio, p.u) << " |\n";
     }
-    m << "\nPrewetted drops slide " << num(lo) << "–" << num(hi)
-      << " times as fast as on the dry plate (the paper: up to about 3). Film thickness: the generator's whole "
-         "lattice layers (`check` prints it); film stability is read from the coverage of the plate at the end "
-         "(`coverage` in results.csv).\n\n";
+    double sw = 0.0, swq = 0.0;
+    std::size_t significant = 0;
+    for (const auto& p : pairs) {
+      if (p.u > 0.0) {
+        sw += 1.0 / (p.u * p.u);
+        swq += p.ratio / (p.u * p.u);
+      }
+      if (std::abs(p.ratio - 1.0) > 2.0 * p.u) ++significant;
+    }
+    m << "\nSpeed ratios " << num(lo) << "–" << num(hi) << " over " << pairs.size() << " pairs";
+    if (sw > 0.0) m << "; weighted mean " << pm(swq / sw, 1.0 / std::sqrt(sw));
+    m << "; " << significant
+      << " of them differ from 1 by more than 2 standard uncertainties (the paper: up to about 3).\n\n";
+  }
+  {
+    // the prewetting film against the trailing films the dry runs left behind
+    double film = NAN, tmin = INFINITY, tmax = 0.0;
+    std::size_t nf = 0;
+    for (const auto& row : rows) {
+      if (!row.done()) continue;
+      if (row.plate() == "prewetted") film = row.d("film");
+      if (row.plate() == "dry" && row.d("left_fraction") > kFilmFraction) {
+        tmin = std::min(tmin, row.d("left_thickness"));
+        tmax = std::max(tmax, row.d("left_thickness"));
+        ++nf;
+      }
+    }
+    if (std::isfinite(film)) {
+      m << "Film thickness: the prewetting film is " << num(film)
+        << " h (whole lattice layers of the film generator). ";
+      if (nf)
+        m << "The trailing films of the " << nf << " dry runs that left one (more than " << num(100 * kFilmFraction)
+          << " % of their fluid) average " << num(tmin) << "–" << num(tmax) << " h over the columns they cover. ";
+      else
+        m << "No dry run left a trailing film to compare with. ";
+      m << "Film stability: `coverage` in results.csv, the fraction of the plate's 0.5 h columns still wet at the "
+           "end.\n\n";
+    }
   }
 
-  m << "## Flow regimes\n\n";
+  m << "## Flow regimes\n\n"
+    << "Per plate and wettability: the largest Re of the runs that moved, the shape class of that run, and "
+       "\"trailing film\" when a dry run there left more than "
+    << num(100 * kFilmFraction)
+    << " % of its fluid behind (26 particles of this drop, a patch of about 2.5 h² at one layer; a few particles "
+       "shed at the release are not a film).\n\n";
   if (plotted) m << "![Maximum Re per wettability](" << rel << "regimes.png)\n\n";
   m << "| plate | s_sf/s_ff | θ (°) | runs | pinned | max Re | regime at max Re | largest trailing-film fraction | run "
        "|\n"

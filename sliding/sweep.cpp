@@ -3,8 +3,10 @@
 #include <toml.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <fstream>
 #include <iomanip>
 #include <map>
@@ -12,6 +14,10 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include "app/backend_factory.hpp"
 #include "core/simulation.hpp"
@@ -49,7 +55,12 @@ std::string value_text(const toml::value& v, const fs::path& file, const std::st
       s << (v.as_boolean() ? "true" : "false");
       break;
     case toml::value_t::string:
-      s << '"' << v.as_string().str << '"';
+      s << '"';
+      for (char c : v.as_string().str) {
+        if (c == '"' || c == '\\') s << '\\';
+        s << c;
+      }
+      s << '"';
       break;
     default:
       bad(file, key, "axis values must be numbers, booleans or strings");
@@ -70,7 +81,7 @@ std::string label_text(const toml::value& v) {
     s << v.as_string().str;
   std::string t = s.str();
   for (char& c : t)
-    if (c == '/' || c == ' ' || c == '"' || c == '=') c = '_';
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '+' && c != '-') c = '_';
   return t;
 }
 
@@ -160,7 +171,9 @@ SweepSpec parse_sweep(const std::string& text, const fs::path& file) {
           "backend: reference or optimized)");
   }
   if (s.name.empty()) bad(file, "sweep.name", "required");
-  if (s.name.find_first_of("/ ") != std::string::npos) bad(file, "sweep.name", "must not contain '/' or spaces");
+  for (char c : s.name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '+' && c != '-' && c != '_')
+      bad(file, "sweep.name", "'" + s.name + "': use letters, digits and . + - _ only (it names a folder)");
   if (s.output.empty()) s.output = fs::path("sweeps") / "results" / s.name;
   if (!root.contains("group") || !root.at("group").is_array() || root.at("group").as_array().empty())
     bad(file, "group", "needs at least one [[group]]");
@@ -191,6 +204,9 @@ SweepSpec parse_sweep(const std::string& text, const fs::path& file) {
       }
     }
     if (name.empty()) bad(file, "group.name", "required");
+    for (char c : name)
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '+' && c != '-' && c != '_')
+        bad(file, "group.name", "'" + name + "': use letters, digits and . + - _ only (it names run folders)");
     if (!names.insert(name).second) bad(file, "group.name", "'" + name + "' appears twice");
     if (base.empty()) bad(file, "group " + name + ": base", "required (a scene file)");
     io::Scene scene;
@@ -300,9 +316,15 @@ RunStatus read_status(const fs::path& out, const RunSpec& r) {
 
 namespace {
 
-/// The drop's body along x after every series_every-th step (track.csv), and the first-lap limit: the
-/// run is complete when the front comes within `gap` of where the drop's rear was when settling
-/// ended, one periodic length on (it would run over its own trailing film).
+/// The first-lap limit of the body's front: where the drop's rear was at the release, one period on,
+/// less the interaction range h and twice the rim (the contact lines lie up to a rim beyond the body's
+/// front and rear): the drop's front contact line then stays at least h short of its rear's start.
+double lap_limit(double rear_at_release, const Geometry& g) {
+  return rear_at_release + g.box.length()[0] - 1.0 - 2.0 * g.rim;
+}
+
+/// The drop's body along x after every series_every-th step (track.csv), and the first lap: the run
+/// is complete when the front reaches lap_limit (it would run over its own trailing film).
 class Tracker final : public Observer {
  public:
   Tracker(fs::path dir, Geometry g, std::uint64_t every, bool restarted)
@@ -321,14 +343,13 @@ class Tracker final : public Observer {
         std::istringstream r(line);
         std::string f[6];
         for (auto& x : f) std::getline(r, x, ',');
-        if (std::stoull(f[0]) > sim.step_index()) break;
+        if (std::stoull(f[0]) > sim.step_index()) break;  // rows after the checkpoint: not this run's
         kept += line + "\n";
         ref_ = std::stod(f[4]);
         front_ = std::stod(f[3]);
         have_ref = true;
+        if (f[2] == "run" && !lap_) set_lap(std::stoull(f[0]), std::stod(f[3]), std::stod(f[5]));
       }
-      std::ifstream lap(dir_ / "lap.txt");
-      if (lap >> front0_ >> rear0_ >> limit_) lap_ = true;
     }
     if (!have_ref) {
       std::vector<double> xs;
@@ -359,16 +380,20 @@ class Tracker final : public Observer {
           << (sim.settling() ? "settle" : "run") << ',' << b.front << ',' << b.com << ',' << b.rear << ',' << b.count
           << '\n';
     file_.flush();
-    if (!sim.settling() && !lap_) {
-      lap_ = true;
-      front0_ = b.front;
-      rear0_ = b.rear;
-      limit_ = b.rear + g_.box.length()[0] - 1.0;  // 1 h: the interaction range
-      io::write_atomically(dir_ / "lap.txt", [&](std::ostream& o) {
-        o << std::setprecision(17) << front0_ << ' ' << rear0_ << ' ' << limit_ << '\n';
-      });
-    }
+    if (!sim.settling() && !lap_) set_lap(sim.step_index(), b.front, b.rear);
     if (lap_ && g_.box.periodic[0] && b.front >= limit_) complete_ = true;
+  }
+  /// The lap starts at the first sample after settling (the release); on a restart it is read back
+  /// from the kept rows of track.csv, so it is the same whatever happened after the checkpoint.
+  /// lap.txt records it.
+  void set_lap(std::uint64_t step, double front, double rear) {
+    lap_ = true;
+    front0_ = front;
+    rear0_ = rear;
+    limit_ = lap_limit(rear, g_);
+    io::write_atomically(dir_ / "lap.txt", [&](std::ostream& o) {
+      o << step << ' ' << std::setprecision(17) << front0_ << ' ' << rear0_ << ' ' << limit_ << '\n';
+    });
   }
   fs::path dir_;
   Geometry g_;
@@ -401,6 +426,15 @@ Geometry geometry_of(const io::Scene& sc) {
   return g;
 }
 
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  std::ostringstream s;
+  s << std::put_time(&tm, "%Y-%m-%dT%H:%M:%SZ");
+  return s.str();
+}
+
 struct Timer {
   std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
   double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
@@ -408,8 +442,9 @@ struct Timer {
 
 /// Measures a finished run and writes result.json and final.csv.
 void measure_run(const fs::path& dir, const io::Scene& sc, const Simulation& sim, const Geometry& geo, double seconds,
-                 std::uint64_t steps_this_process) {
+                 std::uint64_t steps_this_process, const std::string& started, const std::string& finished) {
   std::vector<double> t, front, com, body;
+  double limit = INFINITY;  // from the first row after settling (the release), as the tracker's
   {
     std::ifstream in(dir / "track.csv");
     std::string line;
@@ -419,6 +454,8 @@ void measure_run(const fs::path& dir, const io::Scene& sc, const Simulation& sim
       std::string f[7];
       for (auto& x : f) std::getline(r, x, ',');
       if (f[2] != "run") continue;
+      if (!t.empty() && front.back() >= limit) break;  // the first lap ended at the previous row
+      if (t.empty() && geo.box.periodic[0]) limit = lap_limit(std::stod(f[5]), geo);
       body.push_back(std::stod(f[6]));
       t.push_back(std::stod(f[1]));
       front.push_back(std::stod(f[3]));
@@ -524,6 +561,8 @@ void measure_run(const fs::path& dir, const io::Scene& sc, const Simulation& sim
   j["u_Re"] = gr.Re.u;
   j["seconds"] = seconds;
   j["steps_this_process"] = steps_this_process;
+  j["started"] = started;                  // UTC, when the run first started
+  j["finished"] = finished;                // UTC, when its last step ran
   j["measured_by"] = io::build_version();  // the run itself: run.toml's provenance
   io::write_atomically(dir / "result.json", [&](std::ostream& o) { o << j.dump(1) << "\n"; });
   // the final state for the film pictures: offsets from the body's centre, height above the plate
@@ -544,50 +583,114 @@ void measure_run(const fs::path& dir, const io::Scene& sc, const Simulation& sim
 
 }  // namespace
 
+namespace {
+
+/// An advisory lock on OUTPUT/runs/ID/lock (flock, released by the kernel when the process ends, also
+/// on SIGKILL): two processes never work in one run folder, whatever starts them.
+class RunLock {
+ public:
+  explicit RunLock(const fs::path& file) {
+    fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw std::runtime_error("cannot open the run lock " + file.string());
+    held_ = ::flock(fd_, LOCK_EX | LOCK_NB) == 0;
+  }
+  ~RunLock() {
+    if (fd_ >= 0) ::close(fd_);  // releases the lock
+  }
+  RunLock(const RunLock&) = delete;
+  RunLock& operator=(const RunLock&) = delete;
+  bool held() const { return held_; }
+
+ private:
+  int fd_ = -1;
+  bool held_ = false;
+};
+
+std::string host_pid() {
+  char host[256] = "?";
+  ::gethostname(host, sizeof host - 1);
+  return std::string(host) + ":" + std::to_string(::getpid());
+}
+
+/// Wall time spent on a run by earlier processes (OUTPUT/runs/ID/cost: seconds, accumulated at every
+/// interruption), so that a resumed run reports its whole cost.
+double earlier_cost(const fs::path& dir) {
+  std::ifstream in(dir / "cost");
+  double s = 0.0;
+  return in >> s ? s : 0.0;
+}
+void add_cost(const fs::path& dir, double seconds) {
+  const double total = earlier_cost(dir) + seconds;
+  io::write_atomically(dir / "cost", [&](std::ostream& o) { o << std::setprecision(17) << total << "\n"; });
+}
+
+void check_spec(const fs::path& dir, const RunSpec& r) {
+  const std::string spec = spec_text(r);
+  if (!fs::exists(dir / "spec.txt")) {
+    io::write_atomically(dir / "spec.txt", [&](std::ostream& f) { f << spec; });
+    return;
+  }
+  std::ifstream in(dir / "spec.txt");
+  std::ostringstream old;
+  old << in.rdbuf();
+  if (old.str() != spec)
+    throw std::invalid_argument("run " + r.id + " in " + dir.string() +
+                                " was started with other settings than the sweep file now gives; use another "
+                                "output folder or remove that run\n  before:\n" +
+                                old.str() + "  now:\n" + spec);
+}
+
+}  // namespace
+
 RunStage run_one(const SweepSpec& /*s*/, const RunSpec& r, const fs::path& out, const RunOptions& o) {
   const fs::path dir = run_dir(out, r);
-  const RunStatus st = read_status(out, r);
   auto say = [&](const std::string& m) {
     if (o.log) o.log(r.id + ": " + m);
   };
+  if (read_status(out, r).state == RunStage::done && !o.remeasure) return RunStage::done;
+  fs::create_directories(dir);
+  const RunLock lock(dir / "lock");
+  if (!lock.held()) {
+    say("running in another process (" + read_status(out, r).message + "); skipped");
+    return RunStage::running;
+  }
+  const RunStatus st = read_status(out, r);  // again, under the lock
+  check_spec(dir, r);
   if (st.state == RunStage::done && !o.remeasure) return RunStage::done;
-  if (st.state == RunStage::done) {
-    json old;
-    {
-      std::ifstream in(dir / "result.json");
-      old = json::parse(in);
+  if (st.state == RunStage::done) {  // measure again from the final checkpoint; no step is run
+    try {
+      json old;
+      {
+        std::ifstream in(dir / "result.json");
+        old = json::parse(in);
+      }
+      io::Scene scene = io::load_scene(r.base, r.overrides);
+      ParticleSet particles = io::build_particles(scene);
+      const Geometry geo = geometry_of(scene);
+      Simulation sim(scene.run, std::move(particles), make_backend(o.backend, 1));
+      auto c = io::read_checkpoint(dir / "checkpoint.pfc");
+      sim.restore(std::move(c.state), std::move(c.list_anchor));
+      measure_run(dir, scene, sim, geo, old.at("seconds").get<double>(),
+                  old.at("steps_this_process").get<std::uint64_t>(), old.value("started", std::string()),
+                  old.value("finished", std::string()));
+      say("measured again from its final checkpoint (step " + std::to_string(sim.step_index()) + ")");
+      return RunStage::done;
+    } catch (const std::exception& e) {
+      write_status(dir, RunStage::failed, std::string("measuring again failed: ") + e.what());
+      say(std::string("measuring again failed: ") + e.what());
+      return RunStage::failed;
     }
-    io::Scene scene = io::load_scene(r.base, r.overrides);
-    ParticleSet particles = io::build_particles(scene);
-    const Geometry geo = geometry_of(scene);
-    Simulation sim(scene.run, std::move(particles), make_backend(o.backend, 1));
-    auto c = io::read_checkpoint(dir / "checkpoint.pfc");
-    sim.restore(std::move(c.state), std::move(c.list_anchor));
-    measure_run(dir, scene, sim, geo, old.at("seconds").get<double>(),
-                old.at("steps_this_process").get<std::uint64_t>());
-    say("measured again from its final checkpoint (step " + std::to_string(sim.step_index()) + ")");
-    return RunStage::done;
   }
   if (st.state == RunStage::failed && !o.retry_failed) {
     say("failed before (" + st.message + "); not retried (--retry-failed)");
     return RunStage::failed;
   }
-  if (st.state == RunStage::failed) fs::remove_all(dir);  // a retry starts from scratch
-  fs::create_directories(dir);
-  const std::string spec = spec_text(r);
-  if (fs::exists(dir / "spec.txt")) {
-    std::ifstream in(dir / "spec.txt");
-    std::ostringstream old;
-    old << in.rdbuf();
-    if (old.str() != spec)
-      throw std::invalid_argument("run " + r.id + " in " + dir.string() +
-                                  " was started with other settings than the sweep file now gives; use another "
-                                  "output folder or remove that run\n  before:\n" +
-                                  old.str() + "  now:\n" + spec);
-  } else {
-    io::write_atomically(dir / "spec.txt", [&](std::ostream& f) { f << spec; });
+  if (st.state == RunStage::failed) {  // a retry starts from scratch (the lock and the spec stay)
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.path().filename() != "lock" && e.path().filename() != "spec.txt") fs::remove_all(e.path());
   }
   Timer timer;
+  const std::string started = utc_now();
   try {
     io::Scene scene = io::load_scene(r.base, r.overrides);
     ParticleSet particles = io::build_particles(scene);
@@ -601,6 +704,7 @@ RunStage run_one(const SweepSpec& /*s*/, const RunSpec& r, const fs::path& out, 
     prov.scene_file = r.base.string();
     prov.seed = scene.run.seed;
     prov.command = o.command + " (run " + r.id + ")";
+    prov.started = started;
     Simulation sim(scene.run, std::move(particles), std::move(engine), [&](const std::string& m) { say(m); });
     const fs::path cp = dir / "checkpoint.pfc";
     const bool restarted = fs::exists(cp);
@@ -610,16 +714,27 @@ RunStage run_one(const SweepSpec& /*s*/, const RunSpec& r, const fs::path& out, 
       say("resumed from its checkpoint at step " + std::to_string(sim.step_index()));
     }
     const std::uint64_t step0 = sim.step_index();
-    write_status(dir, RunStage::running, "");
+    if (!fs::exists(dir / "started"))
+      io::write_atomically(dir / "started", [&](std::ostream& f) { f << started << "\n"; });
+    write_status(dir, RunStage::running, "by " + host_pid() + " since " + started);
     io::RunOutput output(dir, scene, prov, restarted);
     Tracker tracker(dir, geo, std::max<std::uint64_t>(1, scene.output.series_every), restarted);
     const auto outcome = sim.run({&output, &tracker}, o.stop);
     if (outcome == Simulation::Outcome::interrupted) {
+      add_cost(dir, timer.seconds());
       write_status(dir, RunStage::interrupted, "at step " + std::to_string(sim.step_index()));
       say("interrupted at step " + std::to_string(sim.step_index()) + "; checkpoint " + cp.string());
       return RunStage::interrupted;
     }
-    measure_run(dir, scene, sim, geo, timer.seconds(), sim.step_index() - step0);
+    const std::string first_start = fs::exists(dir / "started") ? [&] {
+      std::ifstream in(dir / "started");
+      std::string t;
+      in >> t;
+      return t;
+    }()
+                                                                 : started;
+    measure_run(dir, scene, sim, geo, earlier_cost(dir) + timer.seconds(), sim.step_index() - step0, first_start,
+                utc_now());
     write_status(dir, RunStage::done, "");
     std::ifstream in(dir / "result.json");
     const json j = json::parse(in);
@@ -630,23 +745,27 @@ RunStage run_one(const SweepSpec& /*s*/, const RunSpec& r, const fs::path& out, 
     say(m.str());
     return RunStage::done;
   } catch (const std::exception& e) {
+    add_cost(dir, timer.seconds());
     write_status(dir, RunStage::failed, e.what());
     say(std::string("failed: ") + e.what());
     return RunStage::failed;
   }
 }
 
-std::string manifest(const SweepSpec& s, const fs::path& out, const fs::path& program, int threads) {
-  const auto q = [](const fs::path& p) {
-    std::string t = fs::absolute(p).lexically_normal().string(), r = "'";
+std::string manifest(const SweepSpec& s, const fs::path& out, const fs::path& program, int threads, bool retry_failed) {
+  const auto q = [](const std::string& t) {
+    std::string r = "'";
     for (char c : t) r += c == '\'' ? std::string("'\\''") : std::string(1, c);
     return r + "'";
   };
+  const auto qp = [&](const fs::path& p) { return q(fs::absolute(p).lexically_normal().string()); };
   std::ostringstream m;
   for (const auto& r : s.runs) {
-    if (read_status(out, r).state == RunStage::done) continue;
-    m << q(program) << " sweep " << q(s.file) << " --run " << r.id << " --output " << q(out);
+    const RunStage st = read_status(out, r).state;
+    if (st == RunStage::done || (st == RunStage::failed && !retry_failed)) continue;
+    m << qp(program) << " sweep " << qp(s.file) << " --run " << q(r.id) << " --output " << qp(out);
     if (threads > 0) m << " --threads " << threads;
+    if (st == RunStage::failed) m << " --retry-failed";
     m << "\n";
   }
   return m.str();

@@ -73,7 +73,9 @@ struct RunOptions {
 };
 
 /// Runs one run unless it is done (returns done without running) or failed (returns failed, unless
-/// retry_failed). Resumes from OUTPUT/runs/ID/checkpoint.pfc when present. When the run ends it is
+/// retry_failed), or another process holds its lock (returns running: OUTPUT/runs/ID/lock, flock).
+/// Resumes from OUTPUT/runs/ID/checkpoint.pfc when present; the run's cost accumulates across
+/// processes (OUTPUT/runs/ID/cost). When the run ends it is
 /// measured (sliding/measure.hpp): OUTPUT/runs/ID/result.json, final.csv, and status "done".
 /// A run whose folder holds other overrides than the spec's is refused (the sweep file changed).
 /// With remeasure, a done run is measured again from its final checkpoint (the analysis changed; no
@@ -81,12 +83,13 @@ struct RunOptions {
 RunStage run_one(const SweepSpec& s, const RunSpec& r, const std::filesystem::path& out, const RunOptions& o);
 
 /// The manifest: one shell command per run that is not done, each `PROGRAM sweep FILE --run ID
-/// --output OUT` with absolute paths (a shared file system is assumed across hosts).
+/// --output OUT` with absolute, quoted paths (a shared file system is assumed across hosts). Failed
+/// runs are listed only with retry_failed (their lines then carry --retry-failed).
 std::string manifest(const SweepSpec& s, const std::filesystem::path& out, const std::filesystem::path& program,
-                     int threads);
+                     int threads, bool retry_failed = false);
 
 struct SweepSummary {
-  std::size_t total = 0, done = 0, failed = 0, pending = 0, interrupted = 0;
+  std::size_t total = 0, done = 0, failed = 0, pending = 0, interrupted = 0, running = 0;
   std::vector<std::string> failures;  ///< "ID: message"
 };
 /// Collects every run's result into OUTPUT/results.csv and OUTPUT/fits.csv (the Podgorski fit per

@@ -6,6 +6,10 @@
 #define BOOST_TEST_MODULE sliding
 #include <boost/test/unit_test.hpp>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <atomic>
 #include <cmath>
 #include <filesystem>
@@ -231,10 +235,20 @@ BOOST_AUTO_TEST_CASE(dimensionless_groups_by_hand) {
   BOOST_TEST(g.Bo.value == 38.0 * 8e-4 * std::pow(33.5, 2.0 / 3.0) / 0.25, boost::test_tools::tolerance(1e-14));
   BOOST_TEST(g.Bo_sin.value == 0.5 * g.Bo.value, boost::test_tools::tolerance(1e-12));
   BOOST_TEST(g.Re.value == 38.0 * 0.03 * std::cbrt(33.5) / 0.3, boost::test_tools::tolerance(1e-14));
+  BOOST_TEST(g.Ca_stat.u == g.Ca.u, boost::test_tools::tolerance(1e-12));
   const Groups h = groups(0.3, {0.03, 0.0}, {0.25, 0.025}, 38.0, 8e-4, {33.5, 0.0}, 30.0);
   BOOST_TEST(h.Ca.u == 0.1 * h.Ca.value, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(h.Ca_stat.u == 0.0);  // sigma's part is not statistical
   BOOST_TEST(h.Bo.u == 0.1 * h.Bo.value, boost::test_tools::tolerance(1e-12));
   BOOST_TEST(h.Re.u == 0.0);
+  // V's uncertainty at fixed mass rho V: Bo ~ V^(-1/3), Re ~ V^(-2/3); checked by finite differences
+  const double eps = 1e-6;
+  const Groups lo = groups(0.3, {0.03, 0.0}, {0.25, 0.0}, 38.0 / (1 - eps), 8e-4, {33.5 * (1 - eps), 0.0}, 30.0);
+  const Groups hi = groups(0.3, {0.03, 0.0}, {0.25, 0.0}, 38.0 / (1 + eps), 8e-4, {33.5 * (1 + eps), 0.0}, 30.0);
+  const Groups k = groups(0.3, {0.03, 0.0}, {0.25, 0.0}, 38.0, 8e-4, {33.5, 0.1 * 33.5}, 30.0);
+  BOOST_TEST(k.Bo.u == std::abs(hi.Bo.value - lo.Bo.value) / (2 * eps) * 0.1, boost::test_tools::tolerance(1e-6));
+  BOOST_TEST(k.Re.u == std::abs(hi.Re.value - lo.Re.value) / (2 * eps) * 0.1, boost::test_tools::tolerance(1e-6));
+  BOOST_TEST(k.Bo.u == k.Bo.value * 0.1 / 3.0, boost::test_tools::tolerance(1e-9));
   BOOST_CHECK_THROW(groups(0.0, {0.03, 0.0}, {0.25, 0.0}, 38.0, 8e-4, {33.5, 0.0}, 30.0), std::invalid_argument);
 }
 
@@ -255,6 +269,12 @@ BOOST_AUTO_TEST_CASE(weighted_line_fit) {
   BOOST_TEST(g.r2 < 0.99);
   BOOST_TEST(g.u_slope == f.u_slope * std::sqrt(g.chi2_dof), boost::test_tools::tolerance(1e-9));
   BOOST_TEST(std::abs(g.residuals[1]) > 0.005);
+  // the weights matter: an outlier with a large error moves the fit little, with a small one a lot
+  std::vector<double> y3 = y, u3 = u;
+  y3[4] += 0.02;
+  u3[4] = 1.0;
+  BOOST_TEST(fit_line(x, y3, u3).slope == 0.05, boost::test_tools::tolerance(1e-5));
+  BOOST_TEST(std::abs(fit_line(x, y3, u).slope - 0.05) > 0.01);
   BOOST_CHECK_THROW(fit_line({1, 2}, {1, 2}, {1, 1}), std::invalid_argument);
   BOOST_CHECK_THROW(fit_line(x, y, {1, 1, 0, 1, 1}), std::invalid_argument);
 }
@@ -264,6 +284,11 @@ BOOST_AUTO_TEST_CASE(calibration_tables_forward) {
   BOOST_TEST(s.sigma == 0.254992870024, boost::test_tools::tolerance(1e-9));
   BOOST_TEST(s.u > 0.04 * s.sigma);  // the slab-against-drops systematic
   BOOST_CHECK_THROW(io::sigma_for_sff(io::sigma_calibration(), 0.3), std::invalid_argument);
+  // between nodes: sigma linear; u_stat combined as independent, u_sys interpolated (common)
+  const auto c = io::parse_sigma_calibration("s_ff,sigma,u_stat,u_sys\n0.1,0.2,0.003,0.01\n0.2,0.4,0.004,0.03\n", "t");
+  const auto mid = io::sigma_for_sff(c, 0.15);
+  BOOST_TEST(mid.sigma == 0.3, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(mid.u == std::hypot(std::hypot(0.0015, 0.002), 0.02), boost::test_tools::tolerance(1e-12));
   const auto a = io::angle_for_ratio(io::angle_calibration(), 0.5);
   BOOST_TEST(a.theta == 84.0980531207, boost::test_tools::tolerance(1e-9));
   const auto m = io::angle_for_ratio(io::angle_calibration(), 0.575);  // half way: the mean angle
@@ -343,6 +368,8 @@ BOOST_AUTO_TEST_CASE(sweep_expansion_ids_and_overrides) {
   BOOST_TEST(refuses("[sweep]\nname = \"x\"\n[[group]]\nname = \"a\"\nbase = \"missing.toml\"\n", "missing.toml"));
   BOOST_TEST(refuses("[sweep]\nname = \"x\"\n" + g + "set = [\"physics.viscosity=-1\"]\n", "viscosity"));
   BOOST_TEST(refuses("[sweep\n", "not a valid TOML"));
+  BOOST_TEST(refuses("[sweep]\nname = \"x\"\n[[group]]\nname = \"a b\"\nbase = \"tiny.toml\"\n", "letters, digits"));
+  BOOST_TEST(refuses("[sweep]\nname = \"x;y\"\n" + g, "letters, digits"));
 }
 
 BOOST_AUTO_TEST_CASE(runs_are_done_once_and_interruptions_resume_to_the_same_result) {
@@ -366,6 +393,13 @@ BOOST_AUTO_TEST_CASE(runs_are_done_once_and_interruptions_resume_to_the_same_res
   BOOST_TEST((read_status(t.out, r).state == RunStage::interrupted));
   BOOST_TEST(fs::exists(t.out / "runs" / r.id / "checkpoint.pfc"));
   stop.store(false);
+  // as if the process had then run on and been killed without a checkpoint: rows and a lap past the
+  // checkpoint's step, which the resume must drop
+  {
+    std::ofstream tr(t.out / "runs" / r.id / "track.csv", std::ios::app);
+    for (int k = 44; k <= 80; k += 4) tr << k << ",9.9,run,99.0,99.0,99.0,7\n";
+    std::ofstream(t.out / "runs" / r.id / "lap.txt") << "60 99.0 98.0 97.0\n";
+  }
   std::string resumed;
   o.log = [&](const std::string& m) { resumed += m + "\n"; };
   BOOST_TEST((run_one(t.spec, r, t.out, o) == RunStage::done));
@@ -373,6 +407,12 @@ BOOST_AUTO_TEST_CASE(runs_are_done_once_and_interruptions_resume_to_the_same_res
   const auto res = t.result(r);
   for (const char* k : {"v", "u_v", "v_com", "aspect", "Ca", "Re", "left_volume", "steps"})
     BOOST_TEST(res[k].dump() == ref[k].dump(), k);
+  const auto slurp = [](const fs::path& f) {
+    std::ifstream in(f);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  BOOST_TEST(slurp(t.out / "runs" / r.id / "track.csv") == slurp(ref_out / "runs" / r.id / "track.csv"));
+  BOOST_TEST(slurp(t.out / "runs" / r.id / "lap.txt") == slurp(ref_out / "runs" / r.id / "lap.txt"));
   // done is never redone: the result file is left as it is
   const auto stamp = fs::last_write_time(t.out / "runs" / r.id / "result.json");
   std::string again;
@@ -411,11 +451,31 @@ BOOST_AUTO_TEST_CASE(a_failed_run_is_kept_reported_and_retried_on_request) {
   const SweepSummary s = collect(t.spec, t.out, "test", "", clog);
   BOOST_TEST(s.failed == 1u);
   BOOST_TEST(s.failures.front().find(r.id) == 0u);
-  // the manifest lists it (it is not done), with absolute paths and the run id
-  const std::string m = manifest(t.spec, t.out, "/usr/bin/pfsph", 2);
+  // the manifest leaves it out (its line would only fail again), unless asked to retry: then with
+  // absolute, quoted paths, the run id and --retry-failed
+  BOOST_TEST(manifest(t.spec, t.out, "/usr/bin/pfsph", 2).empty());
+  const std::string m = manifest(t.spec, t.out, "/usr/bin/pfsph", 2, true);
   BOOST_TEST(m.find("'/usr/bin/pfsph' sweep '" + fs::absolute(t.dir / "sweep.toml").lexically_normal().string() +
-                    "' --run " + r.id) == 0u);
-  BOOST_TEST(m.find("--threads 2") != std::string::npos);
+                    "' --run '" + r.id + "'") == 0u,
+             m);
+  BOOST_TEST(m.find("--threads 2 --retry-failed\n") != std::string::npos, m);
+}
+
+BOOST_AUTO_TEST_CASE(a_run_locked_by_another_process_is_skipped) {
+  TinySweep t("locked", "alpha = [45.0]");
+  const RunSpec& r = t.spec.runs.front();
+  fs::create_directories(t.out / "runs" / r.id);
+  const int fd = ::open((t.out / "runs" / r.id / "lock").c_str(), O_RDWR | O_CREAT, 0644);
+  BOOST_TEST_REQUIRE(fd >= 0);
+  BOOST_TEST_REQUIRE(::flock(fd, LOCK_EX | LOCK_NB) == 0);
+  std::string log;
+  RunOptions o = t.options();
+  o.log = [&](const std::string& m) { log += m; };
+  BOOST_TEST((run_one(t.spec, r, t.out, o) == RunStage::running));
+  BOOST_TEST(log.find("running in another process") != std::string::npos, log);
+  BOOST_TEST(!fs::exists(t.out / "runs" / r.id / "track.csv"));  // nothing was touched
+  ::close(fd);                                                   // the other process ends
+  BOOST_TEST((run_one(t.spec, r, t.out, o) == RunStage::done));
 }
 
 BOOST_AUTO_TEST_CASE(a_changed_sweep_file_does_not_reuse_old_runs) {
@@ -458,7 +518,7 @@ BOOST_AUTO_TEST_CASE(collect_fits_ratios_and_regimes_from_results) {
                         {"u_Ca", 1e-4},
                         {"u_Ca_stat", 1e-4},
                         {"sigma", 0.25},
-                        {"u_sigma", 0.0},
+                        {"u_sigma", 0.025},
                         {"Bo_sin", bs},
                         {"Re", ca * 100},
                         {"u_Re", 0.01},
@@ -485,6 +545,9 @@ BOOST_AUTO_TEST_CASE(collect_fits_ratios_and_regimes_from_results) {
       for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
       BOOST_TEST(std::stod(f[7]) == 0.05, boost::test_tools::tolerance(1e-6));  // gamma
       BOOST_TEST(std::stod(f[9]) == 0.01, boost::test_tools::tolerance(1e-5));  // delta theta
+      // its uncertainty holds sigma's 10 % (Delta_theta scales with 1/sigma): at least 0.001; gamma's does not
+      BOOST_TEST(std::stod(f[10]) >= 0.001 * (1 - 1e-9));
+      BOOST_TEST(std::stod(f[8]) < 1e-3);
       BOOST_TEST(std::stod(f[13]) == 0.2, boost::test_tools::tolerance(1e-5));  // threshold
       found = true;
     }
@@ -506,5 +569,6 @@ BOOST_AUTO_TEST_CASE(collect_fits_ratios_and_regimes_from_results) {
   std::ifstream rep(s.report);
   std::string text((std::istreambuf_iterator<char>(rep)), std::istreambuf_iterator<char>());
   BOOST_TEST(text.find("| dry | 0.5 |") != std::string::npos);
-  BOOST_TEST(text.find("2 ± ") != std::string::npos);
+  BOOST_TEST(text.find("| 2 ± ") != std::string::npos);  // the prewetted/dry ratio column
+  BOOST_TEST(fs::exists(t.out / "residuals.csv"));
 }
