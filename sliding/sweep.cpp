@@ -180,16 +180,17 @@ SweepSpec parse_sweep(const std::string& text, const fs::path& file) {
   std::set<std::string> ids, names;
   for (const auto& gv : root.at("group").as_array()) {
     if (!gv.is_table()) bad(file, "group", "each [[group]] must be a table");
-    std::string name;
+    std::string name, base_name;
     fs::path base;
     std::vector<std::string> set;
     std::vector<std::pair<std::string, std::vector<toml::value>>> axes;
     for (const auto& [k, v] : gv.as_table()) {
       if (k == "name" && v.is_string())
         name = v.as_string().str;
-      else if (k == "base" && v.is_string())
-        base = dir / v.as_string().str;
-      else if (k == "set" && v.is_array()) {
+      else if (k == "base" && v.is_string()) {
+        base_name = v.as_string().str;
+        base = dir / base_name;
+      } else if (k == "set" && v.is_array()) {
         for (const auto& e : v.as_array()) {
           if (!e.is_string()) bad(file, "group.set", "expects strings \"key=value\"");
           set.push_back(e.as_string().str);
@@ -225,6 +226,7 @@ SweepSpec parse_sweep(const std::string& text, const fs::path& file) {
       RunSpec r;
       r.group = name;
       r.base = base;
+      r.base_name = base_name;
       r.overrides = set;
       r.id = name;
       for (std::size_t a = 0; a < axes.size(); ++a) {
@@ -294,7 +296,9 @@ void write_status(const fs::path& dir, RunStage st, const std::string& msg) {
 }
 
 std::string spec_text(const RunSpec& r) {
-  std::string t = "base: " + r.base.lexically_normal().string() + "\n";
+  // the base as the sweep file names it: the same whether the sweep file was given by a relative or an
+  // absolute path (the manifest's are absolute)
+  std::string t = "base: " + r.base_name + "\n";
   for (const auto& o : r.overrides) t += "set: " + o + "\n";
   return t;
 }

@@ -29,9 +29,10 @@
 namespace pfsph::sliding {
 
 struct RunSpec {
-  std::string id;     ///< folder name under OUTPUT/runs: group and axis values ("dry-R2-a45-mu0.3-w0.5")
-  std::string group;  ///< group name
-  std::filesystem::path base;
+  std::string id;              ///< folder name under OUTPUT/runs: group and axis values ("dry-R2-a45-mu0.3-w0.5")
+  std::string group;           ///< group name
+  std::filesystem::path base;  ///< the base scene (the sweep file's directory / base_name)
+  std::string base_name;       ///< as the sweep file writes it (relative to the sweep file)
   std::vector<std::string> overrides;                       ///< --set strings, in order
   std::vector<std::pair<std::string, std::string>> labels;  ///< axis key -> value text
 };
