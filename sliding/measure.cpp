@@ -161,9 +161,9 @@ SteadyFit fit_steady(const std::vector<double>& t, const std::vector<double>& fr
     const std::size_t k = static_cast<std::size_t>(g) * n / 20;
     if (n - k < min_len) break;
     const std::size_t m = n - k;
-    const Quadratic q = quadratic_fit(t.data() + k, front.data() + k, m);
+    const Quadratic q = quadratic_fit(t.data() + k, com.data() + k, m);
     const double T = t[n - 1] - t[k];
-    const double vmean = line_fit(t.data() + k, front.data() + k, m).second;
+    const double vmean = line_fit(t.data() + k, com.data() + k, m).second;
     const double dv = std::abs(2.0 * q.c * T), u_dv = 2.0 * q.u_c * T;
     f.change = vmean != 0.0 ? dv / std::abs(vmean) : INFINITY;
     if (dv + 2.0 * u_dv <= o.tolerance * std::abs(vmean) && vmean > 0.0) {

@@ -43,7 +43,9 @@ double periodic_mean(const std::vector<double>& x, double lo, double L, bool per
 /// The steady interval of a front series x(t) and the velocity fitted over it.
 ///
 /// Definition: for candidate starts t_k on a grid of 1/20 of the record, a quadratic
-/// x = a + b s + c s^2 (s = t - t_k) is fitted over [t_k, t_end]; the interval is steady when the
+/// x = a + b s + c s^2 (s = t - t_k) is fitted to the body's centre over [t_k, t_end] (a mean over the
+/// body's particles: the front is one particle's position, noisy at the lattice scale, and would hide
+/// any acceleration of a slow drop in its noise); the interval is steady when the
 /// velocity change it implies across the interval, |2 c (t_end - t_k)|, plus twice that change's fit
 /// uncertainty, is below `tolerance` of the mean velocity there (steadiness must be shown: a noisy
 /// front does not pass for lack of evidence). The earliest such t_k (the longest

@@ -348,11 +348,11 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
     << "Sweep `" << s.file.filename().string() << "`: " << s.description << "\n\n"
     << "**Size and cost:** " << sum.done << " of " << sum.total << " runs done (" << sum.failed << " failed, "
     << sum.interrupted + sum.pending << " not run), " << num(steps, 6) << " steps in " << num(seconds / 60.0, 3)
-    << " min of run time (the sum of the runs' wall times, across interruptions); the runs started at " << first
-    << " and the last finished at " << last
-    << " (the wall-clock span, gaps between batches included). Provenance per run in `runs/ID/run.toml`; "
-       "measured by "
-    << io::build_version() << ".\n\n";
+    << " min of run time (the sum of the runs' wall times, across interruptions)";
+  if (!first.empty() && !last.empty())
+    m << "; the runs started at " << first << " and the last finished at " << last
+      << " (the wall-clock span, gaps between batches included)";
+  m << ". Provenance per run in `runs/ID/run.toml`; measured by " << io::build_version() << ".\n\n";
   if (!s.notes.empty()) m << "## What the runs showed\n\n" << s.notes << "\n\n";
   m << "## How a run is measured\n\n"
        "- **Protocol.** The drop is settled on the level plate (damped steps), then the plate is tilted to α in one "
@@ -364,10 +364,11 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
        "- **Drop body and front.** The body is the fluid higher than 0.5 h above the plate (above the film on a "
        "prewetted plate), taken by minimum image about its own centre; the front is its largest downhill "
        "coordinate, sampled every `output.series_every` steps (`runs/ID/track.csv`).\n"
-       "- **Steady interval.** For starts on a grid of 1/20 of the record, a quadratic is fitted to the front from "
-       "there to the end; the first start from which the velocity change across the interval is below 10 % of the "
-       "velocity (plus twice its fit error), with at least a quarter of the record left, begins the steady "
-       "interval. The velocity is a straight-line fit over it; its uncertainty combines the spread of four block "
+       "- **Steady interval.** For starts on a grid of 1/20 of the record, a quadratic is fitted to the body's "
+       "centre from there to the end (the front is one particle and noisy at the lattice scale); the first start "
+       "from which the velocity change across the interval, plus twice its fit error, is below 10 % of the "
+       "velocity, with at least a quarter of the record left, begins the steady interval. The velocity is a "
+       "straight-line fit of the front over it (the paper's Δx/Δt); its uncertainty combines the spread of four block "
        "slopes with half the front-centre velocity difference (a shape still changing). A drop whose centre moved "
        "less than 0.05 h over the second half of the record is **pinned**; one without a steady interval is "
        "**accelerating**, or **not sliding** when its velocity there is not downhill; one whose body still "
