@@ -81,6 +81,19 @@ std::pair<double, double> line_fit(const double* x, const double* y, std::size_t
 
 namespace {
 
+/// Standard error of the slope of a straight-line fit (residual variance over sum (x - mean)^2).
+double slope_error(const double* x, const double* y, std::size_t n) {
+  const auto [a, b] = line_fit(x, y, n);
+  double mx = 0.0, rss = 0.0, sxx = 0.0;
+  for (std::size_t i = 0; i < n; ++i) mx += x[i] / static_cast<double>(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = y[i] - (a + b * x[i]);
+    rss += r * r;
+    sxx += (x[i] - mx) * (x[i] - mx);
+  }
+  return n > 2 ? std::sqrt(rss / static_cast<double>(n - 2) / sxx) : 0.0;
+}
+
 struct Quadratic {
   double b = 0.0, c = 0.0, u_c = 0.0;  ///< x = a + b s + c s^2; u_c from the residual variance
 };
@@ -166,7 +179,10 @@ SteadyFit fit_steady(const std::vector<double>& t, const std::vector<double>& fr
     const double vmean = line_fit(t.data() + k, com.data() + k, m).second;
     const double dv = std::abs(2.0 * q.c * T), u_dv = 2.0 * q.u_c * T;
     f.change = vmean != 0.0 ? dv / std::abs(vmean) : INFINITY;
-    if (dv + 2.0 * u_dv <= o.tolerance * std::abs(vmean) && vmean > 0.0) {
+    // and the shape steady too: the front keeps pace with the centre (a released drop first leans)
+    const double vf = line_fit(t.data() + k, front.data() + k, m).second;
+    const double lean = std::abs(vf - vmean) + 2.0 * slope_error(t.data() + k, front.data() + k, m);
+    if (dv + 2.0 * u_dv <= o.tolerance * std::abs(vmean) && lean <= o.tolerance * std::abs(vmean) && vmean > 0.0) {
       chosen = k;
       break;
     }

@@ -47,8 +47,10 @@ double periodic_mean(const std::vector<double>& x, double lo, double L, bool per
 /// body's particles: the front is one particle's position, noisy at the lattice scale, and would hide
 /// any acceleration of a slow drop in its noise); the interval is steady when the
 /// velocity change it implies across the interval, |2 c (t_end - t_k)|, plus twice that change's fit
-/// uncertainty, is below `tolerance` of the mean velocity there (steadiness must be shown: a noisy
-/// front does not pass for lack of evidence). The earliest such t_k (the longest
+/// uncertainty, is below `tolerance` of the mean velocity there, and the front keeps pace with the
+/// centre (their velocities differ, plus twice the front's slope error, by less than `tolerance` of
+/// it: the drop's shape is steady too). Steadiness must be shown: noise does not pass for lack of
+/// evidence. The earliest such t_k (the longest
 /// steady interval, at least `min_fraction` of the record) is taken. The velocity is the slope of a
 /// straight line fitted over it; its uncertainty is the spread of the slopes of 4 blocks of the
 /// interval (standard error of their mean), combined with half the difference between the front's

@@ -125,6 +125,26 @@ BOOST_AUTO_TEST_CASE(steady_interval_of_a_relaxing_drop) {
   BOOST_TEST(std::abs(f.v_com - 0.02) < 2e-3);
 }
 
+BOOST_AUTO_TEST_CASE(the_steady_interval_waits_for_the_shape) {
+  // the centre is steady at once, but the front runs ahead while the drop leans (time constant 30):
+  // the interval starts only when the front keeps pace with the centre to 10 %
+  std::vector<double> t, x, c;
+  for (double s = 0.0; s <= 300.0; s += 0.4) {
+    t.push_back(s);
+    c.push_back(0.02 * s);
+    x.push_back(c.back() + 2.0 + 3.0 * (1.0 - std::exp(-s / 30.0)));
+  }
+  const SteadyFit f = fit_steady(t, x, c);
+  BOOST_TEST(f.steady);
+  BOOST_TEST(f.t_start > 0.0);  // over the whole record the front's slope is 0.02 + ~0.005: too fast
+  // the definition's promise: the front's velocity over the interval within 10 % of the centre's
+  BOOST_TEST(std::abs(f.v - 0.02) <= 0.1 * 0.02);
+  // without the lean the whole record is steady
+  std::vector<double> x0;
+  for (double v : c) x0.push_back(v + 2.0);
+  BOOST_TEST(fit_steady(t, x0, c).t_start == 0.0);
+}
+
 BOOST_AUTO_TEST_CASE(a_drop_that_keeps_accelerating_has_no_steady_interval) {
   std::vector<double> t, x, c;
   for (double s = 0.0; s <= 200.0; s += 0.4) {
