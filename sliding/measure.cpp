@@ -169,7 +169,7 @@ SteadyFit fit_steady(const std::vector<double>& t, const std::vector<double>& fr
   }
   const std::size_t min_len =
       std::max(o.min_samples, static_cast<std::size_t>(std::ceil(o.min_fraction * static_cast<double>(n))));
-  std::size_t chosen = n;  // none
+  std::size_t chosen = n;  // none yet
   for (int g = 0; g < 20; ++g) {
     const std::size_t k = static_cast<std::size_t>(g) * n / 20;
     if (n - k < min_len) break;
@@ -187,15 +187,10 @@ SteadyFit fit_steady(const std::vector<double>& t, const std::vector<double>& fr
       break;
     }
   }
-  if (chosen == n) {
-    const std::size_t k = n - min_len;  // report the last part's velocity anyway
-    f.v = line_fit(t.data() + k, front.data() + k, min_len).second;
-    f.verdict = f.v > 0.0 ? "accelerating" : "not sliding";
-    f.v_com = line_fit(t.data() + k, com.data() + k, min_len).second;
-    f.t_start = t[k];
-    return f;
-  }
-  const std::size_t m = n - chosen;
+  const bool found = chosen != n;
+  const std::size_t last = found ? chosen : n - min_len;  // none: the last part, reported anyway
+  const std::size_t m = n - last;
+  chosen = last;
   f.t_start = t[chosen];
   f.v = line_fit(t.data() + chosen, front.data() + chosen, m).second;
   f.v_com = line_fit(t.data() + chosen, com.data() + chosen, m).second;
@@ -209,8 +204,8 @@ SteadyFit fit_steady(const std::vector<double>& t, const std::vector<double>& fr
   double var = 0.0;
   for (double b : bs) var += (b - mean) * (b - mean) / 3.0;
   f.u_v = std::hypot(std::sqrt(var / 4.0), 0.5 * (f.v - f.v_com));
-  f.steady = true;
-  f.verdict = "steady";
+  f.steady = found;
+  f.verdict = found ? "steady" : f.v > 0.0 ? "accelerating" : "not sliding";
   return f;
 }
 

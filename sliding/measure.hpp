@@ -69,7 +69,9 @@ struct SteadyOptions {
 struct SteadyFit {
   bool pinned = false, steady = false;
   double t_start = 0.0, t_end = 0.0;
-  double v = 0.0, u_v = 0.0;  ///< front velocity over the steady interval and its uncertainty
+  /// front velocity over the steady interval and its uncertainty (no steady interval: over the last
+  /// min_fraction of the record, reported but not steady)
+  double v = 0.0, u_v = 0.0;
   double v_com = 0.0;         ///< the centre's over the same interval
   double v_early = 0.0;       ///< the centre's velocity over the first early_fraction of the record
   double change = 0.0;        ///< relative velocity change across the chosen (or last tried) interval

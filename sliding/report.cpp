@@ -250,27 +250,30 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
   struct Pair {
     const Row *dry, *wet;
     double ratio, u;
+    bool steady;  ///< both runs steady (else: both moved downhill, one or both without a steady interval)
   };
   std::vector<Pair> pairs;
   for (const auto& w : rows) {
-    if (!w.done() || w.plate() != "prewetted" || w.b("pinned") || !w.b("steady") || w.b("spans_cell")) continue;
+    // both must be drops that moved downhill; steady or not is kept with the pair
+    if (!w.done() || w.plate() != "prewetted" || w.b("pinned") || w.b("spans_cell") || !(w.d("v") > 0.0)) continue;
     for (const auto& d : rows) {
       if (!d.done() || d.plate() != "dry") continue;
       if (std::abs(d.d("R") - w.d("R")) > 1e-9 || std::abs(d.d("alpha") - w.d("alpha")) > 1e-9 ||
           std::abs(d.d("mu") - w.d("mu")) > 1e-12 || std::abs(d.d("ratio") - w.d("ratio")) > 1e-9)
         continue;
-      if (d.b("pinned") || !d.b("steady") || d.b("spans_cell")) continue;  // both steady, moving, drops
+      if (d.b("pinned") || d.b("spans_cell") || !(d.d("v") > 0.0)) continue;
       const double q = w.d("v") / d.d("v");
-      pairs.push_back({&d, &w, q, q * std::hypot(w.d("u_v") / w.d("v"), d.d("u_v") / d.d("v"))});
+      pairs.push_back(
+          {&d, &w, q, q * std::hypot(w.d("u_v") / w.d("v"), d.d("u_v") / d.d("v")), d.b("steady") && w.b("steady")});
     }
   }
   io::write_atomically(out / "prewetted-ratio.csv", [&](std::ostream& o) {
-    o << "dry,prewetted,R,alpha,mu,ratio_ssf,v_dry,u_v_dry,v_wet,u_v_wet,speed_ratio,u_speed_ratio\n"
+    o << "dry,prewetted,R,alpha,mu,ratio_ssf,v_dry,u_v_dry,v_wet,u_v_wet,speed_ratio,u_speed_ratio,both_steady\n"
       << std::setprecision(8);
     for (const auto& p : pairs)
       o << p.dry->spec->id << ',' << p.wet->spec->id << ',' << p.dry->d("R") << ',' << p.dry->d("alpha") << ','
         << p.dry->d("mu") << ',' << p.dry->d("ratio") << ',' << p.dry->d("v") << ',' << p.dry->d("u_v") << ','
-        << p.wet->d("v") << ',' << p.wet->d("u_v") << ',' << p.ratio << ',' << p.u << "\n";
+        << p.wet->d("v") << ',' << p.wet->d("u_v") << ',' << p.ratio << ',' << p.u << ',' << (p.steady ? 1 : 0) << "\n";
   });
 
   // flow-regime map: per plate and wettability, the largest Re and the regime seen there
@@ -331,11 +334,13 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
   }
   double seconds = 0.0, steps = 0.0;
   std::string first, last;  // UTC ISO times compare as strings
+  bool span_known = true;   // runs made before the times were recorded have none
   for (const auto& row : rows)
     if (row.done()) {
       seconds += row.d("seconds");
       steps += row.d("steps");
       const std::string a = row.s("started"), b = row.s("finished");
+      if (a.empty() || b.empty()) span_known = false;
       if (!a.empty() && (first.empty() || a < first)) first = a;
       if (!b.empty() && (last.empty() || b > last)) last = b;
     }
@@ -349,7 +354,7 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
     << "**Size and cost:** " << sum.done << " of " << sum.total << " runs done (" << sum.failed << " failed, "
     << sum.interrupted + sum.pending << " not run), " << num(steps, 6) << " steps in " << num(seconds / 60.0, 3)
     << " min of run time (the sum of the runs' wall times, across interruptions)";
-  if (!first.empty() && !last.empty())
+  if (span_known && !first.empty() && !last.empty())
     m << "; the runs started at " << first << " and the last finished at " << last
       << " (the wall-clock span, gaps between batches included)";
   m << ". Provenance per run in `runs/ID/run.toml`; measured by " << io::build_version() << ".\n\n";
@@ -414,27 +419,33 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
 
   m << "## Prewetted against dry plates\n\n";
   if (pairs.empty()) {
-    m << "No prewetted run that slid steadily has a dry partner (same R, α, μ, wettability) that did.\n\n";
+    m << "No prewetted run that moved downhill has a dry partner (same R, α, μ, wettability) that did.\n\n";
   } else {
     double lo = 1e300, hi = 0.0;
-    m << "| R | α | μ | s_sf/s_ff | v dry (h/t) | v prewetted (h/t) | ratio |\n|---|---|---|---|---|---|---|\n";
+    m << "Pairs of runs at the same R, α, μ and wettability in which both drops moved downhill. A velocity "
+         "without a steady interval is the front's over the last quarter of the record (verdict in brackets): "
+         "such a ratio compares speeds at the same time after the release, not terminal speeds.\n\n"
+      << "| R | α | μ | s_sf/s_ff | v dry (h/t) | v prewetted (h/t) | ratio |\n|---|---|---|---|---|---|---|\n";
     for (const auto& p : pairs) {
       lo = std::min(lo, p.ratio);
       hi = std::max(hi, p.ratio);
       m << "| " << num(p.dry->d("R")) << " | " << num(p.dry->d("alpha")) << " | " << num(p.dry->d("mu")) << " | "
-        << num(p.dry->d("ratio")) << " | " << pm(p.dry->d("v"), p.dry->d("u_v")) << " | "
-        << pm(p.wet->d("v"), p.wet->d("u_v")) << " | " << pm(p.ratio, p.u) << " |\n";
+        << num(p.dry->d("ratio")) << " | " << pm(p.dry->d("v"), p.dry->d("u_v")) << " (" << p.dry->s("verdict")
+        << ") | " << pm(p.wet->d("v"), p.wet->d("u_v")) << " (" << p.wet->s("verdict") << ") | " << pm(p.ratio, p.u)
+        << " |\n";
     }
     double sw = 0.0, swq = 0.0;
-    std::size_t significant = 0;
+    std::size_t significant = 0, steady = 0;
     for (const auto& p : pairs) {
       if (p.u > 0.0) {
         sw += 1.0 / (p.u * p.u);
         swq += p.ratio / (p.u * p.u);
       }
       if (std::abs(p.ratio - 1.0) > 2.0 * p.u) ++significant;
+      if (p.steady) ++steady;
     }
-    m << "\nSpeed ratios " << num(lo) << "–" << num(hi) << " over " << pairs.size() << " pairs";
+    m << "\nSpeed ratios " << num(lo) << "–" << num(hi) << " over " << pairs.size() << " pairs (" << steady
+      << " with both runs steady)";
     if (sw > 0.0) m << "; weighted mean " << pm(swq / sw, 1.0 / std::sqrt(sw));
     m << "; " << significant
       << " of them differ from 1 by more than 2 standard uncertainties (the paper: up to about 3).\n\n";

@@ -578,8 +578,12 @@ BOOST_AUTO_TEST_CASE(collect_fits_ratios_and_regimes_from_results) {
   std::size_t pairs = 0;
   while (std::getline(pr, line)) {
     ++pairs;
-    BOOST_TEST(std::stod(line.substr(line.rfind(',', line.rfind(',') - 1) + 1)) == 2.0,
-               boost::test_tools::tolerance(1e-9));
+    std::stringstream ss(line);
+    std::vector<std::string> f;
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    BOOST_TEST_REQUIRE(f.size() == 13u);
+    BOOST_TEST(std::stod(f[10]) == 2.0, boost::test_tools::tolerance(1e-9));  // speed_ratio
+    BOOST_TEST(f[12] == "1");                                                 // both steady
   }
   BOOST_TEST(pairs == 4u);
   std::ifstream reg(t.out / "regimes.csv");
