@@ -305,7 +305,7 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
   const auto regime_label = [](const Regime& g) {
     if (g.re_max < 0.0) return std::string("pinned");
     std::string l = g.shape_at_max;
-    if (g.left_max > kFilmFraction) l += ", trailing film";
+    if (g.left_max > kFilmFraction) l += " + trailing film";  // no comma: the label is a CSV field
     return l;
   };
   io::write_atomically(out / "regimes.csv", [&](std::ostream& o) {
@@ -378,7 +378,8 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
        "slopes with half the front-centre velocity difference (a shape still changing). A drop whose centre moved "
        "less than 0.05 h over the second half of the record is **pinned**; one without a steady interval is "
        "**accelerating**, or **not sliding** when its velocity there is not downhill; one whose body still "
-       "shrinks by more than 10 % across the second half of the steady interval is "
+       "shrinks by more than 10 % across the second half of the steady interval (without one, of the record's "
+       "last quarter) is "
        "**spreading** (into a film of its own, or into the prewetting film). None of these enters the fit or a "
        "speed ratio. A drop that merges with the prewetting film and then slides as a lower bump of constant "
        "size is not spreading.\n"

@@ -506,7 +506,8 @@ void measure_run(const fs::path& dir, const io::Scene& sc, const Simulation& sim
   j["time"] = sim.time();
   j["settle_end"] = sim.settle_end_time();
   j["lap_complete"] = sim.step_index() < sim.total_steps();
-  // A drop whose body still shrinks by more than 10 % across the second half of its steady interval is spreading into a
+  // A drop whose body still shrinks by more than 10 % across the second half of its steady interval
+  // (without one: of the record's last part) is spreading into a
   // film (its own, or the prewetting one): its front is no longer a drop's. (Settling into a lower
   // shape after the release, as a drop merging with a prewetting film does, is not spreading.)
   // The comparison is over the interval's second half: its first may hold the drop's reshaping after
@@ -518,11 +519,11 @@ void measure_run(const fs::path& dir, const io::Scene& sc, const Simulation& sim
       break;
     }
   const double body_fraction = body_mid > 0.0 && !body.empty() ? body.back() / body_mid : 0.0;
-  const bool spreading = fit.steady && body_fraction < 0.9;
+  const bool spreading = !fit.pinned && body_fraction < 0.9;
   j["body_fraction"] = body_fraction;
   j["body_release"] = body.empty() ? 0.0 : body.front();
   j["body_end"] = body.empty() ? 0.0 : body.back();
-  j["verdict"] = spreading ? std::string("spreading") : fit.verdict;
+  j["verdict"] = spreading ? std::string("spreading") : fit.verdict;  // also without a steady interval
   j["steady"] = fit.steady && !spreading;
   j["pinned"] = fit.pinned;
   j["t_start"] = fit.t_start;

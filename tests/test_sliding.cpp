@@ -588,7 +588,7 @@ BOOST_AUTO_TEST_CASE(collect_fits_ratios_and_regimes_from_results) {
   BOOST_TEST(pairs == 4u);
   std::ifstream reg(t.out / "regimes.csv");
   std::string regs((std::istreambuf_iterator<char>(reg)), std::istreambuf_iterator<char>());
-  BOOST_TEST(regs.find("rivulet, trailing film") != std::string::npos);  // the largest Re is the 90 deg rivulet
+  BOOST_TEST(regs.find("rivulet + trailing film") != std::string::npos);  // the largest Re is the 90 deg rivulet
   BOOST_TEST(fs::exists(s.report));
   std::ifstream rep(s.report);
   std::string text((std::istreambuf_iterator<char>(rep)), std::istreambuf_iterator<char>());

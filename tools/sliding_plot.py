@@ -86,7 +86,7 @@ def main(out, assets):
         ys = [float(g["re_max"]) for g in sel]
         ax.plot(xs, ys, "-", color=colour, lw=0.8, label=plate)
         for g, x, y in zip(sel, xs, ys):
-            shape = g["regime"].split(",")[0]
+            shape = g["regime"].split(" + ")[0]
             ax.plot([x], [y], shape_marker.get(shape, "*"), color=colour, ms=8,
                     mfc="none" if "trailing film" not in g["regime"] else colour)
             ax.annotate(g["regime"], (x, y), textcoords="offset points", xytext=(4, 4), fontsize=6)
