@@ -70,15 +70,6 @@ class Progress final : public pfsph::Observer {
   std::uint64_t step0_ = 0;
 };
 
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  std::ostringstream s;
-  s << std::put_time(&tm, "%Y-%m-%dT%H:%M:%SZ");
-  return s.str();
-}
-
 void print_check(const pfsph::io::Scene& scene, pfsph::Simulation& sim) {
   const auto& p = sim.particles();
   const auto& rc = scene.run;
@@ -351,7 +342,7 @@ int main(int argc, char** argv) {
     prov.threads = nthreads;
     prov.scene_file = scene_file;
     prov.seed = scene.run.seed;
-    prov.started = utc_now();
+    prov.started = pfsph::io::utc_now();
     for (int i = 0; i < argc; ++i) prov.command += (i ? " " : "") + std::string(argv[i]);
     if (!restart.empty()) {
       auto c = pfsph::io::read_checkpoint(restart);

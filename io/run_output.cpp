@@ -1,6 +1,7 @@
 #include "io/run_output.hpp"
 
 #include <cstdio>
+#include <ctime>
 #include <iomanip>
 #include <regex>
 #include <sstream>
@@ -11,6 +12,15 @@
 #include "pfsph_version.hpp"
 
 namespace pfsph::io {
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  std::ostringstream s;
+  s << std::put_time(&tm, "%Y-%m-%dT%H:%M:%SZ");
+  return s.str();
+}
 
 namespace fs = std::filesystem;
 

@@ -35,6 +35,8 @@ struct Provenance {
 /// Version string of this build (git describe at build time) and build description.
 std::string build_version();
 std::string build_description();
+/// The current time, UTC, ISO 8601 (2026-12-15T08:37:37Z): provenance lines and run records.
+std::string utc_now();
 
 class RunOutput final : public Observer {
  public:

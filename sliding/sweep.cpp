@@ -430,15 +430,6 @@ Geometry geometry_of(const io::Scene& sc) {
   return g;
 }
 
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  std::ostringstream s;
-  s << std::put_time(&tm, "%Y-%m-%dT%H:%M:%SZ");
-  return s.str();
-}
-
 struct Timer {
   std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
   double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
@@ -695,7 +686,7 @@ RunStage run_one(const SweepSpec& /*s*/, const RunSpec& r, const fs::path& out, 
       if (e.path().filename() != "lock" && e.path().filename() != "spec.txt") fs::remove_all(e.path());
   }
   Timer timer;
-  const std::string started = utc_now();
+  const std::string started = io::utc_now();
   try {
     io::Scene scene = io::load_scene(r.base, r.overrides);
     ParticleSet particles = io::build_particles(scene);
@@ -739,7 +730,7 @@ RunStage run_one(const SweepSpec& /*s*/, const RunSpec& r, const fs::path& out, 
     }()
                                                                  : started;
     measure_run(dir, scene, sim, geo, earlier_cost(dir) + timer.seconds(), sim.step_index() - step0, first_start,
-                utc_now());
+                io::utc_now());
     write_status(dir, RunStage::done, "");
     std::ifstream in(dir / "result.json");
     const json j = json::parse(in);
