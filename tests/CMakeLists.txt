@@ -105,6 +105,11 @@ if(NOT PFSPH_SANITIZE AND NOT PFSPH_COVERAGE)
   target_link_libraries(test_sliding_quick PRIVATE pfsph_sliding)
 endif()
 # `pfsph sweep` from the shell: GNU Parallel executing the manifest, collect-only, SIGTERM and resume.
+if(PFSPH_COVERAGE OR PFSPH_SANITIZE)
+  set(pfsph_sweep_long 300)  # -O0: a shorter killed run (the script's usage says why it is enough)
+else()
+  set(pfsph_sweep_long 1200)
+endif()
 add_test(NAME sweep_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli.sh $<TARGET_FILE:pfsph> ${CMAKE_SOURCE_DIR}
-                                 ${CMAKE_BINARY_DIR}/sweep-cli)
+                                 ${CMAKE_BINARY_DIR}/sweep-cli ${pfsph_sweep_long})
 set_tests_properties(sweep_cli PROPERTIES LABELS cli TIMEOUT 600 ENVIRONMENT "${PFSPH_TEST_ENV}")

@@ -2,9 +2,11 @@
 # `pfsph sweep` from the command line (CTest test sweep_cli, label cli): the manifest executed by GNU
 # Parallel, the collect step that then runs nothing, and a run killed by SIGTERM (a scheduler's time
 # limit) that leaves a checkpoint and resumes from it to the result of an uninterrupted run.
-# usage: sweep_cli.sh PFSPH SOURCE_DIR WORK_DIR
+# usage: sweep_cli.sh PFSPH SOURCE_DIR WORK_DIR [LONG_STEPS]
+#   LONG_STEPS: steps after settling of the run that is killed (default 1200; the instrumented builds,
+#   ~40x slower, pass 300: it is killed once settling, 40 steps, is over, and must still be running)
 set -euo pipefail
-pfsph=$1 src=$2 work=$3
+pfsph=$1 src=$2 work=$3 long_steps=${4:-1200}
 fail() { echo "FAIL: $*" >&2; exit 1; }
 command -v parallel >/dev/null || fail "GNU parallel is not installed (scripts/install-deps installs it)"
 rm -rf "$work" && mkdir -p "$work"
@@ -16,6 +18,7 @@ description = "three tiny runs"
 [[group]]
 name = "dry"
 base = "tiny.toml"
+set = ["run.steps=40"]   # bookkeeping only: short runs
 [group.axes]
 alpha = [45.0, 60.0, 90.0]
 TOML
@@ -23,7 +26,7 @@ TOML
 # 1. the manifest, one command per run, executed by GNU Parallel on 2 job slots
 "$pfsph" sweep "$work/sweep.toml" --manifest --output "$work/out" --threads 1 > "$work/manifest.stdout"
 [ "$(wc -l < "$work/out/manifest.txt")" -eq 3 ] || fail "manifest should list 3 runs: $(cat "$work/out/manifest.txt")"
-grep -q -- "--run dry-a60 --output '$work/out' --threads 1" "$work/out/manifest.txt" || fail "manifest line: $(cat "$work/out/manifest.txt")"
+grep -q -- "--run 'dry-a60' --output '$work/out' --threads 1" "$work/out/manifest.txt" || fail "manifest line: $(cat "$work/out/manifest.txt")"
 parallel --jobs 2 --halt now,fail=1 --joblog "$work/joblog" < "$work/out/manifest.txt" 2> "$work/parallel.err" \
   || fail "parallel: $(cat "$work/parallel.err")"
 [ "$(tail -n +2 "$work/joblog" | awk '$7 == 0' | wc -l)" -eq 3 ] || fail "joblog: $(cat "$work/joblog")"
@@ -43,13 +46,13 @@ if grep -q "^run " "$work/collect.log"; then fail "a done run was run again: $(c
 
 # 3. SIGTERM: a longer run is killed once it has passed settling; it must exit 130 with a checkpoint,
 #    resume from that step, and end with the result of an uninterrupted run (restarts are exact)
-cat > "$work/long.toml" <<'TOML'
+cat > "$work/long.toml" <<TOML
 [sweep]
 name = "long"
 [[group]]
 name = "dry"
 base = "tiny.toml"
-set = ["run.steps=1200"]
+set = ["run.steps=$long_steps"]
 [group.axes]
 alpha = [60.0]
 TOML
