@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "io/atomic_file.hpp"
@@ -351,13 +352,22 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
     << "`; do not edit by hand. The paper's section V: drops sliding down an inclined plate, the Podgorski scaling "
        "Ca = γ Bo sin α − Δθ (eq. 13), trailing films, prewetted plates, flow regimes.\n\n"
     << "Sweep `" << s.file.filename().string() << "`: " << s.description << "\n\n"
+    << "Reproduce: `build/release/pfsph sweep " << s.file.lexically_normal().string()
+    << "` runs every run that is not done (resumable) and then writes this file; `--collect` only writes it; "
+       "`--manifest` lists the runs for GNU Parallel or a Slurm array (sweeps/README.md).\n\n"
     << "**Size and cost:** " << sum.done << " of " << sum.total << " runs done (" << sum.failed << " failed, "
     << sum.interrupted + sum.pending << " not run), " << num(steps, 6) << " steps in " << num(seconds / 60.0, 3)
     << " min of run time (the sum of the runs' wall times, across interruptions)";
   if (span_known && !first.empty() && !last.empty())
     m << "; the runs started at " << first << " and the last finished at " << last
       << " (the wall-clock span, gaps between batches included)";
-  m << ". Provenance per run in `runs/ID/run.toml`; measured by " << io::build_version() << ".\n\n";
+  std::set<std::string> measured_by;
+  for (const auto& row : rows)
+    if (row.done()) measured_by.insert(row.s("measured_by"));
+  std::string by;
+  for (const auto& v : measured_by) by += (by.empty() ? "" : ", ") + v;
+  m << ". Provenance per run in `runs/ID/run.toml`; measured by " << by << "; collected by " << io::build_version()
+    << ".\n\n";
   if (!s.notes.empty()) m << "## What the runs showed\n\n" << s.notes << "\n\n";
   m << "## How a run is measured\n\n"
        "- **Protocol.** The drop is settled on the level plate (damped steps), then the plate is tilted to α in one "
