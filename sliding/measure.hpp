@@ -72,9 +72,9 @@ struct SteadyFit {
   /// front velocity over the steady interval and its uncertainty (no steady interval: over the last
   /// min_fraction of the record, reported but not steady)
   double v = 0.0, u_v = 0.0;
-  double v_com = 0.0;         ///< the centre's over the same interval
-  double v_early = 0.0;       ///< the centre's velocity over the first early_fraction of the record
-  double change = 0.0;        ///< relative velocity change across the chosen (or last tried) interval
+  double v_com = 0.0;    ///< the centre's over the same interval
+  double v_early = 0.0;  ///< the centre's velocity over the first early_fraction of the record
+  double change = 0.0;   ///< relative velocity change across the chosen (or last tried) interval
   std::size_t samples = 0;
   /// "steady", "pinned", "accelerating" (no interval qualified), "not sliding" (none qualified and the
   /// last part's velocity is not downhill: a drop reshaping in place), "too short"
