@@ -2,46 +2,64 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "pfsph_calibration.hpp"  // generated: the text of data/contact-angle-calibration.csv
 
 namespace pfsph::io {
 
-AngleCalibration parse_angle_calibration(const std::string& text, const std::string& name) {
-  AngleCalibration c;
+namespace {
+
+/// The rows of a calibration table: '#' lines are comments (appended to `comment` without their "# "),
+/// the first other line must start with `header`, every further line holds `columns` comma-separated
+/// numbers, read with strtod (not operator>>: it reads "nan", a missing uncertainty). `row` gets the
+/// line number and the values. Throws std::invalid_argument naming `name` and the line.
+void read_table(const std::string& text, const std::string& name, const std::string& header, int columns,
+                std::string& comment, const std::function<void(int, const std::vector<double>&)>& row) {
   std::istringstream in(text);
   std::string line;
   int n = 0;
-  bool header = false;
+  bool seen_header = false;
+  std::vector<double> v(static_cast<std::size_t>(columns));
   while (std::getline(in, line)) {
     ++n;
     if (line.empty()) continue;
     if (line[0] == '#') {
-      c.comment +=
-          line.substr(line.find_first_not_of("# ") == std::string::npos ? 1 : line.find_first_not_of("# ")) + "\n";
+      const auto first = line.find_first_not_of("# ");
+      comment += line.substr(first == std::string::npos ? 1 : first) + "\n";
       continue;
     }
-    if (!header) {
-      if (line.rfind("s_sf_over_s_ff,theta_deg,u_deg", 0) != 0)
-        throw std::invalid_argument(name + ":" + std::to_string(n) +
-                                    ": expected the header s_sf_over_s_ff,theta_deg,u_deg");
-      header = true;
+    if (!seen_header) {
+      if (line.rfind(header, 0) != 0)
+        throw std::invalid_argument(name + ":" + std::to_string(n) + ": expected the header " + header);
+      seen_header = true;
       continue;
     }
-    // strtod, not operator>>: it reads "nan" (a missing uncertainty)
-    double v[3];
     const char* q = line.c_str();
     bool ok = true;
-    for (int k = 0; k < 3 && ok; ++k) {
+    for (int k = 0; k < columns && ok; ++k) {
       char* end = nullptr;
-      v[k] = std::strtod(q, &end);
-      ok = end != q && (k == 2 ? (*end == '\0' || *end == '\r') : *end == ',');
+      v[static_cast<std::size_t>(k)] = std::strtod(q, &end);
+      ok = end != q && (k == columns - 1 ? (*end == '\0' || *end == '\r') : *end == ',');
       q = end + 1;
     }
-    if (!ok || !std::isfinite(v[0]) || !std::isfinite(v[1]))
-      throw std::invalid_argument(name + ":" + std::to_string(n) + ": expected three numbers");
+    if (!ok)
+      throw std::invalid_argument(name + ":" + std::to_string(n) + ": expected " + std::to_string(columns) +
+                                  " numbers");
+    row(n, v);
+  }
+}
+
+}  // namespace
+
+AngleCalibration parse_angle_calibration(const std::string& text, const std::string& name) {
+  AngleCalibration c;
+  read_table(text, name, "s_sf_over_s_ff,theta_deg,u_deg", 3, c.comment, [&](int n, const std::vector<double>& v) {
+    if (!std::isfinite(v[0]) || !std::isfinite(v[1]))
+      throw std::invalid_argument(name + ":" + std::to_string(n) + ": expected 3 numbers (the uncertainty may be nan)");
     if (!c.ratio.empty() && !(v[0] > c.ratio.back() && v[1] < c.theta.back()))
       throw std::invalid_argument(
           name + ":" + std::to_string(n) +
@@ -49,7 +67,7 @@ AngleCalibration parse_angle_calibration(const std::string& text, const std::str
     c.ratio.push_back(v[0]);
     c.theta.push_back(v[1]);
     c.u.push_back(std::isfinite(v[2]) ? v[2] : 0.0);
-  }
+  });
   if (c.ratio.size() < 2) throw std::invalid_argument(name + ": needs at least 2 rows");
   return c;
 }
@@ -93,33 +111,9 @@ AngleForRatio angle_for_ratio(const AngleCalibration& c, double ratio) {
 
 SigmaCalibration parse_sigma_calibration(const std::string& text, const std::string& name) {
   SigmaCalibration c;
-  std::istringstream in(text);
-  std::string line;
-  int n = 0;
-  bool header = false;
-  while (std::getline(in, line)) {
-    ++n;
-    if (line.empty()) continue;
-    if (line[0] == '#') {
-      c.comment += line + "\n";
-      continue;
-    }
-    if (!header) {
-      if (line.rfind("s_ff,sigma,u_stat,u_sys", 0) != 0)
-        throw std::invalid_argument(name + ":" + std::to_string(n) + ": expected the header s_ff,sigma,u_stat,u_sys");
-      header = true;
-      continue;
-    }
-    double v[4];
-    const char* q = line.c_str();
-    bool ok = true;
-    for (int k = 0; k < 4 && ok; ++k) {
-      char* end = nullptr;
-      v[k] = std::strtod(q, &end);
-      ok = end != q && std::isfinite(v[k]) && (k == 3 ? (*end == '\0' || *end == '\r') : *end == ',');
-      q = end + 1;
-    }
-    if (!ok) throw std::invalid_argument(name + ":" + std::to_string(n) + ": expected four numbers");
+  read_table(text, name, "s_ff,sigma,u_stat,u_sys", 4, c.comment, [&](int n, const std::vector<double>& v) {
+    for (double x : v)
+      if (!std::isfinite(x)) throw std::invalid_argument(name + ":" + std::to_string(n) + ": expected 4 numbers");
     if (!c.s_ff.empty() && !(v[0] > c.s_ff.back()))
       throw std::invalid_argument(name + ":" + std::to_string(n) + ": s_ff must rise from row to row");
     if (!(v[1] > 0.0) || v[2] < 0.0 || v[3] < 0.0)
@@ -128,7 +122,7 @@ SigmaCalibration parse_sigma_calibration(const std::string& text, const std::str
     c.sigma.push_back(v[1]);
     c.u_stat.push_back(v[2]);
     c.u_sys.push_back(v[3]);
-  }
+  });
   if (c.s_ff.size() < 2) throw std::invalid_argument(name + ": needs at least 2 rows");
   return c;
 }

@@ -7,15 +7,6 @@
 
 namespace pfsph::sliding {
 
-namespace {
-
-double wrap_offset(double d, double L, bool periodic) {
-  if (!periodic) return d;
-  return d - L * std::round(d / L);
-}
-
-}  // namespace
-
 double periodic_mean(const std::vector<double>& x, double lo, double L, bool periodic) {
   if (x.empty()) throw std::invalid_argument("periodic_mean: no values");
   if (!periodic) {
@@ -32,19 +23,17 @@ double periodic_mean(const std::vector<double>& x, double lo, double L, bool per
   }
   const double guess = lo + L * std::atan2(s, c) / (2.0 * std::numbers::pi);
   double m = 0.0;
-  for (double v : x) m += wrap_offset(v - guess, L, true);
+  for (double v : x) m += (v - guess) - L * std::round((v - guess) / L);
   return guess + m / static_cast<double>(x.size());
 }
 
 BodySample measure_body(const ParticleSet& p, const Geometry& g, double& ref) {
-  const double L = g.box.hi[0] - g.box.lo[0];
-  const bool per = g.box.periodic[0];
   const double cut = g.body_height();
   BodySample b;
   double sum = 0.0, lo = 1e300, hi = -1e300;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (!p.is_fluid(i) || p.x[i][2] <= cut) continue;
-    const double d = wrap_offset(p.x[i][0] - ref, L, per);
+    const double d = g.box.displacement(p.x[i], Vec3(ref, p.x[i][1], p.x[i][2]))[0];
     sum += d;
     lo = std::min(lo, d);
     hi = std::max(hi, d);
@@ -95,7 +84,7 @@ double slope_error(const double* x, const double* y, std::size_t n) {
 }
 
 struct Quadratic {
-  double b = 0.0, c = 0.0, u_c = 0.0;  ///< x = a + b s + c s^2; u_c from the residual variance
+  double c = 0.0, u_c = 0.0;  ///< x = a + b s + c s^2: the curvature and its error (residual variance)
 };
 
 /// Least squares of x = a + b s + c s^2 over s = t - t0 (normal equations on centred, scaled s).
@@ -138,7 +127,6 @@ Quadratic quadratic_fit(const double* t, const double* x, std::size_t n) {
   Quadratic out;
   const double k = 2.0 / T;  // du/ds
   out.c = q[2] * k * k;
-  out.b = (q[1] - 2.0 * q[2]) * k;  // slope at s = 0 (u = -1)
   out.u_c = std::sqrt(std::max(v22, 0.0)) * k * k;
   return out;
 }
@@ -255,8 +243,9 @@ Footprint analyse_footprint(const ParticleSet& p, const Geometry& g) {
   std::vector<double> dx(fluid.size()), dy(fluid.size());
   for (std::size_t k = 0; k < fluid.size(); ++k) {
     const Vec3& x = p.x[fluid[k]];
-    dx[k] = wrap_offset(x[0] - f.com_x, L[0], g.box.periodic[0]);
-    dy[k] = wrap_offset(x[1] - f.com_y, L[1], g.box.periodic[1]);
+    const Vec3 d = g.box.displacement(x, Vec3(f.com_x, f.com_y, x[2]));
+    dx[k] = d[0];
+    dy[k] = d[1];
   }
   f.part.assign(fluid.size(), 0);
   std::vector<std::size_t> bk;  // body entries among fluid

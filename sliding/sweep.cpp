@@ -40,6 +40,13 @@ namespace {
   throw std::invalid_argument(file.string() + ": " + key + ": " + msg);
 }
 
+std::string num17(double v) {
+  std::ostringstream s;
+  s << std::setprecision(17) << v;
+  if (s.str().find_first_of(".eE") == std::string::npos) s << ".0";
+  return s.str();
+}
+
 /// A TOML scalar as --set text (integers stay integers, floats round-trip, strings quoted).
 std::string value_text(const toml::value& v, const fs::path& file, const std::string& key) {
   std::ostringstream s;
@@ -48,8 +55,7 @@ std::string value_text(const toml::value& v, const fs::path& file, const std::st
       s << v.as_integer();
       break;
     case toml::value_t::floating:
-      s << std::setprecision(17) << v.as_floating();
-      if (s.str().find_first_of(".eE") == std::string::npos) s << ".0";
+      s << num17(v.as_floating());
       break;
     case toml::value_t::boolean:
       s << (v.as_boolean() ? "true" : "false");
@@ -94,13 +100,6 @@ int axis_rank(const std::string& k) {
   static const std::vector<std::string> order = {"radius", "alpha", "viscosity", "s_sf_ratio", "gravity"};
   const auto it = std::find(order.begin(), order.end(), k);
   return it == order.end() ? static_cast<int>(order.size()) : static_cast<int>(it - order.begin());
-}
-
-std::string num17(double v) {
-  std::ostringstream s;
-  s << std::setprecision(17) << v;
-  if (s.str().find_first_of(".eE") == std::string::npos) s << ".0";
-  return s.str();
 }
 
 /// The --set strings an axis value stands for, given the group's base scene.
@@ -323,8 +322,40 @@ namespace {
 /// The first-lap limit of the body's front: where the drop's rear was at the release, one period on,
 /// less the interaction range h and twice the rim (the contact lines lie up to a rim beyond the body's
 /// front and rear): the drop's front contact line then stays at least h short of its rear's start.
+/// Without a periodic x there is no lap (INFINITY).
 double lap_limit(double rear_at_release, const Geometry& g) {
-  return rear_at_release + g.box.length()[0] - 1.0 - 2.0 * g.rim;
+  return g.box.periodic[0] ? rear_at_release + g.box.length()[0] - 1.0 - 2.0 * g.rim : INFINITY;
+}
+
+/// One row of track.csv: the body after a step. The tracker writes the rows and reads them back on a
+/// restart; the measurement reads them at the end.
+struct TrackRow {
+  std::uint64_t step = 0;
+  double time = 0.0;
+  bool run = false;  ///< after settling
+  double front = 0.0, com = 0.0, rear = 0.0;
+  std::size_t body = 0;
+};
+constexpr const char* kTrackHeader = "step,time,phase,front,com,rear,body";
+
+void write_row(std::ostream& o, const TrackRow& r) {
+  o << r.step << ',' << std::setprecision(17) << r.time << ',' << (r.run ? "run" : "settle") << ',' << r.front << ','
+    << r.com << ',' << r.rear << ',' << r.body << '\n';
+}
+
+std::vector<TrackRow> read_track(const fs::path& file) {
+  std::vector<TrackRow> rows;
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::istringstream r(line);
+    std::string f[7];
+    for (auto& x : f) std::getline(r, x, ',');
+    rows.push_back({std::stoull(f[0]), std::stod(f[1]), f[2] == "run", std::stod(f[3]), std::stod(f[4]),
+                    std::stod(f[5]), static_cast<std::size_t>(std::stoull(f[6]))});
+  }
+  return rows;
 }
 
 /// The drop's body along x after every series_every-th step (track.csv), and the first lap: the run
@@ -336,25 +367,16 @@ class Tracker final : public Observer {
 
   void on_start(const Simulation& sim) override {
     const fs::path path = dir_ / "track.csv";
-    std::string kept;
-    bool have_ref = false;
-    if (restarted_ && fs::exists(path)) {
-      std::ifstream in(path);
-      std::string line;
-      std::getline(in, line);  // header
-      kept = line + "\n";
-      while (std::getline(in, line)) {
-        std::istringstream r(line);
-        std::string f[6];
-        for (auto& x : f) std::getline(r, x, ',');
-        if (std::stoull(f[0]) > sim.step_index()) break;  // rows after the checkpoint: not this run's
-        kept += line + "\n";
-        ref_ = std::stod(f[4]);
-        front_ = std::stod(f[3]);
-        have_ref = true;
-        if (f[2] == "run" && !lap_) set_lap(std::stoull(f[0]), std::stod(f[3]), std::stod(f[5]));
+    std::vector<TrackRow> kept;
+    if (restarted_ && fs::exists(path))
+      for (const TrackRow& r : read_track(path)) {
+        if (r.step > sim.step_index()) break;  // rows after the checkpoint: not this run's
+        kept.push_back(r);
+        ref_ = r.com;
+        front_ = r.front;
+        if (r.run && !lap_) set_lap(r.step, r.front, r.rear);
       }
-    }
+    const bool have_ref = !kept.empty();
     if (!have_ref) {
       std::vector<double> xs;
       for (std::size_t i = 0; i < sim.particles().size(); ++i)
@@ -362,9 +384,11 @@ class Tracker final : public Observer {
           xs.push_back(sim.particles().x[i][0]);
       if (xs.empty()) throw std::runtime_error("sliding drop: no fluid above the body height at the start");
       ref_ = periodic_mean(xs, g_.box.lo[0], g_.box.length()[0], g_.box.periodic[0]);
-      kept = "step,time,phase,front,com,rear,body\n";
     }
-    io::write_atomically(path, [&](std::ostream& o) { o << kept; });
+    io::write_atomically(path, [&](std::ostream& o) {
+      o << kTrackHeader << '\n';
+      for (const TrackRow& r : kept) write_row(o, r);
+    });
     file_.open(path, std::ios::app);
     if (!have_ref) sample(sim);
     complete_ = lap_ && front_ >= limit_;
@@ -380,23 +404,19 @@ class Tracker final : public Observer {
   void sample(const Simulation& sim) {
     const BodySample b = measure_body(sim.particles(), g_, ref_);
     front_ = b.front;
-    file_ << sim.step_index() << ',' << std::setprecision(17) << sim.time() << ','
-          << (sim.settling() ? "settle" : "run") << ',' << b.front << ',' << b.com << ',' << b.rear << ',' << b.count
-          << '\n';
+    write_row(file_, {sim.step_index(), sim.time(), !sim.settling(), b.front, b.com, b.rear, b.count});
     file_.flush();
     if (!sim.settling() && !lap_) set_lap(sim.step_index(), b.front, b.rear);
-    if (lap_ && g_.box.periodic[0] && b.front >= limit_) complete_ = true;
+    if (lap_ && b.front >= limit_) complete_ = true;
   }
   /// The lap starts at the first sample after settling (the release); on a restart it is read back
   /// from the kept rows of track.csv, so it is the same whatever happened after the checkpoint.
   /// lap.txt records it.
   void set_lap(std::uint64_t step, double front, double rear) {
     lap_ = true;
-    front0_ = front;
-    rear0_ = rear;
     limit_ = lap_limit(rear, g_);
     io::write_atomically(dir_ / "lap.txt", [&](std::ostream& o) {
-      o << step << ' ' << std::setprecision(17) << front0_ << ' ' << rear0_ << ' ' << limit_ << '\n';
+      o << step << ' ' << std::setprecision(17) << front << ' ' << rear << ' ' << limit_ << '\n';
     });
   }
   fs::path dir_;
@@ -404,7 +424,7 @@ class Tracker final : public Observer {
   std::uint64_t every_;
   bool restarted_;
   std::ofstream file_;
-  double ref_ = 0.0, front_ = 0.0, front0_ = 0.0, rear0_ = 0.0, limit_ = 0.0;
+  double ref_ = 0.0, front_ = 0.0, limit_ = 0.0;
   bool lap_ = false, complete_ = false;
 };
 
@@ -440,22 +460,14 @@ void measure_run(const fs::path& dir, const io::Scene& sc, const Simulation& sim
                  std::uint64_t steps_this_process, const std::string& started, const std::string& finished) {
   std::vector<double> t, front, com, body;
   double limit = INFINITY;  // from the first row after settling (the release), as the tracker's
-  {
-    std::ifstream in(dir / "track.csv");
-    std::string line;
-    std::getline(in, line);
-    while (std::getline(in, line)) {
-      std::istringstream r(line);
-      std::string f[7];
-      for (auto& x : f) std::getline(r, x, ',');
-      if (f[2] != "run") continue;
-      if (!t.empty() && front.back() >= limit) break;  // the first lap ended at the previous row
-      if (t.empty() && geo.box.periodic[0]) limit = lap_limit(std::stod(f[5]), geo);
-      body.push_back(std::stod(f[6]));
-      t.push_back(std::stod(f[1]));
-      front.push_back(std::stod(f[3]));
-      com.push_back(std::stod(f[4]));
-    }
+  for (const TrackRow& r : read_track(dir / "track.csv")) {
+    if (!r.run) continue;
+    if (!t.empty() && front.back() >= limit) break;  // the first lap ended at the previous row
+    if (t.empty()) limit = lap_limit(r.rear, geo);
+    body.push_back(static_cast<double>(r.body));
+    t.push_back(r.time);
+    front.push_back(r.front);
+    com.push_back(r.com);
   }
   const SteadyFit fit = fit_steady(t, front, com);
   const Footprint fp = analyse_footprint(sim.particles(), geo);
@@ -562,17 +574,14 @@ void measure_run(const fs::path& dir, const io::Scene& sc, const Simulation& sim
   j["measured_by"] = io::build_version();  // the run itself: run.toml's provenance
   io::write_atomically(dir / "result.json", [&](std::ostream& o) { o << j.dump(1) << "\n"; });
   // the final state for the film pictures: offsets from the body's centre, height above the plate
-  const Vec3 L = geo.box.length();
   io::write_atomically(dir / "final.csv", [&](std::ostream& o) {
     o << "dx,dy,z,part\n" << std::setprecision(6);
     std::size_t k = 0;
     for (std::size_t i = 0; i < sim.particles().size(); ++i) {
       if (!sim.particles().is_fluid(i)) continue;
       const Vec3& x = sim.particles().x[i];
-      double dx = x[0] - fp.com_x, dy = x[1] - fp.com_y;
-      if (geo.box.periodic[0]) dx -= L[0] * std::round(dx / L[0]);
-      if (geo.box.periodic[1]) dy -= L[1] * std::round(dy / L[1]);
-      o << dx << ',' << dy << ',' << x[2] - geo.surface << ',' << fp.part[k++] << '\n';
+      const Vec3 d = geo.box.displacement(x, Vec3(fp.com_x, fp.com_y, x[2]));
+      o << d[0] << ',' << d[1] << ',' << x[2] - geo.surface << ',' << fp.part[k++] << '\n';
     }
   });
 }
@@ -722,13 +731,8 @@ RunStage run_one(const SweepSpec& /*s*/, const RunSpec& r, const fs::path& out, 
       say("interrupted at step " + std::to_string(sim.step_index()) + "; checkpoint " + cp.string());
       return RunStage::interrupted;
     }
-    const std::string first_start = fs::exists(dir / "started") ? [&] {
-      std::ifstream in(dir / "started");
-      std::string t;
-      in >> t;
-      return t;
-    }()
-                                                                 : started;
+    std::string first_start;
+    std::ifstream(dir / "started") >> first_start;  // written before the run's first step
     measure_run(dir, scene, sim, geo, earlier_cost(dir) + timer.seconds(), sim.step_index() - step0, first_start,
                 io::utc_now());
     write_status(dir, RunStage::done, "");
