@@ -3,11 +3,13 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "app/backend_factory.hpp"
 #include "core/simulation.hpp"
 #include "io/scene.hpp"
+#include "optimized/optimized_backend.hpp"
 #include "reference/reference_backend.hpp"
 
 namespace pfsph::test {
@@ -45,6 +47,25 @@ inline ParticleSet periodic_fluid(int cells, double jitter, unsigned seed, model
 /// A simulation on the reference backend.
 inline Simulation make_reference(const RunConfig& cfg, const ParticleSet& p) {
   return Simulation(cfg, p, std::make_unique<ReferenceBackend>());
+}
+
+/// The two backends as types, for tests that must hold on both (BOOST_AUTO_TEST_CASE_TEMPLATE over
+/// `test::Backends`). The optimised backend runs on OpenMP's default thread count (the CTest
+/// environment sets OMP_NUM_THREADS=1; the agreement tests cover 2 and 4 threads).
+struct OnReference {
+  static constexpr const char* name = "reference";
+  static std::unique_ptr<Backend> make() { return std::make_unique<ReferenceBackend>(); }
+};
+struct OnOptimized {
+  static constexpr const char* name = "optimized";
+  static std::unique_ptr<Backend> make() { return std::make_unique<OptimizedBackend>(); }
+};
+using Backends = std::tuple<OnReference, OnOptimized>;
+
+/// A simulation on the backend B (OnReference or OnOptimized).
+template <class B>
+Simulation make_on(const RunConfig& cfg, const ParticleSet& p) {
+  return Simulation(cfg, p, B::make());
 }
 
 inline RunConfig config(const model::Box& box, model::EffectSet e) {

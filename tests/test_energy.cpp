@@ -1,15 +1,15 @@
 // Energy behaviour of the integrator for the conservative model (model.md §9): bounded error,
-// no drift over 1e4 steps, second order. A Release-only physics test (about a minute serial).
+// no drift over 1e4 steps, second order, on both backends. A Release-only physics test (about a
+// minute serial on the reference, seconds on the optimised backend).
 #define BOOST_TEST_MODULE energy
 #include <boost/test/unit_test.hpp>
 
-#include "reference/reference_backend.hpp"
 #include "tests/helpers.hpp"
 
 using namespace pfsph;
 using namespace pfsph::model;
 
-BOOST_AUTO_TEST_CASE(energy_is_bounded_for_the_conservative_model) {
+BOOST_AUTO_TEST_CASE_TEMPLATE(energy_is_bounded_for_the_conservative_model, B, test::Backends) {
   // Pressure + cohesion, no viscosity, no noise, no walls, periodic: a Hamiltonian system, and KDK
   // with lambda = 1/2 is symplectic for it (the predicted velocity is not used by any term). The
   // energy error then oscillates at O(dt^2) without secular drift. Gates:
@@ -25,7 +25,7 @@ BOOST_AUTO_TEST_CASE(energy_is_bounded_for_the_conservative_model) {
     ParticleSet p = test::periodic_fluid(5, 0.1, 21, box);
     RunConfig cfg = test::config(box, test::effects({Effect::pressure, Effect::cohesion}));
     cfg.integrator.dt = dt;
-    Simulation sim = test::make_reference(cfg, p);
+    Simulation sim = test::make_on<B>(cfg, p);
     sim.initialize();
     const double e0 = sim.observe().total;
     Bands b;
@@ -39,9 +39,9 @@ BOOST_AUTO_TEST_CASE(energy_is_bounded_for_the_conservative_model) {
   };
   const Bands coarse = run(0.04, 10000, 1000);
   const Bands fine = run(0.02, 2000, 2000);
-  BOOST_TEST_MESSAGE("energy error band, dt = 0.04: steps 1-1000 "
-                     << coarse.first << ", steps 9001-10000 " << coarse.last << "; dt = 0.02, same 40 time units: "
-                     << fine.first << " (ratio " << coarse.first / fine.first << ")");
+  BOOST_TEST_MESSAGE(B::name << ": energy error band, dt = 0.04: steps 1-1000 " << coarse.first << ", steps 9001-10000 "
+                             << coarse.last << "; dt = 0.02, same 40 time units: " << fine.first << " (ratio "
+                             << coarse.first / fine.first << ")");
   BOOST_TEST(coarse.first > 0.0);
   BOOST_TEST(coarse.last < 3.0 * coarse.first);
   BOOST_TEST(coarse.first / fine.first > 2.5);

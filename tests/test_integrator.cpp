@@ -1,13 +1,13 @@
-// Time integration and guards (model.md §9): energy behaviour of the conservative model, exact
-// restarts, the stability bounds, invariant violations (reported and rolled back), schedules,
-// refusal of identical positions, settling.
+// Time integration and guards (model.md §9): exact restarts, the stability bounds, invariant
+// violations (reported and rolled back), schedules, refusal of identical positions, settling. Every
+// test that runs a Simulation runs on both backends (test::Backends): the time loop and its guards
+// are the backends' common code, and each backend must give them what they check.
 #define BOOST_TEST_MODULE integrator
 #include <boost/test/unit_test.hpp>
 
 #include <filesystem>
 
 #include "io/checkpoint.hpp"
-#include "reference/reference_backend.hpp"
 #include "tests/helpers.hpp"
 
 using namespace pfsph;
@@ -35,7 +35,7 @@ class Recorder final : public Observer {
 
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(restart_is_bit_identical) {
+BOOST_AUTO_TEST_CASE_TEMPLATE(restart_is_bit_identical, B, test::Backends) {
   // 2n steps in one go equal n steps, checkpoint to disk, restore, n steps: every field, bit for
   // bit, with noise on (the RNG key is (seed, step, ids)) and a moving wall.
   model::Box box;
@@ -49,18 +49,20 @@ BOOST_AUTO_TEST_CASE(restart_is_bit_identical) {
 #else
   cfg.steps = 20;
 #endif
-  Simulation a = test::make_reference(cfg, p);
+  Simulation a = test::make_on<B>(cfg, p);
   a.run({});
-  Simulation b = test::make_reference(cfg, p);
+  Simulation b = test::make_on<B>(cfg, p);
   b.initialize();
   for (std::uint64_t s = 0; s < cfg.steps / 2; ++s) b.step();
-  const auto path = std::filesystem::temp_directory_path() / "pfsph_test_restart.pfc";
+  const auto path = std::filesystem::temp_directory_path() / (std::string("pfsph_test_restart_") + B::name + ".pfc");
   io::Checkpoint c;
   c.state = b.state();
   c.seed = cfg.seed;
+  c.list_anchor = b.backend().list_anchor();
   io::write_checkpoint(path, c);
-  Simulation r = test::make_reference(cfg, p);
-  r.restore(io::read_checkpoint(path).state);
+  Simulation r = test::make_on<B>(cfg, p);
+  io::Checkpoint back = io::read_checkpoint(path);
+  r.restore(back.state, back.list_anchor);
   r.run({});
   BOOST_TEST(r.step_index() == cfg.steps);
   BOOST_TEST(r.time() == a.time());
@@ -71,12 +73,12 @@ BOOST_AUTO_TEST_CASE(restart_is_bit_identical) {
   std::filesystem::remove(path);
 }
 
-BOOST_AUTO_TEST_CASE(dt_beyond_the_bound_is_refused_unless_forced) {
+BOOST_AUTO_TEST_CASE_TEMPLATE(dt_beyond_the_bound_is_refused_unless_forced, B, test::Backends) {
   model::Box box;
   ParticleSet p = test::periodic_fluid(5, 0.0, 1, box);
   RunConfig cfg = test::config(box, test::effects({Effect::pressure, Effect::viscosity}));
   cfg.integrator.dt = 0.1;  // sound bound 0.0833
-  Simulation s = test::make_reference(cfg, p);
+  Simulation s = test::make_on<B>(cfg, p);
   try {
     s.initialize();
     BOOST_FAIL("dt = 0.1 was accepted");
@@ -86,11 +88,11 @@ BOOST_AUTO_TEST_CASE(dt_beyond_the_bound_is_refused_unless_forced) {
     BOOST_TEST(m.find("integrator.force") != std::string::npos);
   }
   cfg.integrator.force = true;
-  Simulation f = test::make_reference(cfg, p);
+  Simulation f = test::make_on<B>(cfg, p);
   BOOST_CHECK_NO_THROW(f.initialize());
   cfg.integrator.force = false;
   cfg.integrator.adaptive = true;
-  Simulation ad = test::make_reference(cfg, p);
+  Simulation ad = test::make_on<B>(cfg, p);
   ad.initialize();
   BOOST_TEST(ad.dt() <= 0.0834);
   BOOST_TEST(ad.dt() > 0.08);
@@ -107,7 +109,7 @@ BOOST_AUTO_TEST_CASE(bounds_formulas) {
   BOOST_TEST(compute_dt_bounds(1.0, 1.0, 39.2, 0.1, 1e3).limiting().find("acceleration") != std::string::npos);
 }
 
-BOOST_AUTO_TEST_CASE(divergence_is_caught_reported_and_rolled_back) {
+BOOST_AUTO_TEST_CASE_TEMPLATE(divergence_is_caught_reported_and_rolled_back, B, test::Backends) {
   // A forced dt far beyond the bound blows up: the guard stops with the step, the particle and the
   // quantity; the observers receive the last good state (finite), which is restartable.
   model::Box box;
@@ -116,7 +118,7 @@ BOOST_AUTO_TEST_CASE(divergence_is_caught_reported_and_rolled_back) {
   cfg.integrator.dt = 3.0;
   cfg.integrator.force = true;
   cfg.steps = 1000;
-  Simulation s = test::make_reference(cfg, p);
+  Simulation s = test::make_on<B>(cfg, p);
   Recorder rec;
   try {
     s.run({&rec});
@@ -137,7 +139,7 @@ BOOST_AUTO_TEST_CASE(divergence_is_caught_reported_and_rolled_back) {
   }
 }
 
-BOOST_AUTO_TEST_CASE(fluid_entering_a_wall_is_caught) {
+BOOST_AUTO_TEST_CASE_TEMPLATE(fluid_entering_a_wall_is_caught, B, test::Backends) {
   model::Box box;
   box.hi = Vec3(3, 3, 6);
   box.periodic = {true, true, false};
@@ -151,7 +153,7 @@ BOOST_AUTO_TEST_CASE(fluid_entering_a_wall_is_caught) {
   cfg.walls.push_back(w);
   cfg.integrator.dt = 0.04;
   cfg.steps = 100;
-  Simulation s = test::make_reference(cfg, p);
+  Simulation s = test::make_on<B>(cfg, p);
   try {
     s.run({});
     BOOST_FAIL("wall penetration not caught");
@@ -161,7 +163,7 @@ BOOST_AUTO_TEST_CASE(fluid_entering_a_wall_is_caught) {
   }
 }
 
-BOOST_AUTO_TEST_CASE(identical_positions_are_refused_close_pairs_allowed) {
+BOOST_AUTO_TEST_CASE_TEMPLATE(identical_positions_are_refused_close_pairs_allowed, B, test::Backends) {
   model::Box box;
   box.hi = Vec3::Constant(4.0);
   ParticleSet p;
@@ -169,7 +171,7 @@ BOOST_AUTO_TEST_CASE(identical_positions_are_refused_close_pairs_allowed) {
   p.add(Kind::fluid, Vec3(2, 2, 2));
   p.add(Kind::fluid, Vec3(1, 1, 1));
   RunConfig cfg = test::config(box, test::effects({Effect::pressure, Effect::cohesion}));
-  Simulation s = test::make_reference(cfg, p);
+  Simulation s = test::make_on<B>(cfg, p);
   try {
     s.initialize();
     BOOST_FAIL("identical positions accepted");
@@ -182,17 +184,17 @@ BOOST_AUTO_TEST_CASE(identical_positions_are_refused_close_pairs_allowed) {
   q.add(Kind::fluid, Vec3(1, 1, 1));
   q.add(Kind::fluid, Vec3(1.01, 1, 1));  // 0.01 h apart: allowed
   cfg.integrator.adaptive = true;
-  Simulation t = test::make_reference(cfg, q);
+  Simulation t = test::make_on<B>(cfg, q);
   BOOST_CHECK_NO_THROW(t.initialize());
 }
 
-BOOST_AUTO_TEST_CASE(noise_without_viscosity_is_refused) {
+BOOST_AUTO_TEST_CASE_TEMPLATE(noise_without_viscosity_is_refused, B, test::Backends) {
   model::Box box;
   box.hi = Vec3::Constant(4.0);
   ParticleSet p;
   p.add(Kind::fluid, Vec3(1, 1, 1));
   RunConfig cfg = test::config(box, test::effects({Effect::noise}));
-  BOOST_CHECK_THROW(test::make_reference(cfg, p), std::invalid_argument);
+  BOOST_CHECK_THROW(test::make_on<B>(cfg, p), std::invalid_argument);
 }
 
 BOOST_AUTO_TEST_CASE(schedules_ramp_and_step) {
@@ -225,7 +227,7 @@ BOOST_AUTO_TEST_CASE(schedules_ramp_and_step) {
   BOOST_CHECK_THROW(parse_scheduled_param("mu"), std::invalid_argument);
 }
 
-BOOST_AUTO_TEST_CASE(settling_damps_then_releases) {
+BOOST_AUTO_TEST_CASE_TEMPLATE(settling_damps_then_releases, B, test::Backends) {
   // A falling particle: damped during settling (velocity shrinks each step), free afterwards; the
   // end of settling is recorded.
   model::Box box;
@@ -237,7 +239,7 @@ BOOST_AUTO_TEST_CASE(settling_damps_then_releases) {
   cfg.settle.steps = 50;
   cfg.settle.damping = 0.5;
   cfg.steps = 50;
-  Simulation s = test::make_reference(cfg, p);
+  Simulation s = test::make_on<B>(cfg, p);
   s.initialize();
   for (int k = 0; k < 50; ++k) s.step();
   const double v_settled = s.particles().v[0].norm();
@@ -249,14 +251,14 @@ BOOST_AUTO_TEST_CASE(settling_damps_then_releases) {
   BOOST_TEST(s.done());
 }
 
-BOOST_AUTO_TEST_CASE(interrupt_flag_stops_the_run) {
+BOOST_AUTO_TEST_CASE_TEMPLATE(interrupt_flag_stops_the_run, B, test::Backends) {
   model::Box box;
   box.hi = Vec3::Constant(10.0);
   ParticleSet p;
   p.add(Kind::fluid, Vec3(5, 5, 5));
   RunConfig cfg = test::config(box, test::effects({}));
   cfg.steps = 100;
-  Simulation s = test::make_reference(cfg, p);
+  Simulation s = test::make_on<B>(cfg, p);
   std::atomic<bool> stop{true};
   Recorder rec;
   BOOST_TEST((s.run({&rec}, &stop) == Simulation::Outcome::interrupted));
@@ -264,7 +266,7 @@ BOOST_AUTO_TEST_CASE(interrupt_flag_stops_the_run) {
   BOOST_TEST(s.step_index() == 0u);
 }
 
-BOOST_AUTO_TEST_CASE(scheduled_values_belong_to_the_new_step) {
+BOOST_AUTO_TEST_CASE_TEMPLATE(scheduled_values_belong_to_the_new_step, B, test::Backends) {
   // The forces that end step n -> n+1 use the parameters of step n+1 (no one-step lag).
   model::Box box;
   box.hi = Vec3::Constant(10.0);
@@ -279,7 +281,7 @@ BOOST_AUTO_TEST_CASE(scheduled_values_belong_to_the_new_step) {
   ramp.to = 1e-2;
   cfg.schedules.push_back(ramp);
   cfg.steps = 10;
-  Simulation s = test::make_reference(cfg, p);
+  Simulation s = test::make_on<B>(cfg, p);
   s.initialize();
   BOOST_TEST(s.particles().a[0][2] == 0.0);
   s.step();

@@ -7,35 +7,39 @@
 //  - wall_pressure = mirror (the specification's default): the wall answers with the fluid's own
 //    pressure, twice the gradient of the fluid's internal energy, and injects energy that does not
 //    shrink with dt. The test records this as a measured property of the specified model.
+// Each case runs on both backends (test::Backends): the wall treatments are pair functions of
+// model/pair.hpp, but each backend finds and sums the fluid-wall pairs itself.
 #define BOOST_TEST_MODULE walls
 #include <boost/test/unit_test.hpp>
 
 #include <map>
 
 #include "io/scene.hpp"
-#include "reference/reference_backend.hpp"
 #include "tests/helpers.hpp"
 
 using namespace pfsph;
 
 namespace {
 
+template <class B>
 double energy_error_uncached(const std::string& variant, double dt, int steps);
 
-/// Each (variant, dt) run is made once per test process (both test cases use the conservative one).
+/// Each (backend, variant, dt) run is made once per test process (the test cases share runs).
+template <class B>
 double energy_error(const std::string& variant, double dt, int steps) {
   static std::map<std::string, double> cache;
   const std::string key = variant + "/" + std::to_string(dt) + "/" + std::to_string(steps);
   auto it = cache.find(key);
-  if (it == cache.end()) it = cache.emplace(key, energy_error_uncached(variant, dt, steps)).first;
+  if (it == cache.end()) it = cache.emplace(key, energy_error_uncached<B>(variant, dt, steps)).first;
   return it->second;
 }
 
+template <class B>
 double energy_error_uncached(const std::string& variant, double dt, int steps) {
   io::Scene s = io::load_scene(test::source_path("tests/data/wall-energy.toml"),
                                {"physics.wall_pressure=" + variant, "integrator.dt=" + std::to_string(dt)});
   ParticleSet p = io::build_particles(s);
-  Simulation sim(s.run, p, std::make_unique<ReferenceBackend>());
+  Simulation sim(s.run, p, B::make());
   sim.initialize();
   const double e0 = sim.observe().total;
   double worst = 0.0;
@@ -48,27 +52,29 @@ double energy_error_uncached(const std::string& variant, double dt, int steps) {
 
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(conservative_wall_pressure_conserves_energy_to_second_order) {
-  const double e1 = energy_error("conservative", 0.04, 100), e2 = energy_error("conservative", 0.02, 200);
-  BOOST_TEST_MESSAGE("conservative: |dE| " << e1 << " at dt 0.04, " << e2 << " at dt 0.02 (ratio " << e1 / e2 << ")");
+BOOST_AUTO_TEST_CASE_TEMPLATE(conservative_wall_pressure_conserves_energy_to_second_order, B, test::Backends) {
+  const double e1 = energy_error<B>("conservative", 0.04, 100), e2 = energy_error<B>("conservative", 0.02, 200);
+  BOOST_TEST_MESSAGE(B::name << " conservative: |dE| " << e1 << " at dt 0.04, " << e2 << " at dt 0.02 (ratio "
+                             << e1 / e2 << ")");
   BOOST_TEST(e1 / e2 > 2.5);
 }
 
-BOOST_AUTO_TEST_CASE(summed_wall_pressure_conserves_energy_to_second_order) {
+BOOST_AUTO_TEST_CASE_TEMPLATE(summed_wall_pressure_conserves_energy_to_second_order, B, test::Backends) {
   // walls with their own density and EOS pressure: the pair term is the gradient of the internal
   // energy of fluid and wall particles together (observables count the walls' share)
-  const double e1 = energy_error("summed", 0.04, 100), e2 = energy_error("summed", 0.02, 200);
-  const double m2 = energy_error("mirror", 0.02, 200);
-  BOOST_TEST_MESSAGE("summed: |dE| " << e1 << " at dt 0.04, " << e2 << " at dt 0.02 (ratio " << e1 / e2
-                                     << "); mirror at dt 0.02: " << m2);
+  const double e1 = energy_error<B>("summed", 0.04, 100), e2 = energy_error<B>("summed", 0.02, 200);
+  const double m2 = energy_error<B>("mirror", 0.02, 200);
+  BOOST_TEST_MESSAGE(B::name << " summed: |dE| " << e1 << " at dt 0.04, " << e2 << " at dt 0.02 (ratio " << e1 / e2
+                             << "); mirror at dt 0.02: " << m2);
   BOOST_TEST(e1 / e2 > 2.5);
   BOOST_TEST(m2 > 10.0 * e2);
 }
 
-BOOST_AUTO_TEST_CASE(mirrored_wall_pressure_injects_energy) {
-  const double m1 = energy_error("mirror", 0.04, 100), m2 = energy_error("mirror", 0.02, 200);
-  const double c2 = energy_error("conservative", 0.02, 200);
-  BOOST_TEST_MESSAGE("mirror: |dE| " << m1 << " at dt 0.04, " << m2 << " at dt 0.02; conservative at dt 0.02: " << c2);
+BOOST_AUTO_TEST_CASE_TEMPLATE(mirrored_wall_pressure_injects_energy, B, test::Backends) {
+  const double m1 = energy_error<B>("mirror", 0.04, 100), m2 = energy_error<B>("mirror", 0.02, 200);
+  const double c2 = energy_error<B>("conservative", 0.02, 200);
+  BOOST_TEST_MESSAGE(B::name << " mirror: |dE| " << m1 << " at dt 0.04, " << m2
+                             << " at dt 0.02; conservative at dt 0.02: " << c2);
   BOOST_TEST(m2 > 10.0 * c2);  // not a discretisation error ...
   BOOST_TEST(m1 / m2 < 2.0);   // ... and it does not shrink like one
 }
