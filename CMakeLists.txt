@@ -106,31 +106,36 @@ target_link_libraries(pfsph_io PUBLIC pfsph_core PRIVATE pfsph_warnings)
 add_library(pfsph_app STATIC app/backend_factory.cpp)
 target_link_libraries(pfsph_app PUBLIC pfsph_reference pfsph_optimized pfsph_io PRIVATE pfsph_warnings)
 
-# bench/: `pfsph bench`, whole-step timings with machine-readable RESULT lines (docs/performance.md).
+# bench/: `pfsph bench`, whole-step timings with machine-readable RESULT lines (docs/reports/performance.md).
 add_library(pfsph_bench STATIC bench/bench.cpp)
 target_link_libraries(pfsph_bench PUBLIC pfsph_app PRIVATE pfsph_warnings)
 
-# verification/: `pfsph verify`, the calibration and analytic targets of the paper (docs/verification.md).
-add_library(pfsph_verification STATIC verification/case.cpp verification/statistics.cpp verification/runner.cpp
-            verification/young_laplace.cpp verification/contact_angle.cpp verification/thermostat.cpp
-            verification/critical_angle.cpp verification/backend_agreement.cpp verification/driver.cpp)
-target_link_libraries(pfsph_verification PUBLIC pfsph_app nlohmann_json::nlohmann_json PRIVATE pfsph_warnings)
+# suite/: what every suite shares (`pfsph verify`, `manufactured`, `hard-cases`, `study`): the case and
+# CASE.json format, the driver and the report writer (prose from each suite's fragments/), runs from scene
+# text, tables, statistics and fits, and the scene builder SceneText. None of the paper's cases.
+add_library(pfsph_suite STATIC suite/case.cpp suite/statistics.cpp suite/runner.cpp suite/driver.cpp suite/scene_text.cpp)
+target_link_libraries(pfsph_suite PUBLIC pfsph_app nlohmann_json::nlohmann_json PRIVATE pfsph_warnings)
 
-# manufactured/: `pfsph manufactured`, exact answers by construction (docs/manufactured.md); it runs
-# through the verification suite's driver.
+# verification/: `pfsph verify`, the calibration and analytic targets of the paper (docs/reports/verification.md).
+add_library(pfsph_verification STATIC verification/suite.cpp verification/young_laplace.cpp verification/contact_angle.cpp
+            verification/thermostat.cpp verification/critical_angle.cpp verification/backend_agreement.cpp)
+target_link_libraries(pfsph_verification PUBLIC pfsph_suite PRIVATE pfsph_warnings)
+
+# manufactured/: `pfsph manufactured`, exact answers by construction (docs/reports/manufactured.md); it runs
+# through the shared suite driver (suite/).
 add_library(pfsph_manufactured STATIC manufactured/analytic.cpp manufactured/operators.cpp manufactured/integrator.cpp
             manufactured/channel.cpp manufactured/hydrostatic.cpp manufactured/suite.cpp)
-target_link_libraries(pfsph_manufactured PUBLIC pfsph_verification PRIVATE pfsph_warnings)
+target_link_libraries(pfsph_manufactured PUBLIC pfsph_suite PRIVATE pfsph_warnings)
 
-# hardcases/: `pfsph hard-cases`, scenes chosen to break a weaker code (docs/hard-cases.md); the same driver.
-add_library(pfsph_hardcases STATIC hardcases/probe.cpp hardcases/scene_text.cpp hardcases/cases.cpp hardcases/suite.cpp)
-target_link_libraries(pfsph_hardcases PUBLIC pfsph_verification PRIVATE pfsph_warnings)
+# hardcases/: `pfsph hard-cases`, scenes chosen to break a weaker code (docs/reports/hard-cases.md); the same driver.
+add_library(pfsph_hardcases STATIC hardcases/probe.cpp hardcases/cases.cpp hardcases/suite.cpp)
+target_link_libraries(pfsph_hardcases PUBLIC pfsph_suite PRIVATE pfsph_warnings)
 
-# studies/: `pfsph study`, what accuracy costs in time (docs/accuracy-cost.md); the same driver.
+# studies/: `pfsph study`, what accuracy costs in time (docs/reports/accuracy-cost.md); the same driver.
 add_library(pfsph_studies STATIC studies/accuracy_cost.cpp studies/suite.cpp)
-target_link_libraries(pfsph_studies PUBLIC pfsph_manufactured PRIVATE pfsph_warnings)
+target_link_libraries(pfsph_studies PUBLIC pfsph_manufactured pfsph_verification PRIVATE pfsph_warnings)
 
-# sliding/: sliding drops and sweeps (`pfsph sweep`, docs/sliding-drops.md): the drop's measurements, the
+# sliding/: sliding drops and sweeps (`pfsph sweep`, docs/reports/sliding-drops.md): the drop's measurements, the
 # dimensionless groups and the Podgorski fit, sweep expansion, resumable runs, manifests, the report.
 add_library(pfsph_sliding STATIC sliding/measure.cpp sliding/dimensionless.cpp sliding/sweep.cpp sliding/report.cpp)
 target_link_libraries(pfsph_sliding PUBLIC pfsph_app nlohmann_json::nlohmann_json PRIVATE pfsph_warnings)

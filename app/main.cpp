@@ -24,8 +24,9 @@
 #include "manufactured/suite.hpp"
 #include "sliding/sweep.hpp"
 #include "studies/suite.hpp"
-#include "verification/case.hpp"
-#include "verification/driver.hpp"
+#include "suite/case.hpp"
+#include "suite/driver.hpp"
+#include "verification/suite.hpp"
 
 namespace {
 
@@ -135,6 +136,7 @@ class SuiteCommand {
     // the committed report comes from the full mode with every case; quick runs write their folder only
     if ((!o_.quick && !o_.smoke && o_.cases.empty() && !no_report_) || o_.report_only)
       o_.report = src / "docs" / suite_.report;
+    o_.source = src;
     const int failed = pfsph::verify::run_verify(o_, std::cerr);
     if (failed) std::cerr << suite_.command << ": " << failed << " case(s) failed" << std::endl;
     return failed ? 1 : 0;
@@ -248,24 +250,27 @@ int main(int argc, char** argv) {
   bench->add_option("--skin", bo.skin, "Verlet skin of the optimised backend, in h (default 0.1)")
       ->check(CLI::NonNegativeNumber);
 
-  // `verify` and `manufactured` run a suite of cases through one driver (verification/driver.hpp)
-  SuiteCommand verify_cmd(app, pfsph::verify::verification_suite(),
-                          "Run the verification cases (docs/verification.md): CASE.json, CSV and a plot per case; the "
-                          "full mode regenerates docs/verification.md. Exits non-zero when a case fails.");
+  // `verify` and `manufactured` run a suite of cases through one driver (suite/driver.hpp)
+  SuiteCommand verify_cmd(
+      app, pfsph::verify::verification_suite(),
+      "Run the verification cases (docs/reports/verification.md): CASE.json, CSV and a plot per case; the "
+      "full mode regenerates docs/reports/verification.md. Exits non-zero when a case fails.");
   SuiteCommand manufactured_cmd(
       app, pfsph::manufactured::suite(),
-      "Run the manufactured and analytic-solution cases (docs/manufactured.md): operator accuracy and convergence "
+      "Run the manufactured and analytic-solution cases (docs/reports/manufactured.md): operator accuracy and "
+      "convergence "
       "orders, integrator order, Poiseuille, Couette, hydrostatic column. The full mode regenerates "
-      "docs/manufactured.md. Exits non-zero when a case fails.");
+      "docs/reports/manufactured.md. Exits non-zero when a case fails.");
   SuiteCommand hard_cmd(
       app, pfsph::hard::suite(),
-      "Run the hard cases (docs/hard-cases.md): time steps at and beyond the stability bound, extreme "
+      "Run the hard cases (docs/reports/hard-cases.md): time steps at and beyond the stability bound, extreme "
       "parameters, random and degenerate starts, the Mach limit, a long closed run. The full mode "
-      "regenerates docs/hard-cases.md. Exits non-zero when a case fails.");
-  SuiteCommand study_cmd(app, pfsph::study::suite(),
-                         "Measure what accuracy costs in time (docs/accuracy-cost.md): error against wall time for "
-                         "resolution, time step, kernel constant, backend and run length. The full mode regenerates "
-                         "docs/accuracy-cost.md. Exits non-zero when a case fails.");
+      "regenerates docs/reports/hard-cases.md. Exits non-zero when a case fails.");
+  SuiteCommand study_cmd(
+      app, pfsph::study::suite(),
+      "Measure what accuracy costs in time (docs/reports/accuracy-cost.md): error against wall time for "
+      "resolution, time step, kernel constant, backend and run length. The full mode regenerates "
+      "docs/reports/accuracy-cost.md. Exits non-zero when a case fails.");
 
   std::string sweep_file, sweep_run, sweep_out;
   int sweep_threads = 0;
@@ -273,7 +278,7 @@ int main(int argc, char** argv) {
   auto* sweep = app.add_subcommand(
       "sweep",
       "Expand a sweep file into runs and run them (resumable: a finished run is never redone), then collect "
-      "results.csv, the Podgorski fits and the report (docs/sliding-drops.md)");
+      "results.csv, the Podgorski fits and the report (docs/reports/sliding-drops.md)");
   sweep->add_option("sweep", sweep_file, "Sweep file (TOML; sweeps/)")->required();
   sweep->add_flag("--manifest", sweep_manifest,
                   "Write OUTPUT/manifest.txt, one command per run not done (GNU Parallel, a Slurm array), and "

@@ -1,7 +1,7 @@
 // `pfsph bench`: time whole steps (density pass + force pass + integration, as a run does them) on
 // a bulk liquid at n = 39.2 (an fcc lattice, jittered), optionally on a plate, for one backend,
 // effect set and thread count. Prints one machine-readable RESULT line per configuration in the
-// format of ../shared/peers (docs/performance.md explains every field).
+// format of ../shared/peers (docs/reports/performance.md explains every field).
 #pragma once
 #include <cstdint>
 #include <string>

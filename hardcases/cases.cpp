@@ -1,20 +1,24 @@
 // The hard cases (hardcases/suite.hpp). Sizes: smoke (the sanitizer build), quick (the test command's
-// Release run), full (`pfsph hard-cases`, docs/hard-cases.md).
+// Release run), full (`pfsph hard-cases`, docs/reports/hard-cases.md).
 #include <cmath>
 #include <random>
 #include <sstream>
 
 #include "hardcases/probe.hpp"
-#include "hardcases/scene_text.hpp"
 #include "hardcases/suite.hpp"
+#include "suite/scene_text.hpp"
 
 namespace pfsph::hard {
 
+using verify::block;
 using verify::CaseResult;
 using verify::Context;
+using verify::drop;
 using verify::fmt;
 using verify::make_check;
+using verify::plate_scene;
 using verify::Relation;
+using verify::SceneText;
 using verify::toml;
 
 namespace {
@@ -311,7 +315,7 @@ CaseResult run_strong_adhesion(const Context& ctx) {
        q.finished() ? 0.0 : static_cast<double>(q.steps), 0.0,
        "a drop cut from the lattice, released 0.12 h above the plate without settling; seen at the quick size (R = "
        "1.2 h, also at s_sf = 0.8 s_ff): the landing pushes one particle between the top solid layer's particles "
-       "at step ~330 and the wall guard names it (docs/hard-cases.md)"});
+       "at step ~330 and the wall guard names it (docs/reports/hard-cases.md)"});
   c.r.checks.push_back(make_check(
       "unsettled landing: ran to the end, or stopped by the wall-entry guard",
       (q.finished() || q.failure.find("entered wall") != std::string::npos) ? 1.0 : 0.0, 0.0, 1.0, 0.0,

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "verification/runner.hpp"
+#include "suite/runner.hpp"
 
 namespace pfsph::hard {
 

@@ -1,11 +1,11 @@
-// The hard-case suite (issue 6; docs/hard-cases.md): scenes chosen to break a weaker code. Each case
+// The hard-case suite (issue 6; docs/reports/hard-cases.md): scenes chosen to break a weaker code. Each case
 // runs its scenes to the end (or, where the case asks for it, to the guard that stops them) and gates
 // what must hold: the guards' verdict (no NaN, density in the EOS's range, no fluid inside a wall,
 // Mach below the limit: checked after every step by Simulation), a total energy that does not grow,
 // momentum to its round-off bound where it is conserved, and for refused input the message.
 // `pfsph hard-cases` runs it through the verification suite's driver (same options, CASE.json, report).
 #pragma once
-#include "verification/case.hpp"
+#include "suite/case.hpp"
 
 namespace pfsph::hard {
 

@@ -8,7 +8,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "verification/statistics.hpp"
+#include "suite/statistics.hpp"
 
 namespace pfsph::manufactured {
 

@@ -1,4 +1,4 @@
-// Exact answers of the manufactured and analytic-solution cases (issue 5; docs/manufactured.md), and
+// Exact answers of the manufactured and analytic-solution cases (issue 5; docs/reports/manufactured.md), and
 // the pure evaluation functions behind their gates. Everything here is independent of the particle
 // code: it is the other side of each comparison (tested in tests/test_manufactured.cpp, including that
 // every gate fails on a wrong answer).
@@ -10,7 +10,7 @@
 #include "model/interaction.hpp"
 #include "model/kernel.hpp"
 #include "model/vec.hpp"
-#include "verification/case.hpp"
+#include "suite/case.hpp"
 
 namespace pfsph::manufactured {
 

@@ -21,8 +21,9 @@
 #include "io/scene.hpp"
 #include "manufactured/analytic.hpp"
 #include "manufactured/suite.hpp"
-#include "verification/runner.hpp"
-#include "verification/statistics.hpp"
+#include "suite/runner.hpp"
+#include "suite/scene_text.hpp"
+#include "suite/statistics.hpp"
 
 namespace pfsph::manufactured {
 
@@ -53,22 +54,24 @@ struct Setup {
 
 std::string scene(const Setup& s, std::uint64_t steps) {
   const double a = verify::fcc_cell(), L = 5 * a, H = s.H();
-  std::ostringstream o;
-  o << "[scene]\nname = \"" << (s.flow == Flow::poiseuille ? "poiseuille" : "couette") << "\"\n"
-    << "[domain]\nlo = [0.0, 0.0, -2.0]\nhi = [" << toml(L) << ", " << toml(L) << ", " << toml(H + 2.0)
-    << "]\nperiodic = [true, true, false]\n[physics]\n";
-  if (s.flow == Flow::poiseuille)
-    o << "effects = [\"pressure\", \"viscosity\", \"gravity\"]\ngravity = " << toml(s.drive()) << "\nalpha = 90.0\n";
-  else
-    o << "effects = [\"pressure\", \"viscosity\"]\n";
-  o << "viscosity = " << toml(kMu) << "\nwall_velocity = \"" << s.wall_velocity
-    << "\"\n[integrator]\ndt = " << toml(s.dt) << "\n[run]\nsteps = " << steps << "\n[output]\nvtu = false\n"
-    << "[[particles]]\ntype = \"plate\"\nsurface = 0.0\nside = \"below\"\n"
-    << "[[particles]]\ntype = \"plate\"\nsurface = " << toml(H) << "\nside = \"above\"\n";
-  if (s.flow == Flow::couette) o << "velocity = [" << toml(s.drive()) << ", 0.0, 0.0]\n";
-  o << "[[particles]]\ntype = \"block\"\nkind = \"fluid\"\nlo = [0.0, 0.0, 0.0]\nhi = [" << toml(L) << ", " << toml(L)
-    << ", " << toml(H) << "]\n";
-  return o.str();
+  verify::SceneText t;
+  t.name = s.flow == Flow::poiseuille ? "poiseuille" : "couette";
+  t.domain(Vec3(0.0, 0.0, -2.0), Vec3(L, L, H + 2.0), {true, true, false});
+  if (s.flow == Flow::poiseuille) {
+    t.effects = {"pressure", "viscosity", "gravity"};
+    t.set("gravity", s.drive()).set("alpha", 90.0);
+  } else {
+    t.effects = {"pressure", "viscosity"};
+  }
+  t.set("viscosity", kMu).set_string("wall_velocity", s.wall_velocity);
+  t.dt = s.dt;
+  t.damping = std::nullopt;  // no settling
+  t.steps = steps;
+  t.particles = verify::plate(0.0, "below") +
+                verify::plate(H, "above",
+                              s.flow == Flow::couette ? std::optional<Vec3>(Vec3(s.drive(), 0.0, 0.0)) : std::nullopt) +
+                verify::block(Vec3::Zero(), Vec3(L, L, H), "fluid");
+  return t.str();
 }
 
 struct Profile {

@@ -7,8 +7,9 @@
 
 #include "manufactured/analytic.hpp"
 #include "manufactured/suite.hpp"
-#include "verification/runner.hpp"
-#include "verification/statistics.hpp"
+#include "suite/runner.hpp"
+#include "suite/scene_text.hpp"
+#include "suite/statistics.hpp"
 
 namespace pfsph::manufactured {
 
@@ -22,15 +23,16 @@ constexpr double kG = 1e-3;
 
 std::string scene(double Hc, std::uint64_t settle, std::uint64_t steps) {
   const double L = 5 * verify::fcc_cell();
-  std::ostringstream o;
-  o << "[scene]\nname = \"hydrostatic\"\n[domain]\nlo = [0.0, 0.0, -2.0]\nhi = [" << toml(L) << ", " << toml(L) << ", "
-    << toml(Hc + 3.0) << "]\nperiodic = [true, true, false]\n[physics]\n"
-    << "effects = [\"pressure\", \"viscosity\", \"gravity\"]\ngravity = " << toml(kG) << "\nviscosity = 0.1\n"
-    << "[integrator]\ndt = 0.04\n[settle]\nsteps = " << settle << "\ndamping = 0.02\n[run]\nsteps = " << steps
-    << "\n[output]\nvtu = false\n[[particles]]\ntype = \"plate\"\nsurface = 0.0\n"
-    << "[[particles]]\ntype = \"block\"\nlo = [0.0, 0.0, 0.0]\nhi = [" << toml(L) << ", " << toml(L) << ", " << toml(Hc)
-    << "]\n";
-  return o.str();
+  verify::SceneText s;
+  s.name = "hydrostatic";
+  s.domain(Vec3(0.0, 0.0, -2.0), Vec3(L, L, Hc + 3.0), {true, true, false});
+  s.effects = {"pressure", "viscosity", "gravity"};
+  s.set("gravity", kG).set("viscosity", 0.1);
+  s.settle = settle;
+  s.damping = 0.02;
+  s.steps = steps;
+  s.particles = verify::plate(0.0) + verify::block(Vec3::Zero(), Vec3(L, L, Hc));
+  return s.str();
 }
 
 struct Column {

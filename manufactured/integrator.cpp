@@ -19,7 +19,9 @@
 #include "manufactured/analytic.hpp"
 #include "manufactured/suite.hpp"
 #include "model/interaction.hpp"
-#include "verification/runner.hpp"
+#include "model/params.hpp"
+#include "suite/runner.hpp"
+#include "suite/scene_text.hpp"
 
 namespace pfsph::manufactured {
 
@@ -29,7 +31,7 @@ using verify::toml;
 
 namespace {
 
-constexpr double kS = 0.18;
+constexpr double kS = model::ModelParams{}.s_ff;  // the model's default (model/params.hpp)
 constexpr double kR0 = 0.40;
 
 struct PairState {
@@ -58,22 +60,29 @@ PairState exact_pair(double T) {
 }
 
 std::string pair_scene(double dt, std::uint64_t steps) {
-  std::ostringstream s;
-  s << "[scene]\nname = \"integrator-pair\"\n[domain]\nlo = [-2.0, -2.0, -2.0]\nhi = [2.0, 2.0, 2.0]\n"
-    << "[physics]\neffects = [\"cohesion\"]\ns_ff = " << toml(kS) << "\n[integrator]\ndt = " << toml(dt)
-    << "\n[run]\nsteps = " << steps << "\n[output]\nvtu = false\n"
-    << "[[particles]]\ntype = \"block\"\nlo = [0.0, 0.0, 0.0]\nhi = [0.5, 0.5, 0.5]\n";
+  verify::SceneText s;
+  s.name = "integrator-pair";
+  s.domain(Vec3::Constant(-2.0), Vec3::Constant(2.0));
+  s.effects = {"cohesion"};
+  s.set("s_ff", kS);
+  s.dt = dt;
+  s.damping = std::nullopt;  // no settling
+  s.steps = steps;
+  s.particles = verify::block(Vec3::Zero(), Vec3::Constant(0.5));
   return s.str();
 }
 
 std::string wave_scene(double dt, std::uint64_t steps) {
   const double L = 5 * verify::fcc_cell();
-  std::ostringstream s;
-  s << "[scene]\nname = \"integrator-wave\"\n[domain]\nlo = [0.0, 0.0, 0.0]\nhi = [" << toml(L) << ", " << toml(L)
-    << ", " << toml(L) << "]\nperiodic = [true, true, true]\n[physics]\neffects = [\"pressure\"]\n"
-    << "[eos]\nrho0 = 30.0\n[integrator]\ndt = " << toml(dt) << "\n[run]\nsteps = " << steps
-    << "\n[output]\nvtu = false\n[[particles]]\ntype = \"block\"\nlo = [0.0, 0.0, 0.0]\nhi = [" << toml(L) << ", "
-    << toml(L) << ", " << toml(L) << "]\n";
+  verify::SceneText s;
+  s.name = "integrator-wave";
+  s.domain(Vec3::Zero(), Vec3::Constant(L), {true, true, true});
+  s.effects = {"pressure"};
+  s.set_eos("rho0", 30.0);
+  s.dt = dt;
+  s.damping = std::nullopt;  // no settling
+  s.steps = steps;
+  s.particles = verify::block(Vec3::Zero(), Vec3::Constant(L));
   return s.str();
 }
 

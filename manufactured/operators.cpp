@@ -30,7 +30,8 @@
 #include "manufactured/suite.hpp"
 #include "model/eos.hpp"
 #include "model/pair.hpp"
-#include "verification/runner.hpp"
+#include "model/params.hpp"
+#include "suite/runner.hpp"
 
 namespace pfsph::manufactured {
 
@@ -42,8 +43,8 @@ using verify::Table;
 namespace {
 
 constexpr double kN0 = 39.2;
-constexpr double kPerturbation = 0.1;  // of dx, per coordinate (the "up to 10 %")
-constexpr double kSff = 0.18;
+constexpr double kPerturbation = 0.1;               // of dx, per coordinate (the "up to 10 %")
+constexpr double kSff = model::ModelParams{}.s_ff;  // the model's default (model/params.hpp)
 constexpr double kMu = 1.0;
 constexpr double kEps = 2.220446049250313e-16;
 
@@ -504,7 +505,9 @@ verify::CaseResult run_operators(const verify::Context& ctx) {
   r.notes.push_back(
       "Fields: P = sin kx sin ky sin kz (|k| = √3 k per mode), u = (sin ky sin kz, sin kz sin kx, sin kx sin ky) "
       "(divergence-free, lap u = -2k^2 u), k = 2π/λ, λ the periodic box side; m = n0 dx^3 with n0 = 39.2, so the "
-      "density stays 39.2 at every dx (model.md §1); μ = 1, s_ff = 0.18. Perturbed lattices move every coordinate "
+      "density stays 39.2 at every dx (model.md §1); μ = 1, s_ff = " +
+      verify::fmt(kSff) +
+      ". Perturbed lattices move every coordinate "
       "by a uniform random amount in [-0.1, 0.1] dx. The pressure term is evaluated with model::pair_coefficients "
       "on the backend's densities; density, viscous and interaction terms come from Backend::compute.");
   return r;

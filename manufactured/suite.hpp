@@ -1,10 +1,10 @@
-// `pfsph manufactured` (issue 5; docs/manufactured.md): tests whose exact answer is known by
+// `pfsph manufactured` (issue 5; docs/reports/manufactured.md): tests whose exact answer is known by
 // construction. Each case asserts error bounds and, where it runs a sequence of resolutions, the
 // observed order of convergence against the expected one, with the band's derivation beside it. The
 // cases run through the verification suite's driver (verification/driver.hpp): CASE.json, CSV data
-// and a plot per case; the full mode regenerates docs/manufactured.md.
+// and a plot per case; the full mode regenerates docs/reports/manufactured.md.
 #pragma once
-#include "verification/case.hpp"
+#include "suite/case.hpp"
 
 namespace pfsph::manufactured {
 

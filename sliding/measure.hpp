@@ -1,4 +1,4 @@
-// Measurements of a drop sliding down an inclined plate (issue 7; docs/sliding-drops.md): the drop's
+// Measurements of a drop sliding down an inclined plate (issue 7; docs/reports/sliding-drops.md): the drop's
 // body, its front and centre along the downhill direction +x; the steady interval of the front's
 // motion and the velocity fitted over it; the drop's footprint and shape class; the fluid it left
 // behind as a trailing film. Each is tested on synthetic particle sets and series of known answer

@@ -1,4 +1,4 @@
-// Sweeps of sliding drops (issue 7; docs/sliding-drops.md): a sweep file describes groups of runs,
+// Sweeps of sliding drops (issue 7; docs/reports/sliding-drops.md): a sweep file describes groups of runs,
 // each group a base scene and axes (radii x inclinations x viscosities x wettabilities, or any scene
 // key) whose Cartesian product is expanded into one run per combination. Runs are kept in
 // OUTPUT/runs/ID/ with their own status, so a finished run is never redone, a failed one is reported

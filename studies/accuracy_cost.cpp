@@ -8,10 +8,12 @@
 #include <sstream>
 
 #include "manufactured/suite.hpp"
+#include "model/params.hpp"
 #include "studies/suite.hpp"
+#include "suite/runner.hpp"
+#include "suite/scene_text.hpp"
+#include "suite/statistics.hpp"
 #include "verification/cases.hpp"
-#include "verification/runner.hpp"
-#include "verification/statistics.hpp"
 
 namespace pfsph::study {
 
@@ -49,6 +51,8 @@ std::string machine() {
 }
 
 namespace {
+
+constexpr double kSff = model::ModelParams{}.s_ff;  // the model's default (model/params.hpp)
 
 template <class F>
 double timed(F&& f) {
@@ -101,9 +105,9 @@ CaseResult run_sigma_resolution(const Context& ctx) {
   CaseResult r = verify::start_case(ctx, "sigma-resolution");
   Points pts(r);
   verify::BlockMean slab;
-  const double slab_s = timed([&] { slab = verify::slab_sigma(ctx, 0.18); });
-  r.reports.push_back(
-      {"sigma of the flat slab (the R -> infinity limit), s_ff = 0.18", slab.mean, slab.error, fmt(slab_s) + " s"});
+  const double slab_s = timed([&] { slab = verify::slab_sigma(ctx, kSff); });
+  r.reports.push_back({"sigma of the flat slab (the R -> infinity limit), s_ff = " + fmt(kSff), slab.mean, slab.error,
+                       fmt(slab_s) + " s"});
   const std::vector<double> radii =
       ctx.quick ? std::vector<double>{1.77, 2.5} : std::vector<double>{1.77, 2.5, 3.5, 4.5, 5.85};
   std::vector<double> err, err_e;
@@ -127,7 +131,7 @@ CaseResult run_sigma_resolution(const Context& ctx) {
   r.notes.push_back(
       "sigma_R = R_eq P0 / 2 (virial pressure, the young-laplace case's protocol: settling at the l = 2 mode's "
       "critical damping, then sampling); error against the slab's sigma, the flat interface, so it contains the "
-      "curvature correction (Tolman length 0.04 +- 0.03 h, docs/verification.md) besides the discretisation");
+      "curvature correction (Tolman length 0.04 +- 0.03 h, docs/reports/verification.md) besides the discretisation");
   pts.write(ctx);
   return r;
 }
@@ -219,7 +223,7 @@ CaseResult run_poiseuille_dt(const Context& ctx) {
   pts.levels("time step, Poiseuille L2", "Poiseuille start-up profile, H = " + fmt(cells * verify::fcc_cell()) + " h");
   r.notes.push_back(
       "the same channel as `pfsph manufactured poiseuille` (mirrored wall velocity); the error that is "
-      "left at small dt is the spatial one (the wall treatment, docs/manufactured.md), so halving dt "
+      "left at small dt is the spatial one (the wall treatment, docs/reports/manufactured.md), so halving dt "
       "below the bound buys nothing here");
   pts.write(ctx);
   return r;
@@ -263,7 +267,6 @@ CaseResult run_thermostat_dt(const Context& ctx) {
   pts.write(ctx);
   return r;
 }
-
 // ---------------------------------------------------------------------------------------------
 CaseResult run_kernel(const Context& ctx) {
   CaseResult r = verify::start_case(ctx, "kernel");
@@ -273,12 +276,14 @@ CaseResult run_kernel(const Context& ctx) {
   const char* kinds[2] = {"exact", "literature"};
   for (int k = 0; k < 2; ++k) {
     const double L = 5 * verify::fcc_cell();
-    std::ostringstream s;
-    s << "[scene]\nname = \"kernel\"\n[domain]\nlo = [0.0, 0.0, 0.0]\nhi = [" << verify::toml(L) << ", "
-      << verify::toml(L) << ", " << verify::toml(L) << "]\nperiodic = [true, true, true]\n[physics]\n"
-      << "effects = [\"pressure\"]\nkernel = \"" << kinds[k] << "\"\n[run]\nsteps = 1\n[output]\nvtu = false\n"
-      << "[[particles]]\ntype = \"block\"\nlo = [0.0, 0.0, 0.0]\nhi = [" << verify::toml(L) << ", " << verify::toml(L)
-      << ", " << verify::toml(L) << "]\n";
+    verify::SceneText s;
+    s.name = "kernel";
+    s.domain(Vec3::Zero(), Vec3::Constant(L), {true, true, true});
+    s.effects = {"pressure"};
+    s.set_string("kernel", kinds[k]);
+    s.damping = std::nullopt;  // no settling
+    s.steps = 1;
+    s.particles = verify::block(Vec3::Zero(), Vec3::Constant(L));
     verify::Run run = verify::start_run(s.str(), std::string("kernel ") + kinds[k], ctx);
     rho[k] = run.sim->particles().rho[0];
   }
@@ -289,7 +294,7 @@ CaseResult run_kernel(const Context& ctx) {
                                 "3240/3231 exactly (model.md §2); 1e-12 for round-off"));
   verify::BlockMean s[2];
   double secs[2];
-  for (int k = 0; k < 2; ++k) secs[k] = timed([&] { s[k] = verify::slab_sigma(ctx, 0.18, kinds[k]); });
+  for (int k = 0; k < 2; ++k) secs[k] = timed([&] { s[k] = verify::slab_sigma(ctx, kSff, kinds[k]); });
   const double e = std::abs(s[1].mean - s[0].mean) / s[0].mean;
   const double ee = std::hypot(s[0].error, s[1].error) / s[0].mean;
   r.reports.push_back({"slab sigma, exact constant", s[0].mean, s[0].error, fmt(secs[0]) + " s"});

@@ -1,4 +1,4 @@
-// What accuracy costs in time (issue 6; docs/accuracy-cost.md): each case turns one knob (drop
+// What accuracy costs in time (issue 6; docs/reports/accuracy-cost.md): each case turns one knob (drop
 // resolution, time step, kernel constant, backend, run length), measures an observable's error
 // against an analytic value or the most resolved run, and the wall time each setting took, on this
 // machine. The report's work-precision plots put error (log) against wall time (log), one curve per
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "verification/case.hpp"
+#include "suite/case.hpp"
 
 namespace pfsph::study {
 

@@ -14,8 +14,11 @@
 #include "io/calibration.hpp"
 #include "io/scene.hpp"
 #include "model/kernel.hpp"
+#include "suite/driver.hpp"
+#include "suite/scene_text.hpp"
+#include "suite/statistics.hpp"
 #include "verification/cases.hpp"
-#include "verification/statistics.hpp"
+#include "verification/suite.hpp"
 
 using namespace pfsph;
 using namespace pfsph::verify;
@@ -349,4 +352,36 @@ BOOST_AUTO_TEST_CASE(contact_angle_calibration_table_and_scene_key) {
   BOOST_TEST(s.warnings.front().find("contact_angle") != std::string::npos);
   BOOST_CHECK_THROW(io::parse_scene(scene + "", "angle.toml", {"physics.s_sf=0.1"}), io::SceneError);
   BOOST_CHECK_THROW(io::parse_scene(scene, "angle.toml", {"physics.contact_angle=179.0"}), io::SceneError);
+}
+
+// The report's prose fragments cite measurements by name: the value comes from the case's results, and
+// a name the results do not hold stops the report (a stale fragment cannot print a stale number).
+BOOST_AUTO_TEST_CASE(fragments_cite_measurements_by_name) {
+  CaseResult r;
+  r.name = "demo";
+  r.checks.push_back(make_check("ratio", 7.744247, 0.0, 1.0, 10.0, Relation::at_least, ""));
+  r.reports.push_back({"|drift| (m h/t)", 1.2957e-14, 0.0, ""});
+  BOOST_TEST(expand_fragment("factor {{ratio}}, drift {{|drift| (m h/t)}}.", r, "demo.md") ==
+             "factor 7.744, drift 1.296e-14.");
+  BOOST_TEST(expand_fragment("no citation", r, "demo.md") == "no citation");
+  BOOST_CHECK_THROW(expand_fragment("{{missing}}", r, "demo.md"), std::invalid_argument);
+  BOOST_CHECK_THROW(expand_fragment("{{ratio", r, "demo.md"), std::invalid_argument);
+}
+
+// SceneText leaves [settle] out when it has neither steps nor a damping (the parser then takes damping 0,
+// as the suites' scenes always had), and round-trips its numbers exactly.
+BOOST_AUTO_TEST_CASE(scene_text_parses_to_the_numbers_it_was_given) {
+  SceneText s;
+  s.name = "t";
+  s.domain(Vec3::Zero(), Vec3::Constant(0.1 + 2.2), {true, true, true});
+  s.effects = {"pressure"};
+  s.set("s_ff", 0.1 * 3);
+  s.damping = std::nullopt;
+  s.particles = block(Vec3::Zero(), Vec3::Constant(0.1 + 2.2));
+  const io::Scene a = io::parse_scene(s.str(), "t");
+  BOOST_TEST(a.run.box.hi[0] == 0.1 + 2.2);
+  BOOST_TEST(a.run.params.s_ff == 0.1 * 3);
+  BOOST_TEST(a.run.settle.damping == 0.0);
+  s.damping = 0.02;
+  BOOST_TEST(io::parse_scene(s.str(), "t").run.settle.damping == 0.02);
 }

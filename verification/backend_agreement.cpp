@@ -9,8 +9,10 @@
 
 #include "core/drop_shape.hpp"
 #include "core/observables.hpp"
+#include "model/params.hpp"
+#include "suite/runner.hpp"
+#include "suite/scene_text.hpp"
 #include "verification/cases.hpp"
-#include "verification/runner.hpp"
 
 namespace pfsph::verify {
 
@@ -20,29 +22,33 @@ std::string sessile_scene(std::uint64_t settle, std::uint64_t run) {
   // R = 1.5 h drop on a finite 13 x 13-cell plate (6.07 h) in an open domain, s_sf/s_ff = 0.5, Bo = 1
   const double a = fcc_cell(), half = 6.5 * a, R = 1.5;
   const double V = 4.0 / 3.0 * 3.14159265358979 * R * R * R, g = 0.25 / (39.2 * std::pow(V, 2.0 / 3.0));
-  std::ostringstream s;
-  s << "[scene]\nname = \"agreement-sessile\"\nseed = 4\n[domain]\nlo = [" << toml(-half) << ", " << toml(-half)
-    << ", -1.5]\nhi = [" << toml(half) << ", " << toml(half) << ", 5.0]\nperiodic = [false, false, false]\n"
-    << "[physics]\neffects = [\"pressure\", \"viscosity\", \"cohesion\", \"adhesion\", \"gravity\"]\ns_ff = 0.18\n"
-    << "s_sf_ratio = 0.5\nviscosity = 0.1\nwall_pressure = \"" << kWallPressure << "\"\ngravity = " << toml(g)
-    << "\n[integrator]\ndt = 0.04\n[settle]\nsteps = " << settle << "\ndamping = 0.002\n[run]\nsteps = " << run
-    << "\n[output]\nvtu = false\n"
-    // the placement of contact_angle.cpp: g from 3x down, s_sf up from 0.35 s_ff, over 70 % of settling
-    << "[[schedule]]\nparameter = \"g\"\nkind = \"ramp\"\nstart = 0\nend = " << settle * 7 / 10
-    << "\nfrom = " << toml(3 * g) << "\nto = " << toml(g) << "\n"
-    << "[[schedule]]\nparameter = \"s_sf\"\nkind = \"ramp\"\nstart = 0\nend = " << settle * 7 / 10
-    << "\nfrom = 0.063\nto = 0.09\n"
-    << "[[particles]]\ntype = \"plate\"\nsurface = 0.0\n"
-    << "[[particles]]\ntype = \"drop\"\ncentre = [0.0, 0.0, 1.62]\nradius = 1.5\n";
+  const double sff = model::ModelParams{}.s_ff;
+  SceneText s;
+  s.name = "agreement-sessile";
+  s.seed = 4;
+  s.domain(Vec3(-half, -half, -1.5), Vec3(half, half, 5.0));
+  s.effects = {"pressure", "viscosity", "cohesion", "adhesion", "gravity"};
+  s.set("s_ff", sff).set("s_sf_ratio", 0.5).set("viscosity", 0.1).set_string("wall_pressure", kWallPressure);
+  s.set("gravity", g);
+  s.settle = settle;
+  s.damping = 0.002;
+  s.steps = run;
+  // the placement of contact_angle.cpp: g from 3x down, s_sf up from 0.35 s_ff, over 70 % of settling
+  s.schedules = ramp("g", 0, settle * 7 / 10, 3 * g, g) + ramp("s_sf", 0, settle * 7 / 10, 0.35 * sff, 0.5 * sff);
+  s.particles = plate(0.0) + drop(Vec3(0.0, 0.0, 1.62), R);
   return s.str();
 }
 
 std::string drop_scene(std::uint64_t settle, std::uint64_t run) {
-  std::ostringstream s;
-  s << "[scene]\nname = \"agreement-drop\"\nseed = 4\n[domain]\nlo = [-4.0, -4.0, -4.0]\nhi = [4.0, 4.0, 4.0]\n"
-    << "[physics]\neffects = [\"pressure\", \"viscosity\", \"cohesion\"]\ns_ff = 0.18\nviscosity = 0.1\n"
-    << "[integrator]\ndt = 0.04\n[settle]\nsteps = " << settle << "\ndamping = 0.004\n[run]\nsteps = " << run
-    << "\n[output]\nvtu = false\n[[particles]]\ntype = \"drop\"\ncentre = [0.0, 0.0, 0.0]\nradius = 2.0\n";
+  SceneText s;
+  s.name = "agreement-drop";
+  s.seed = 4;
+  s.domain(Vec3::Constant(-4.0), Vec3::Constant(4.0));
+  s.set("s_ff", model::ModelParams{}.s_ff).set("viscosity", 0.1);
+  s.settle = settle;
+  s.damping = 0.004;
+  s.steps = run;
+  s.particles = drop(Vec3::Zero(), 2.0);
   return s.str();
 }
 

@@ -4,8 +4,8 @@
 #include <memory>
 #include <vector>
 
-#include "verification/case.hpp"
-#include "verification/statistics.hpp"
+#include "suite/case.hpp"
+#include "suite/statistics.hpp"
 
 namespace pfsph::verify {
 

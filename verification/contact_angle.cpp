@@ -13,15 +13,18 @@
 #include <sstream>
 
 #include "core/drop_shape.hpp"
+#include "model/params.hpp"
+#include "suite/runner.hpp"
+#include "suite/scene_text.hpp"
 #include "verification/cases.hpp"
-#include "verification/runner.hpp"
 
 namespace pfsph::verify {
 
 namespace {
 
-constexpr double kSff = 0.18, kSigma = 0.25;  // g for Bo = 1 uses the paper's sigma = 0.25 (eq. 8)
-constexpr double kAngleResolution = 1.0;      // degrees: the resolution asked of the calibration
+constexpr double kSff = model::ModelParams{}.s_ff;  // the model's default (model/params.hpp)
+constexpr double kSigma = 0.25;                     // g for Bo = 1 uses the paper's sigma = 0.25 (eq. 8)
+constexpr double kAngleResolution = 1.0;            // degrees: the resolution asked of the calibration
 // Placement: s_sf ramps UP from 0.35 s_ff (theta ~ 110 degrees) to its target while the drop is
 // damped, so a wetting drop spreads slowly (an advancing approach). Lowering s_sf from 1.25x, as
 // scenes/sessile-drop.toml does, drove the strongly wetting drops (s_sf >= 0.8 s_ff) to Mach 0.2
@@ -57,22 +60,19 @@ double bond_gravity(double R) {
 std::string scene(double R, double ratio, const Protocol& p) {
   const int cells = box_cells(R);
   const double L = cells * fcc_cell(), g = bond_gravity(R), ssf = ratio * kSff;
-  const auto ramp = static_cast<std::uint64_t>(0.7 * static_cast<double>(p.settle));
-  std::ostringstream s;
-  s << "[scene]\nname = \"contact-angle\"\nseed = 2\n[domain]\nlo = [0.0, 0.0, -1.5]\nhi = [" << toml(L) << ", "
-    << toml(L) << ", " << toml(2.0 * R + 3.0) << "]\nperiodic = [true, true, false]\n"
-    << "[physics]\neffects = [\"pressure\", \"viscosity\", \"cohesion\", \"adhesion\", \"gravity\"]\ns_ff = "
-    << toml(kSff) << "\ns_sf = " << toml(ssf) << "\nviscosity = 0.1\ngravity = " << toml(g) << "\nalpha = 0.0\n"
-    << "wall_pressure = \"" << kWallPressure << "\"\n"
-    << "[integrator]\ndt = 0.04\n[settle]\nsteps = " << p.settle << "\ndamping = 0.002\n[run]\nsteps = " << p.run
-    << "\n[output]\nvtu = false\n"
-    << "[[schedule]]\nparameter = \"g\"\nkind = \"ramp\"\nstart = 0\nend = " << ramp << "\nfrom = " << toml(3 * g)
-    << "\nto = " << toml(g) << "\n"
-    << "[[schedule]]\nparameter = \"s_sf\"\nkind = \"ramp\"\nstart = 0\nend = " << ramp
-    << "\nfrom = " << toml(std::min(ssf, kStartRatio * kSff)) << "\nto = " << toml(ssf) << "\n"
-    << "[[particles]]\ntype = \"plate\"\nsurface = 0.0\n"
-    << "[[particles]]\ntype = \"drop\"\ncentre = [" << toml(L / 2) << ", " << toml(L / 2) << ", " << toml(R + 0.12)
-    << "]\nradius = " << toml(R) << "\n";
+  const auto ramp_end = static_cast<std::uint64_t>(0.7 * static_cast<double>(p.settle));
+  SceneText s;
+  s.name = "contact-angle";
+  s.seed = 2;
+  s.domain(Vec3(0.0, 0.0, -1.5), Vec3(L, L, 2.0 * R + 3.0), {true, true, false});
+  s.effects = {"pressure", "viscosity", "cohesion", "adhesion", "gravity"};
+  s.set("s_ff", kSff).set("s_sf", ssf).set("viscosity", 0.1).set("gravity", g).set("alpha", 0.0);
+  s.set_string("wall_pressure", kWallPressure);
+  s.settle = p.settle;
+  s.damping = 0.002;
+  s.steps = p.run;
+  s.schedules = ramp("g", 0, ramp_end, 3 * g, g) + ramp("s_sf", 0, ramp_end, std::min(ssf, kStartRatio * kSff), ssf);
+  s.particles = plate(0.0) + drop(Vec3(L / 2, L / 2, R + 0.12), R);
   return s.str();
 }
 
@@ -205,7 +205,7 @@ CaseResult run_contact_angle(const Context& ctx) {
       ue.push_back(u);
     }
   cal.write(ctx, r, "contact-angle-calibration.csv",
-            "static contact angle against s_sf/s_ff at R = " + fmt(Rmax) + " h, s_ff = 0.18, Bo = 1");
+            "static contact angle against s_sf/s_ff at R = " + fmt(Rmax) + " h, s_ff = " + fmt(kSff) + ", Bo = 1");
   r.checks = evaluate_contact_angle(pts);
   for (double target : {110.0, 90.0, 60.0, 25.0}) {
     double e = 0;
@@ -217,7 +217,7 @@ CaseResult run_contact_angle(const Context& ctx) {
   note << "Drops of R = ";
   for (double R : p.radii) note << R << " ";
   note
-      << "h, s_ff = 0.18, Bo = 1, wall_pressure = " << kWallPressure
+      << "h, s_ff = " << fmt(kSff) << ", Bo = 1, wall_pressure = " << kWallPressure
       << " (g = sigma/(rho V^(2/3)) with the paper's sigma = 0.25), periodic plate; settle " << p.settle
       << " damped steps with the placement ramps (g from 3x down, s_sf up from 0.35 s_ff: an advancing approach), then "
       << p.run << " released steps; angles sampled every " << p.every << " steps over the second half (4 blocks).";

@@ -17,14 +17,16 @@
 
 #include "core/drop_shape.hpp"
 #include "core/observables.hpp"
+#include "model/params.hpp"
+#include "suite/runner.hpp"
+#include "suite/scene_text.hpp"
 #include "verification/cases.hpp"
-#include "verification/runner.hpp"
 
 namespace pfsph::verify {
 
 namespace {
 
-constexpr double kSff = 0.18;
+constexpr double kSff = model::ModelParams{}.s_ff;  // the model's default (model/params.hpp)
 constexpr std::uint64_t kPerDegree = 500, kEvery = 50;
 
 struct Protocol {
@@ -50,25 +52,23 @@ std::string scene(double R, double ratio, double kT, const Protocol& p) {
   const int up = static_cast<int>(std::ceil((R + 2.5) / a)), down = static_cast<int>(std::ceil((2.5 * R + 8.0) / a));
   const int side = static_cast<int>(std::ceil((R + 3.0) / a));
   const double ssf = ratio * kSff;
-  const auto ramp = static_cast<std::uint64_t>(0.6 * static_cast<double>(p.settle));
+  const auto ramp_end = static_cast<std::uint64_t>(0.6 * static_cast<double>(p.settle));
   const auto tilt_steps = static_cast<std::uint64_t>(p.alpha_max) * kPerDegree;
-  std::ostringstream s;
-  s << "[scene]\nname = \"critical-angle\"\nseed = 3\n[domain]\nlo = [" << toml(-up * a) << ", " << toml(-side * a)
-    << ", -1.5]\nhi = [" << toml(down * a) << ", " << toml(side * a) << ", " << toml(2 * R + 3) << "]\n"
-    << "periodic = [false, false, false]\n[physics]\neffects = [\"pressure\", \"viscosity\", \"cohesion\", "
-       "\"adhesion\", \"gravity\""
-    << (kT > 0 ? ", \"noise\"" : "") << "]\ns_ff = " << toml(kSff) << "\ns_sf = " << toml(ssf)
-    << "\nviscosity = 0.1\ngravity = " << toml(p.g) << "\nalpha = 0.0\nwall_pressure = \"" << kWallPressure << "\"\n"
-    << (kT > 0 ? "kT = " + toml(kT) + "\n" : "") << "[integrator]\ndt = 0.04\n[settle]\nsteps = " << p.settle
-    << "\ndamping = 0.002\n[run]\nsteps = " << tilt_steps << "\n[output]\nvtu = false\n"
-    << "[[schedule]]\nparameter = \"g\"\nkind = \"ramp\"\nstart = 0\nend = " << ramp << "\nfrom = " << toml(3 * p.g)
-    << "\nto = " << toml(p.g) << "\n"
-    << "[[schedule]]\nparameter = \"s_sf\"\nkind = \"ramp\"\nstart = 0\nend = " << ramp
-    << "\nfrom = " << toml(std::min(ssf, 0.35 * kSff)) << "\nto = " << toml(ssf) << "\n"
-    << "[[schedule]]\nparameter = \"alpha\"\nkind = \"steps\"\nstart = " << p.settle << "\nevery = " << kPerDegree
-    << "\nfrom = 0.0\nby = 1.0\nlimit = 90.0\n"
-    << "[[particles]]\ntype = \"plate\"\nsurface = 0.0\n"
-    << "[[particles]]\ntype = \"drop\"\ncentre = [0.0, 0.0, " << toml(R + 0.12) << "]\nradius = " << toml(R) << "\n";
+  SceneText s;
+  s.name = "critical-angle";
+  s.seed = 3;
+  s.domain(Vec3(-up * a, -side * a, -1.5), Vec3(down * a, side * a, 2 * R + 3));
+  s.effects = {"pressure", "viscosity", "cohesion", "adhesion", "gravity"};
+  if (kT > 0) s.effects.push_back("noise");
+  s.set("s_ff", kSff).set("s_sf", ssf).set("viscosity", 0.1).set("gravity", p.g).set("alpha", 0.0);
+  s.set_string("wall_pressure", kWallPressure);
+  if (kT > 0) s.set("kT", kT);
+  s.settle = p.settle;
+  s.damping = 0.002;
+  s.steps = tilt_steps;
+  s.schedules = ramp("g", 0, ramp_end, 3 * p.g, p.g) + ramp("s_sf", 0, ramp_end, std::min(ssf, 0.35 * kSff), ssf) +
+                stepped("alpha", p.settle, kPerDegree, 0.0, 1.0, 90.0);
+  s.particles = plate(0.0) + drop(Vec3(0.0, 0.0, R + 0.12), R);
   return s.str();
 }
 
@@ -186,7 +186,7 @@ CaseResult run_critical_angle(const Context& ctx) {
   // the quick mode checks the mechanism (onset, theta_R <= theta_A); the comparison with the
   // laboratory fit is a curve-shape gate of the full mode
   r.checks = evaluate_critical_angle(pts, 0.1, !ctx.quick);
-  r.reports.push_back({"σ used in Bo' (slab, s_ff = 0.18) [m/t^2]", sigma.mean, sigma.error, ""});
+  r.reports.push_back({"σ used in Bo' (slab, s_ff = " + fmt(kSff) + ") [m/t^2]", sigma.mean, sigma.error, ""});
   for (const auto& o : pts)
     if (!std::isnan(o.alpha))
       r.reports.push_back({"residual θ_R/θ_A - fit at R = " + fmt(o.radius) + ", s_sf/s_ff = " + fmt(o.ratio) +

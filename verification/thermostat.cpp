@@ -20,8 +20,10 @@
 #include <stdexcept>
 
 #include "core/drop_shape.hpp"
+#include "model/params.hpp"
+#include "suite/runner.hpp"
+#include "suite/scene_text.hpp"
 #include "verification/cases.hpp"
-#include "verification/runner.hpp"
 
 namespace pfsph::verify {
 
@@ -78,17 +80,18 @@ std::string box_scene(const Protocol& p, double kT, bool paper, double dt) {
   const double L = p.cells * fcc_cell();
   const double f = 0.04 / dt;  // steps scale with 1/dt so every phase lasts the same time
   const auto st = [&](std::uint64_t s) { return static_cast<std::uint64_t>(std::llround(s * f)); };
-  std::ostringstream s;
-  s << "[scene]\nname = \"noise-box\"\nseed = 6\n[domain]\nlo = [0.0, 0.0, 0.0]\nhi = [" << toml(L) << ", " << toml(L)
-    << ", " << toml(L) << "]\nperiodic = [true, true, true]\n"
-    << "[physics]\neffects = [\"pressure\", \"viscosity\", \"cohesion\", \"noise\"]\ns_ff = 0.18\nviscosity = "
-    << toml(p.mu) << "\nkT = " << toml(kT) << "\nnoise = \"" << (paper ? "paper" : "consistent") << "\"\n"
-    << "[integrator]\ndt = " << toml(dt) << "\n[run]\nsteps = " << st(p.anneal + p.transient + p.plateau)
-    << "\n[output]\nvtu = false\n"
-    << "[[schedule]]\nparameter = \"kT\"\nkind = \"ramp\"\nstart = 0\nend = " << st(p.anneal)
-    << "\nfrom = " << toml(anneal_from(kT)) << "\nto = " << toml(kT) << "\n"
-    << "[[particles]]\ntype = \"block\"\nlo = [0.0, 0.0, 0.0]\nhi = [" << toml(L) << ", " << toml(L) << ", " << toml(L)
-    << "]\n";
+  SceneText s;
+  s.name = "noise-box";
+  s.seed = 6;
+  s.domain(Vec3::Zero(), Vec3::Constant(L), {true, true, true});
+  s.effects = {"pressure", "viscosity", "cohesion", "noise"};
+  s.set("s_ff", model::ModelParams{}.s_ff).set("viscosity", p.mu).set("kT", kT);
+  s.set_string("noise", paper ? "paper" : "consistent");
+  s.dt = dt;
+  s.damping = std::nullopt;  // no settling
+  s.steps = st(p.anneal + p.transient + p.plateau);
+  s.schedules = ramp("kT", 0, st(p.anneal), anneal_from(kT), kT);
+  s.particles = block(Vec3::Zero(), Vec3::Constant(L));
   return s.str();
 }
 

@@ -18,15 +18,17 @@
 
 #include "core/drop_shape.hpp"
 #include "core/observables.hpp"
+#include "model/params.hpp"
+#include "suite/runner.hpp"
+#include "suite/scene_text.hpp"
+#include "suite/statistics.hpp"
 #include "verification/cases.hpp"
-#include "verification/runner.hpp"
-#include "verification/statistics.hpp"
 
 namespace pfsph::verify {
 
 namespace {
 
-constexpr double kSff = 0.18;  // model.md §13 default
+constexpr double kSff = model::ModelParams{}.s_ff;  // the model's default (model/params.hpp)
 constexpr std::size_t kBlocks = 8;
 
 struct Protocol {
@@ -52,27 +54,29 @@ Protocol drop_protocol(double R, bool quick) {
 }
 
 std::string drop_scene(double R, const Protocol& p, double s_ff) {
-  const double L = R + 2.0;
-  std::ostringstream s;
-  s << "[scene]\nname = \"yl-drop\"\nseed = 1\n[domain]\nlo = [" << -L << ", " << -L << ", " << -L << "]\nhi = [" << L
-    << ", " << L << ", " << L << "]\nperiodic = [false, false, false]\n"
-    << "[physics]\neffects = [\"pressure\", \"viscosity\", \"cohesion\"]\ns_ff = " << toml(s_ff)
-    << "\nviscosity = 0.1\n[integrator]\ndt = 0.04\n[settle]\nsteps = " << p.settle << "\ndamping = " << toml(p.damping)
-    << "\n[run]\nsteps = " << p.measure << "\n[output]\nvtu = false\n"
-    << "[[particles]]\ntype = \"drop\"\ncentre = [0.0, 0.0, 0.0]\nradius = " << toml(R) << "\n";
+  // the box's half side at 6 significant digits, as these scenes have always been written
+  const double L = std::stod(fmt(R + 2.0));
+  SceneText s;
+  s.name = "yl-drop";
+  s.domain(Vec3::Constant(-L), Vec3::Constant(L));
+  s.set("s_ff", s_ff).set("viscosity", 0.1);
+  s.settle = p.settle;
+  s.damping = p.damping;
+  s.steps = p.measure;
+  s.particles = drop(Vec3::Zero(), R);
   return s.str();
 }
 
 std::string slab_scene(int cells_xy, int cells_z, const Protocol& p, double s_ff, const std::string& kernel) {
   const double a = fcc_cell(), Lxy = cells_xy * a, T = cells_z * a;
-  std::ostringstream s;
-  s << "[scene]\nname = \"yl-slab\"\nseed = 1\n[domain]\nlo = [0.0, 0.0, " << toml(-3.0) << "]\nhi = [" << toml(Lxy)
-    << ", " << toml(Lxy) << ", " << toml(T + 3.0) << "]\nperiodic = [true, true, false]\n"
-    << "[physics]\neffects = [\"pressure\", \"viscosity\", \"cohesion\"]\ns_ff = " << toml(s_ff) << "\nkernel = \""
-    << kernel << "\"\nviscosity = 0.1\n[integrator]\ndt = 0.04\n[settle]\nsteps = " << p.settle
-    << "\ndamping = " << toml(p.damping) << "\n[run]\nsteps = " << p.measure << "\n[output]\nvtu = false\n"
-    << "[[particles]]\ntype = \"block\"\nlo = [0.0, 0.0, 0.0]\nhi = [" << toml(Lxy) << ", " << toml(Lxy) << ", "
-    << toml(T) << "]\n";
+  SceneText s;
+  s.name = "yl-slab";
+  s.domain(Vec3(0.0, 0.0, -3.0), Vec3(Lxy, Lxy, T + 3.0), {true, true, false});
+  s.set("s_ff", s_ff).set_string("kernel", kernel).set("viscosity", 0.1);
+  s.settle = p.settle;
+  s.damping = p.damping;
+  s.steps = p.measure;
+  s.particles = block(Vec3::Zero(), Vec3(Lxy, Lxy, T));
   return s.str();
 }
 
@@ -301,7 +305,8 @@ CaseResult run_young_laplace(const Context& ctx) {
     r.reports.push_back({"s_ff giving the paper's σ = 0.25 (interpolated)", s25, err,
                          "model.md §6 expects 0.17-0.18 with the linear EOS"});
   }
-  r.reports.push_back({"σ slab at s_ff = 0.18 [m/t^2]", slab.mean, slab.error, "flat interface, mechanical route"});
+  r.reports.push_back(
+      {"σ slab at s_ff = " + fmt(kSff) + " [m/t^2]", slab.mean, slab.error, "flat interface, mechanical route"});
   r.reports.push_back({"σ slab / Kirkwood-Buff 1.46 s_ff", slab.mean / (1.46 * kSff), slab.error / (1.46 * kSff),
                        "the sharp-interface estimate assumes a step density profile; the SPH interface is about "
                        "h wide, which lowers the integral of the pair stress"});

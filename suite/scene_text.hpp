@@ -1,0 +1,70 @@
+// The scene builder of every suite: the same TOML a user writes, so every case goes through the
+// parser, the generators and Simulation::initialize's checks exactly as `pfsph run` does. Numbers go
+// into the text at round-trip precision (toml()), so the parsed scene holds exactly the doubles the
+// case computed.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "model/vec.hpp"
+
+namespace pfsph::verify {
+
+/// A scene's text. The defaults are written out (seed 1, integrator.force = false): the scene the parser
+/// makes when they are left out. [settle] is written when it has steps or a damping: without the
+/// section the parser's damping is 0, with it 0.02 (the same run when there are no settling steps).
+struct SceneText {
+  using Keys = std::vector<std::pair<std::string, std::string>>;  ///< key, value as TOML text, in order
+  std::string name = "scene";
+  std::uint64_t seed = 1;
+  std::array<double, 3> lo{-8.0, -8.0, -8.0}, hi{8.0, 8.0, 8.0};
+  std::array<bool, 3> periodic{false, false, false};
+  std::vector<std::string> effects{"pressure", "viscosity", "cohesion"};
+  Keys physics;  ///< [physics] keys besides effects
+  Keys eos;      ///< [eos] keys ("" : none)
+  double dt = 0.04;
+  bool force = false;
+  std::uint64_t settle = 0;
+  std::optional<double> damping = 0.02;  ///< [settle] damping (nullopt: the parser's, 0 without the section)
+  std::uint64_t steps = 100;
+  std::string run_extra;  ///< extra [run] lines
+  std::string schedules;  ///< [[schedule]] tables (ramp(), stepped())
+  std::string particles;  ///< [[particles]] tables (drop(), block(), plate())
+
+  /// A [physics] key with its value as TOML text ("0.18", "\"summed\"").
+  SceneText& set(const std::string& key, const std::string& toml_value) {
+    physics.emplace_back(key, toml_value);
+    return *this;
+  }
+  /// A [physics] number, at round-trip precision.
+  SceneText& set(const std::string& key, double value);
+  /// A [physics] string (quoted).
+  SceneText& set_string(const std::string& key, const std::string& value);
+  /// An [eos] number.
+  SceneText& set_eos(const std::string& key, double value);
+  /// Box of the domain.
+  SceneText& domain(const Vec3& lo_, const Vec3& hi_, std::array<bool, 3> periodic_ = {false, false, false});
+  std::string str() const;
+};
+
+/// A TOML vector at round-trip precision.
+std::string toml(const Vec3& v);
+
+/// A periodic x-y cell of nx x ny fcc cells with a plate (surface z = 0) and open z up to `top`.
+SceneText plate_scene(const std::string& name, int nx, int ny, double top);
+std::string drop(const Vec3& centre, double radius, const Vec3& velocity = Vec3::Zero());
+/// A block of the lattice; `kind` "" leaves the parser's default (fluid).
+std::string block(const Vec3& lo, const Vec3& hi, const std::string& kind = "");
+/// A plate whose surface is the plane z = `surface`; `side` "" leaves the default (below), `velocity` none.
+std::string plate(double surface, const std::string& side = "", const std::optional<Vec3>& velocity = std::nullopt);
+/// [[schedule]] kind = "ramp": `parameter` from `from` at step `start` to `to` at step `end`.
+std::string ramp(const std::string& parameter, std::uint64_t start, std::uint64_t end, double from, double to);
+/// [[schedule]] kind = "steps": from `from` at step `start`, by `by` every `every` steps, up to `limit`.
+std::string stepped(const std::string& parameter, std::uint64_t start, std::uint64_t every, double from, double by,
+                    double limit);
+
+}  // namespace pfsph::verify
