@@ -3,7 +3,7 @@
 // and without walls and periodic axes, 200-step trajectories, bit-identical results for 1, 2 and 4
 // threads, and disabled effects (not dispatched, and contributing exactly nothing).
 //
-// Tolerance of the one-state comparison (docs/performance.md, "Agreement"): both backends add the
+// Tolerance of the one-state comparison (docs/reports/performance.md, "Agreement"): both backends add the
 // same pair terms (model/pair.hpp) for the same pairs, in different orders and, in the optimised
 // build, with fused multiply-adds. A sum of n terms computed in two orders differs by at most
 // 2 (n - 1) u sum|t| (u = 2^-53; Higham, Accuracy and Stability, eq. 4.4), plus a few u |t| per term

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Plot of one manufactured-solution case: manufactured_plot.py CASE.json OUT.png.
 
-Reads the case's CSV files (listed in CASE.json, next to it) and draws the figure docs/manufactured.md
+Reads the case's CSV files (listed in CASE.json, next to it) and draws the figure docs/reports/manufactured.md
 shows. Run by `pfsph manufactured` with Debian's /usr/bin/python3 (python3-matplotlib, python3-numpy).
 """
 from case_plot import groups, main, table  # noqa: F401 (shared with the other suite)

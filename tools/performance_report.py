@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Writes docs/performance.md and its two plots from one run of scripts/performance.
+"""Writes docs/reports/performance.md and its two plots from one run of scripts/performance.
 
   /usr/bin/python3 tools/performance_report.py DATA_DIR OUTPUT_MD
 

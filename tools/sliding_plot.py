@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Figures of docs/sliding-drops.md from a sweep's output folder (pfsph sweep, collect step).
+"""Figures of docs/reports/sliding-drops.md from a sweep's output folder (pfsph sweep, collect step).
 
 usage: sliding_plot.py OUT ASSETS
   OUT/results.csv, fits.csv, regimes.csv, runs/ID/final.csv  ->  ASSETS/ca-bo.png, regimes.png, films.png
