@@ -76,7 +76,7 @@ pfsph_test(test_fuzz_corpus LABEL unit SOURCES test_fuzz_corpus.cpp)
 target_link_libraries(test_fuzz_corpus PRIVATE pfsph_fuzz_targets)
 
 # Hard cases (hard-cases: `pfsph hard-cases --quick CASE`; in the sanitizer build the smoke sizes,
-# --smoke). The full report is `pfsph hard-cases` (docs/hard-cases.md).
+# --smoke). The full report is `pfsph hard-cases` (docs/reports/hard-cases.md).
 if(PFSPH_SANITIZE)
   set(pfsph_hard_size --smoke)
 else()
@@ -89,13 +89,13 @@ endforeach()
 
 # The accuracy-cost study (accuracy-cost: the quick variants of its cheap cases, Release only; the
 # resolution, thermostat and statistics cases reuse the verification cases' measurements, whose quick
-# variants run under the verification label). The full report is `pfsph study` (docs/accuracy-cost.md).
+# variants run under the verification label). The full report is `pfsph study` (docs/reports/accuracy-cost.md).
 if(NOT PFSPH_SANITIZE AND NOT PFSPH_COVERAGE)
   add_test(NAME study_quick COMMAND pfsph study --quick --output ${CMAKE_BINARY_DIR}/study-quick poiseuille-dt kernel backend)
   set_tests_properties(study_quick PROPERTIES LABELS accuracy-cost TIMEOUT 900 ENVIRONMENT "${PFSPH_TEST_ENV}")
 endif()
 
-# Sliding drops and sweeps (issue 7; docs/sliding-drops.md): the measurements, groups, fit and sweep
+# Sliding drops and sweeps (issue 7; docs/reports/sliding-drops.md): the measurements, groups, fit and sweep
 # bookkeeping on synthetic data and a tiny scene (unit), and the quick sliding-drop case (sliding:
 # sweeps/sliding-quick.toml through the sweep engine, Release only).
 pfsph_test(test_sliding LABEL unit SOURCES test_sliding.cpp)
@@ -113,3 +113,11 @@ endif()
 add_test(NAME sweep_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli.sh $<TARGET_FILE:pfsph> ${CMAKE_SOURCE_DIR}
                                  ${CMAKE_BINARY_DIR}/sweep-cli ${pfsph_sweep_long})
 set_tests_properties(sweep_cli PROPERTIES LABELS cli TIMEOUT 600 ENVIRONMENT "${PFSPH_TEST_ENV}")
+
+# docs/model.md's "where each term lives": every repository path it names exists (and the check is shown
+# to fail on a missing path by its self-test).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME docs_model_paths COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/check_doc_paths.py
+                                       ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/docs/model.md)
+add_test(NAME docs_model_paths_self_test COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/check_doc_paths.py --self-test)
+set_tests_properties(docs_model_paths docs_model_paths_self_test PROPERTIES LABELS unit TIMEOUT 60)
