@@ -3,7 +3,8 @@ project(pfsph VERSION 0.1.0 LANGUAGES CXX)
 
 # pfsph: pairwise-force SPH (Kordilla, Geyer, Tartakovsky) for droplet and film flow on fractures.
 # Layout: model/ (the physics, once) -> core/ (state, backend interface, time loop) -> io/ (scenes,
-# files) ; reference/ and optimized/ implement the backend interface ; app/ is the `pfsph` program.
+# files) ; reference/ and optimized/ implement the backend interface ; runs/ (backend factory, run
+# assembly) ; the suites ; app/ is the `pfsph` program. tools/check_layering.py checks the order.
 # See docs/architecture.md.
 
 set(CMAKE_CXX_STANDARD 20)
@@ -102,19 +103,24 @@ add_dependencies(pfsph_io pfsph_version_header)
 target_include_directories(pfsph_io PUBLIC ${TOML11_INCLUDE_DIR} PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(pfsph_io PUBLIC pfsph_core PRIVATE pfsph_warnings)
 
-# app/: backend factory and the program.
-add_library(pfsph_app STATIC app/backend_factory.cpp)
-target_link_libraries(pfsph_app PUBLIC pfsph_reference pfsph_optimized pfsph_io PRIVATE pfsph_warnings)
+# runs/: the backend factory (the one place that knows every backend) and the one way to assemble a run
+# (scene -> particles -> backend -> Simulation, resume with its checks, provenance and outputs), below
+# every suite and the program.
+add_library(pfsph_runs STATIC runs/backend_factory.cpp runs/run.cpp)
+target_link_libraries(pfsph_runs PUBLIC pfsph_reference pfsph_optimized pfsph_io PRIVATE pfsph_warnings)
+# pfsph_app: what the program and the tests link for runs (kept as a name: tests/CMakeLists.txt links it).
+add_library(pfsph_app INTERFACE)
+target_link_libraries(pfsph_app INTERFACE pfsph_runs)
 
 # bench/: `pfsph bench`, whole-step timings with machine-readable RESULT lines (docs/performance.md).
 add_library(pfsph_bench STATIC bench/bench.cpp)
-target_link_libraries(pfsph_bench PUBLIC pfsph_app PRIVATE pfsph_warnings)
+target_link_libraries(pfsph_bench PUBLIC pfsph_runs PRIVATE pfsph_warnings)
 
 # verification/: `pfsph verify`, the calibration and analytic targets of the paper (docs/verification.md).
 add_library(pfsph_verification STATIC verification/case.cpp verification/statistics.cpp verification/runner.cpp
             verification/young_laplace.cpp verification/contact_angle.cpp verification/thermostat.cpp
             verification/critical_angle.cpp verification/backend_agreement.cpp verification/driver.cpp)
-target_link_libraries(pfsph_verification PUBLIC pfsph_app nlohmann_json::nlohmann_json PRIVATE pfsph_warnings)
+target_link_libraries(pfsph_verification PUBLIC pfsph_runs nlohmann_json::nlohmann_json PRIVATE pfsph_warnings)
 
 # manufactured/: `pfsph manufactured`, exact answers by construction (docs/manufactured.md); it runs
 # through the verification suite's driver.
@@ -133,7 +139,7 @@ target_link_libraries(pfsph_studies PUBLIC pfsph_manufactured PRIVATE pfsph_warn
 # sliding/: sliding drops and sweeps (`pfsph sweep`, docs/sliding-drops.md): the drop's measurements, the
 # dimensionless groups and the Podgorski fit, sweep expansion, resumable runs, manifests, the report.
 add_library(pfsph_sliding STATIC sliding/measure.cpp sliding/dimensionless.cpp sliding/sweep.cpp sliding/report.cpp)
-target_link_libraries(pfsph_sliding PUBLIC pfsph_app nlohmann_json::nlohmann_json PRIVATE pfsph_warnings)
+target_link_libraries(pfsph_sliding PUBLIC pfsph_runs nlohmann_json::nlohmann_json PRIVATE pfsph_warnings)
 
 # fuzz/: the entry points of the fuzz targets (scene parser, CSV reader, checkpoint reader), shared by the
 # libFuzzer executables (PFSPH_FUZZ, clang) and the corpus regression test (tests/test_fuzz_corpus.cpp).

@@ -13,15 +13,14 @@
 #include <iostream>
 #include <sstream>
 
-#include "app/backend_factory.hpp"
 #include "bench/bench.hpp"
 #include "core/simulation.hpp"
 #include "hardcases/suite.hpp"
 #include "io/atomic_file.hpp"
-#include "io/checkpoint.hpp"
 #include "io/run_output.hpp"
 #include "io/scene.hpp"
 #include "manufactured/suite.hpp"
+#include "runs/run.hpp"
 #include "sliding/sweep.hpp"
 #include "studies/suite.hpp"
 #include "verification/case.hpp"
@@ -319,46 +318,33 @@ int main(int argc, char** argv) {
       std::signal(SIGINT, on_signal);
       std::signal(SIGTERM, on_signal);
     }
-    pfsph::io::Scene scene = pfsph::io::load_scene(scene_file, sets);
-    pfsph::ParticleSet particles = pfsph::io::build_particles(scene);
     auto log = [&](const std::string& m) { std::cerr << m << std::endl; };
-    auto engine = pfsph::make_backend(pfsph::parse_backend(backend), threads);
-    const int nthreads = engine->threads();
-    pfsph::Simulation sim(scene.run, std::move(particles), std::move(engine), log);
+    pfsph::runs::Run r =
+        pfsph::runs::open(pfsph::io::load_scene(scene_file, sets), {pfsph::parse_backend(backend), threads}, log);
+    pfsph::Simulation& sim = *r.sim;
 
     if (check->parsed()) {
       sim.initialize();
-      print_check(scene, sim);
+      print_check(r.scene, sim);
       return 0;
     }
 
-    for (const auto& w : scene.warnings) log("warning: " + w);
+    for (const auto& w : r.scene.warnings) log("warning: " + w);
     const std::filesystem::path outdir =
-        output.empty() ? std::filesystem::path("output") / scene.name : std::filesystem::path(output);
-    pfsph::io::Provenance prov;
-    prov.version = pfsph::io::build_version();
-    prov.build_type = pfsph::io::build_description();
-    prov.backend = backend;
-    prov.threads = nthreads;
-    prov.scene_file = scene_file;
-    prov.seed = scene.run.seed;
-    prov.started = pfsph::io::utc_now();
-    for (int i = 0; i < argc; ++i) prov.command += (i ? " " : "") + std::string(argv[i]);
+        output.empty() ? std::filesystem::path("output") / r.scene.name : std::filesystem::path(output);
+    std::string command;
+    for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
+    const pfsph::io::Provenance prov = pfsph::runs::provenance(r, scene_file, command, pfsph::io::utc_now());
     if (!restart.empty()) {
-      auto c = pfsph::io::read_checkpoint(restart);
-      if (c.seed != scene.run.seed)
-        throw std::invalid_argument("checkpoint " + restart + " was written with seed " + std::to_string(c.seed) +
-                                    ", the scene has seed " + std::to_string(scene.run.seed));
-      sim.restore(std::move(c.state), std::move(c.list_anchor));
+      pfsph::runs::resume(r, restart);
       log("restarted from " + restart + " at step " + std::to_string(sim.step_index()));
     }
-    pfsph::io::RunOutput out(outdir, scene, prov, !restart.empty());
     Progress progress(quiet);
-    const auto outcome = sim.run({&out, &progress}, &g_stop);
+    const auto outcome = pfsph::runs::execute(r, outdir, prov, {&progress}, &g_stop);
     if (outcome == pfsph::Simulation::Outcome::interrupted) {
-      std::cerr << "interrupted at step " << sim.step_index() << ": checkpoint written to "
-                << out.checkpoint_path().string() << " (continue with --restart " << out.checkpoint_path().string()
-                << ")" << std::endl;
+      const std::string cp = pfsph::io::RunOutput::checkpoint_in(outdir).string();
+      std::cerr << "interrupted at step " << sim.step_index() << ": checkpoint written to " << cp
+                << " (continue with --restart " << cp << ")" << std::endl;
       return 130;
     }
     std::cerr << "output written to " << outdir.string() << std::endl;

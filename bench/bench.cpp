@@ -11,9 +11,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "app/backend_factory.hpp"
 #include "core/simulation.hpp"
 #include "optimized/optimized_backend.hpp"
+#include "runs/run.hpp"
 
 namespace pfsph::bench {
 
@@ -97,11 +97,8 @@ Result run(const Options& o) {
   build(o, cfg, p);
   r.fluid = p.count(Kind::fluid);
   r.solid = p.count(Kind::solid);
-  std::unique_ptr<Backend> engine = o.backend == BackendKind::optimized
-                                        ? std::make_unique<OptimizedBackend>(o.threads, o.skin)
-                                        : make_backend(o.backend, o.threads);
-  r.threads = engine->threads();
-  Simulation sim(cfg, std::move(p), std::move(engine));
+  Simulation sim = runs::open_simulation(cfg, std::move(p), {o.backend, o.threads, o.skin});
+  r.threads = sim.backend().threads();
   sim.initialize();
   r.nn = static_cast<double>(sim.forces().pairs) / static_cast<double>(r.fluid);
   // unique pairs: each fluid-fluid pair once (counted twice in pairs), each fluid-solid pair once

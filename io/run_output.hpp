@@ -47,7 +47,9 @@ class RunOutput final : public Observer {
   void on_abort(const Simulation& sim, const std::string& reason) override;
 
   const std::filesystem::path& dir() const { return dir_; }
-  std::filesystem::path checkpoint_path() const { return dir_ / "checkpoint.pfc"; }
+  /// The latest checkpoint of the run whose folder is `dir`.
+  static std::filesystem::path checkpoint_in(const std::filesystem::path& dir) { return dir / "checkpoint.pfc"; }
+  std::filesystem::path checkpoint_path() const { return checkpoint_in(dir_); }
   void write_checkpoint_now(const Simulation& sim, const std::filesystem::path& path) const;
 
  private:

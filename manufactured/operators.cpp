@@ -25,11 +25,11 @@
 #include <random>
 #include <sstream>
 
-#include "app/backend_factory.hpp"
 #include "manufactured/analytic.hpp"
 #include "manufactured/suite.hpp"
 #include "model/eos.hpp"
 #include "model/pair.hpp"
+#include "runs/backend_factory.hpp"
 #include "verification/runner.hpp"
 
 namespace pfsph::manufactured {

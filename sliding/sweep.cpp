@@ -19,13 +19,12 @@
 #include <sys/file.h>
 #include <unistd.h>
 
-#include "app/backend_factory.hpp"
 #include "core/simulation.hpp"
 #include "io/atomic_file.hpp"
 #include "io/calibration.hpp"
-#include "io/checkpoint.hpp"
 #include "io/run_output.hpp"
 #include "io/scene.hpp"
+#include "runs/run.hpp"
 #include "sliding/dimensionless.hpp"
 #include "sliding/measure.hpp"
 
@@ -669,13 +668,11 @@ RunStage run_one(const SweepSpec& /*s*/, const RunSpec& r, const fs::path& out, 
         std::ifstream in(dir / "result.json");
         old = json::parse(in);
       }
-      io::Scene scene = io::load_scene(r.base, r.overrides);
-      ParticleSet particles = io::build_particles(scene);
-      const Geometry geo = geometry_of(scene);
-      Simulation sim(scene.run, std::move(particles), make_backend(o.backend, 1));
-      auto c = io::read_checkpoint(dir / "checkpoint.pfc");
-      sim.restore(std::move(c.state), std::move(c.list_anchor));
-      measure_run(dir, scene, sim, geo, old.at("seconds").get<double>(),
+      runs::Run run = runs::open(io::load_scene(r.base, r.overrides), {o.backend, 1});
+      const Geometry geo = geometry_of(run.scene);
+      runs::resume(run, io::RunOutput::checkpoint_in(dir));
+      const Simulation& sim = *run.sim;
+      measure_run(dir, run.scene, sim, geo, old.at("seconds").get<double>(),
                   old.at("steps_this_process").get<std::uint64_t>(), old.value("started", std::string()),
                   old.value("finished", std::string()));
       say("measured again from its final checkpoint (step " + std::to_string(sim.step_index()) + ")");
@@ -697,34 +694,24 @@ RunStage run_one(const SweepSpec& /*s*/, const RunSpec& r, const fs::path& out, 
   Timer timer;
   const std::string started = io::utc_now();
   try {
-    io::Scene scene = io::load_scene(r.base, r.overrides);
-    ParticleSet particles = io::build_particles(scene);
+    runs::Run run =
+        runs::open(io::load_scene(r.base, r.overrides), {o.backend, o.threads}, [&](const std::string& m) { say(m); });
+    const io::Scene& scene = run.scene;
+    Simulation& sim = *run.sim;
     const Geometry geo = geometry_of(scene);
-    auto engine = make_backend(o.backend, o.threads);
-    io::Provenance prov;
-    prov.version = io::build_version();
-    prov.build_type = io::build_description();
-    prov.backend = to_string(o.backend);
-    prov.threads = engine->threads();
-    prov.scene_file = r.base.string();
-    prov.seed = scene.run.seed;
-    prov.command = o.command + " (run " + r.id + ")";
-    prov.started = started;
-    Simulation sim(scene.run, std::move(particles), std::move(engine), [&](const std::string& m) { say(m); });
-    const fs::path cp = dir / "checkpoint.pfc";
+    const io::Provenance prov = runs::provenance(run, r.base.string(), o.command + " (run " + r.id + ")", started);
+    const fs::path cp = io::RunOutput::checkpoint_in(dir);
     const bool restarted = fs::exists(cp);
     if (restarted) {
-      auto c = io::read_checkpoint(cp);
-      sim.restore(std::move(c.state), std::move(c.list_anchor));
+      runs::resume(run, cp);
       say("resumed from its checkpoint at step " + std::to_string(sim.step_index()));
     }
     const std::uint64_t step0 = sim.step_index();
     if (!fs::exists(dir / "started"))
       io::write_atomically(dir / "started", [&](std::ostream& f) { f << started << "\n"; });
     write_status(dir, RunStage::running, "by " + host_pid() + " since " + started);
-    io::RunOutput output(dir, scene, prov, restarted);
     Tracker tracker(dir, geo, std::max<std::uint64_t>(1, scene.output.series_every), restarted);
-    const auto outcome = sim.run({&output, &tracker}, o.stop);
+    const auto outcome = runs::execute(run, dir, prov, {&tracker}, o.stop);
     if (outcome == Simulation::Outcome::interrupted) {
       add_cost(dir, timer.seconds());
       write_status(dir, RunStage::interrupted, "at step " + std::to_string(sim.step_index()));

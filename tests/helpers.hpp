@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "app/backend_factory.hpp"
 #include "core/simulation.hpp"
 #include "io/scene.hpp"
 #include "reference/reference_backend.hpp"
+#include "runs/backend_factory.hpp"
 
 namespace pfsph::test {
 

@@ -4,9 +4,9 @@
 #include <iomanip>
 #include <sstream>
 
-#include "app/backend_factory.hpp"
 #include "io/atomic_file.hpp"
 #include "io/run_output.hpp"
+#include "runs/run.hpp"
 
 namespace pfsph::verify {
 
@@ -35,14 +35,13 @@ CaseResult start_case(const Context& ctx, const char* name) {
 
 Run start_run(const std::string& toml, const std::string& name, const Context& ctx, std::optional<BackendKind> backend,
               const std::function<void(ParticleSet&)>& edit) {
+  runs::Run opened = runs::open(
+      io::parse_scene(toml, name), {backend.value_or(ctx.backend), ctx.threads},
+      [&ctx](const std::string& m) { ctx.say(m); }, edit);
+  for (const auto& w : opened.scene.warnings) ctx.say("warning: " + name + ": " + w);
   Run r;
-  r.scene = io::parse_scene(toml, name);
-  ParticleSet particles = io::build_particles(r.scene);
-  if (edit) edit(particles);
-  for (const auto& w : r.scene.warnings) ctx.say("warning: " + name + ": " + w);
-  auto engine = make_backend(backend.value_or(ctx.backend), ctx.threads);
-  r.sim = std::make_unique<Simulation>(r.scene.run, std::move(particles), std::move(engine),
-                                       [&ctx](const std::string& m) { ctx.say(m); });
+  r.scene = std::move(opened.scene);
+  r.sim = std::move(opened.sim);
   r.sim->initialize();
   return r;
 }

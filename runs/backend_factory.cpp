@@ -1,4 +1,4 @@
-#include "app/backend_factory.hpp"
+#include "runs/backend_factory.hpp"
 
 #include <stdexcept>
 
@@ -7,12 +7,12 @@
 
 namespace pfsph {
 
-std::unique_ptr<Backend> make_backend(BackendKind kind, int threads) {
+std::unique_ptr<Backend> make_backend(BackendKind kind, int threads, std::optional<double> skin) {
   switch (kind) {
     case BackendKind::reference:
       return std::make_unique<ReferenceBackend>();
     case BackendKind::optimized:
-      return std::make_unique<OptimizedBackend>(threads);
+      return skin ? std::make_unique<OptimizedBackend>(threads, *skin) : std::make_unique<OptimizedBackend>(threads);
   }
   throw std::invalid_argument("unknown backend");
 }
