@@ -10,6 +10,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
@@ -19,6 +20,7 @@
 #include <sstream>
 
 #include "io/calibration.hpp"
+#include "io/checkpoint.hpp"
 #include "sliding/dimensionless.hpp"
 #include "sliding/measure.hpp"
 #include "sliding/sweep.hpp"
@@ -450,6 +452,55 @@ BOOST_AUTO_TEST_CASE(runs_are_done_once_and_interruptions_resume_to_the_same_res
   const auto again_res = t.result(r);
   for (const char* k : {"v", "v_com", "aspect", "Ca", "Re", "left_volume", "steps", "seconds"})
     BOOST_TEST(again_res[k].dump() == res[k].dump(), k);
+}
+
+BOOST_AUTO_TEST_CASE(a_resume_refuses_a_checkpoint_of_another_seed_or_other_particles) {
+  // The run's spec names its base scene, not the scene's content, so the base's seed can change between an
+  // interruption and the resume; the resume goes through runs::resume, which refuses the checkpoint as
+  // `pfsph run --restart` does (tests/test_cli.cpp), instead of splicing two noise sequences.
+  TinySweep t("seed", "alpha = [60.0]");
+  const RunSpec& r = t.spec.runs.front();
+  std::atomic<bool> stop{false};
+  RunOptions o = t.options();
+  o.stop = &stop;
+  o.log = [&](const std::string& m) {
+    if (m.find("settling ended") != std::string::npos) stop.store(true);
+  };
+  BOOST_TEST_REQUIRE((run_one(t.spec, r, t.out, o) == RunStage::interrupted));
+  stop.store(false);
+  const fs::path cp = t.out / "runs" / r.id / "checkpoint.pfc";
+  const auto slurp = [](const fs::path& f) {
+    std::ifstream in(f);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const std::string base = slurp(t.dir / "tiny.toml");
+  BOOST_TEST_REQUIRE(base.find("seed = 7\n") != std::string::npos);
+  std::string other = base;
+  other.replace(other.find("seed = 7\n"), 9, "seed = 8\n");
+  std::ofstream(t.dir / "tiny.toml") << other;
+  std::string log;
+  o.log = [&](const std::string& m) { log += m + "\n"; };
+  BOOST_TEST((run_one(t.spec, r, t.out, o) == RunStage::failed), log);
+  const RunStatus st = read_status(t.out, r);
+  BOOST_TEST((st.state == RunStage::failed));
+  BOOST_TEST(st.message.find("was written with seed 7, the scene has seed 8") != std::string::npos, st.message);
+  BOOST_TEST(log.find("resumed from its checkpoint") == std::string::npos, log);
+  BOOST_TEST(io::read_checkpoint(cp).state.step == 40u);  // left as it was: nothing ran on it
+
+  // the same seed, but a checkpoint whose particles are not the scene's (two slots of other kinds swapped)
+  std::ofstream(t.dir / "tiny.toml") << base;
+  io::Checkpoint c = io::read_checkpoint(cp);
+  auto& kinds = c.state.particles.kind;
+  const auto solid = std::find(kinds.begin(), kinds.end(), Kind::solid);
+  const auto fluid = std::find(kinds.begin(), kinds.end(), Kind::fluid);
+  BOOST_TEST_REQUIRE((solid != kinds.end() && fluid != kinds.end()));
+  std::iter_swap(solid, fluid);
+  io::write_checkpoint(cp, c);
+  o.retry_failed = false;
+  fs::remove(t.out / "runs" / r.id / "status");  // as if it had been interrupted again
+  BOOST_TEST((run_one(t.spec, r, t.out, o) == RunStage::failed));
+  BOOST_TEST(read_status(t.out, r).message.find("holds other particles than the scene") != std::string::npos,
+             read_status(t.out, r).message);
 }
 
 BOOST_AUTO_TEST_CASE(a_failed_run_is_kept_reported_and_retried_on_request) {
