@@ -113,3 +113,9 @@ endif()
 add_test(NAME sweep_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli.sh $<TARGET_FILE:pfsph> ${CMAKE_SOURCE_DIR}
                                  ${CMAKE_BINARY_DIR}/sweep-cli ${pfsph_sweep_long})
 set_tests_properties(sweep_cli PROPERTIES LABELS cli TIMEOUT 600 ENVIRONMENT "${PFSPH_TEST_ENV}")
+
+# The include layering (docs/architecture.md, folder table): no #include runs upward, and the check
+# itself fails on trees with an upward include (tests/test_layering.py).
+add_test(NAME layering COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_layering.py ${CMAKE_SOURCE_DIR})
+add_test(NAME test_layering COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_layering.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(layering test_layering PROPERTIES LABELS unit TIMEOUT 60)
