@@ -25,12 +25,12 @@
 #include <random>
 #include <sstream>
 
-#include "app/backend_factory.hpp"
 #include "manufactured/analytic.hpp"
 #include "manufactured/suite.hpp"
 #include "model/eos.hpp"
 #include "model/pair.hpp"
 #include "model/params.hpp"
+#include "runs/backend_factory.hpp"
 #include "suite/runner.hpp"
 
 namespace pfsph::manufactured {

@@ -121,3 +121,9 @@ add_test(NAME docs_model_paths COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}
                                        ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/docs/model.md)
 add_test(NAME docs_model_paths_self_test COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/check_doc_paths.py --self-test)
 set_tests_properties(docs_model_paths docs_model_paths_self_test PROPERTIES LABELS unit TIMEOUT 60)
+
+# The include layering (docs/architecture.md, folder table): no #include runs upward, and the check
+# itself fails on trees with an upward include (tests/test_layering.py).
+add_test(NAME layering COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_layering.py ${CMAKE_SOURCE_DIR})
+add_test(NAME test_layering COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_layering.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(layering test_layering PROPERTIES LABELS unit TIMEOUT 60)

@@ -6,11 +6,11 @@
 #include <tuple>
 #include <vector>
 
-#include "app/backend_factory.hpp"
 #include "core/simulation.hpp"
 #include "io/scene.hpp"
 #include "optimized/optimized_backend.hpp"
 #include "reference/reference_backend.hpp"
+#include "runs/backend_factory.hpp"
 
 namespace pfsph::test {
 
