@@ -26,8 +26,8 @@ Simulation::Simulation(RunConfig cfg, ParticleSet particles, std::unique_ptr<Bac
       eos_(make_eos(cfg_)),
       kernel_(cfg_.params.kernel_constant, cfg_.params.h) {
   cfg_.box.validate(cfg_.params.h);
-  if (const std::string why = model::noise_viscosity_problem(cfg_.effects, cfg_.params.mu); !why.empty())
-    throw std::invalid_argument("effects: " + why);
+  if (const auto need = model::effect_needs_problem(cfg_.effects, cfg_.params.mu); !need.why.empty())
+    throw std::invalid_argument("effects: " + need.why);
   state_.particles = std::move(particles);
   state_.particles.resize_fields();
   state_.dt = cfg_.integrator.dt;
@@ -51,17 +51,9 @@ double Simulation::kT() const {
 Vec3 Simulation::gravity() const { return model::gravity_vector(g(), alpha_deg()); }
 
 model::PairContext Simulation::pair_context(std::uint64_t step, double dt) const {
-  model::PairContext c;
-  c.kernel = kernel_;
-  c.shape = cfg_.params.shape;
-  c.mass = cfg_.params.mass;
-  c.s_ff = cfg_.params.s_ff;
-  c.s_sf = s_sf();
-  c.mu = cfg_.params.mu;
+  model::PairContext c(cfg_.params, kernel_);
+  c.s_sf = s_sf();  // the scheduled parameters
   c.kT = kT();
-  c.noise = cfg_.params.noise;
-  c.wall_pressure = cfg_.params.wall_pressure;
-  c.wall_friction = model::wall_friction(cfg_.params.wall_velocity);
   c.inv_sqrt_dt = dt > 0.0 ? 1.0 / std::sqrt(dt) : 0.0;
   c.random = model::PairRandom(cfg_.seed, step);
   return c;

@@ -513,8 +513,8 @@ Scene parse_root(Value& root, const std::string& file, const std::filesystem::pa
       s.warnings.push_back(std::string("the contact-angle calibration was measured with wall_pressure = summed; this "
                                        "scene has ") +
                            pfsph::model::to_string(P.wall_pressure));
-    if (const std::string why = pfsph::model::noise_viscosity_problem(rc.effects, P.mu); !why.empty())
-      t.error(rc.effects.viscosity() ? "viscosity" : "effects", why);
+    if (const auto need = pfsph::model::effect_needs_problem(rc.effects, P.mu); !need.why.empty())
+      t.error(need.missing_effect ? "effects" : "viscosity", need.why);
     if (rc.effects.viscosity() && P.mu == 0.0) s.warnings.push_back("viscosity is enabled with viscosity = 0");
   }
   try {

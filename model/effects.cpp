@@ -5,28 +5,21 @@
 namespace pfsph::model {
 
 const char* to_string(Effect e) {
-  switch (e) {
-    case Effect::pressure:
-      return "pressure";
-    case Effect::viscosity:
-      return "viscosity";
-    case Effect::cohesion:
-      return "cohesion";
-    case Effect::adhesion:
-      return "adhesion";
-    case Effect::gravity:
-      return "gravity";
-    case Effect::noise:
-      return "noise";
-  }
+  for (const auto& row : effect_table)
+    if (row.effect == e) return row.name;
   return "?";
+}
+
+std::string effect_names_list() {
+  std::string s;
+  for (const auto& row : effect_table) s += (s.empty() ? "" : ", ") + std::string(row.name);
+  return s;
 }
 
 Effect parse_effect(const std::string& name) {
   for (Effect e : all_effects)
     if (name == to_string(e)) return e;
-  throw std::invalid_argument("unknown effect '" + name +
-                              "' (expected one of: pressure, viscosity, cohesion, adhesion, gravity, noise)");
+  throw std::invalid_argument("unknown effect '" + name + "' (expected one of: " + effect_names_list() + ")");
 }
 
 EffectSet EffectSet::from_names(const std::vector<std::string>& names) {
@@ -50,6 +43,18 @@ std::string EffectSet::to_string() const {
   std::string s;
   for (const auto& n : names()) s += (s.empty() ? "" : "+") + n;
   return s.empty() ? "none" : s;
+}
+
+EffectNeedsProblem effect_needs_problem(const EffectSet& e, double mu) {
+  for (const auto& row : effect_table) {
+    if (!e.has(row.effect)) continue;
+    const std::string self = std::string("'") + row.name + "' needs ";
+    for (const auto& other : effect_table)
+      if ((row.needs & bit(other.effect)) && !e.has(other.effect))
+        return {self + "'" + other.name + "' (" + row.why + ")", true};
+    if (row.needs_mu && !(mu > 0.0)) return {self + "a viscosity > 0 (" + row.why + ")", false};
+  }
+  return {};
 }
 
 }  // namespace pfsph::model

@@ -21,27 +21,41 @@
 #include <cmath>
 #include <cstdint>
 
+#include "model/effects.hpp"
 #include "model/interaction.hpp"
 #include "model/kernel.hpp"
 #include "model/noise.hpp"
-#include "model/params.hpp"
+#include "model/pair_options.hpp"
 #include "model/vec.hpp"
 
 namespace pfsph::model {
 
-/// Step-constant inputs shared by all pairs.
-struct PairContext {
-  QuinticKernel kernel;
-  InteractionShape shape;
-  double mass = 1.0;
-  double s_ff = 0.18, s_sf = 0.0;
-  double mu = 0.1;
-  double kT = 0.0;
+/// The parameters of the pair terms, one struct with their defaults (model.md §13): ModelParams
+/// embeds it (the scene keys bind to these members) and PairContext embeds it, so a run's values
+/// reach the pair function whole, not copied field by field.
+struct PairParams {
+  double mass = 1.0;       ///< particle mass (1; operator tests scale it as n0 dx^3)
+  InteractionShape shape;  ///< A, h1, B, h2 of eq. (3)
+  double s_ff = 0.18;      ///< fluid-fluid interaction strength (eq. 3)
+  double s_sf = 0.0;       ///< fluid-solid interaction strength (eq. 3)
+  double mu = 0.1;         ///< dynamic viscosity (eq. 2), mass/(h time)
+  double kT = 0.0;         ///< thermal energy kT* of the noise (eq. 16), mass h^2/time^2
   NoiseVariant noise = NoiseVariant::consistent;
   WallPressure wall_pressure = WallPressure::mirror;
-  double wall_friction = 1.0;  ///< wall_friction(WallVelocity): 1 = v_j is the wall's velocity, 2 = mirrored
+  WallVelocity wall_velocity = WallVelocity::wall;
+};
+
+/// Step-constant inputs shared by all pairs: the run's pair parameters (with scheduled values
+/// applied) and the per-step state.
+struct PairContext : PairParams {
+  QuinticKernel kernel;
+  double wall_friction = 1.0;  ///< wall_friction(wall_velocity): 1 = v_j is the wall's velocity, 2 = mirrored
   double inv_sqrt_dt = 0.0;    ///< 1/sqrt(dt) of the step the noise is drawn for
   PairRandom random{0, 0};     ///< keyed by (seed, step)
+
+  PairContext() = default;
+  PairContext(const PairParams& p, const QuinticKernel& k)
+      : PairParams(p), kernel(k), wall_friction(model::wall_friction(p.wall_velocity)) {}
 };
 
 /// One side of a pair as the pair function sees it.

@@ -31,11 +31,6 @@ struct Scratch {
 
 constexpr double kFar = 1e30;
 
-constexpr std::uint8_t kPairTermBits = static_cast<std::uint8_t>(
-    static_cast<unsigned>(model::Effect::pressure) | static_cast<unsigned>(model::Effect::viscosity) |
-    static_cast<unsigned>(model::Effect::cohesion) | static_cast<unsigned>(model::Effect::adhesion) |
-    static_cast<unsigned>(model::Effect::noise));
-
 }  // namespace
 
 OptimizedBackend::OptimizedBackend(int threads, double skin)
@@ -244,7 +239,7 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
   const OptimizedBackend::Neighbour* F = fluid_.data();
   const OptimizedBackend::Neighbour* S = solid_.data();
   Accumulator* acc = acc_.data();
-  constexpr bool any_solid_term = eff.pressure() || eff.viscosity() || eff.adhesion() || eff.noise();
+  constexpr bool any_solid_term = (Mask & model::fluid_solid_term_mask) != 0;
 
 #pragma omp parallel num_threads(threads_)
   {
@@ -444,10 +439,10 @@ void OptimizedBackend::compute(const ForceInput& in, ForceOutput& out) {
   // diagnostics; masks that differ only in gravity (added per particle) share one loop.
   static constexpr auto table = []<std::size_t... M>(std::index_sequence<M...>) {
     return std::array<ForcePass, sizeof...(M)>{
-        &OptimizedBackend::force_pass<static_cast<std::uint8_t>((M / 2) & kPairTermBits), (M % 2) == 1>...};
+        &OptimizedBackend::force_pass<static_cast<std::uint8_t>((M / 2) & model::pair_term_mask), (M % 2) == 1>...};
   }
-  (std::make_index_sequence<128>{});
-  last_mask_ = in.effects.mask & kPairTermBits;
+  (std::make_index_sequence<2 * model::effect_set_count>{});
+  last_mask_ = in.effects.pair_terms();
   const double t3 = omp_get_wtime();
   (this->*table[2 * last_mask_ + (in.diagnostics ? 1 : 0)])(in);
   const double t4 = omp_get_wtime();

@@ -43,15 +43,18 @@ constexpr bool kInstrumented = true;
 constexpr bool kInstrumented = false;
 #endif
 
-/// The effect sets the force comparison runs: all 64, or (instrumented) none, the bulk set, the
-/// wall set, everything but gravity, and everything.
+/// The effect sets the force comparison runs: all of them (model::effect_set_count), or
+/// (instrumented) none, the bulk set, the wall set, all pair terms, and everything.
 std::vector<unsigned> effect_masks() {
   if (!kInstrumented) {
-    std::vector<unsigned> all(64);
-    for (unsigned m = 0; m < 64; ++m) all[m] = m;
+    std::vector<unsigned> all(model::effect_set_count);
+    for (unsigned m = 0; m < model::effect_set_count; ++m) all[m] = m;
     return all;
   }
-  return {0, 7, 15, 47, 63};
+  using model::Effect;
+  const model::EffectSet bulk =
+      model::EffectSet{}.with(Effect::pressure).with(Effect::viscosity).with(Effect::cohesion);
+  return {0, bulk.mask, bulk.with(Effect::adhesion).mask, model::pair_term_mask, model::all_effects_mask};
 }
 
 using PairSet = std::set<std::pair<std::uint32_t, std::uint32_t>>;
@@ -460,7 +463,8 @@ BOOST_AUTO_TEST_CASE(every_effect_combination_matches_the_reference) {
       const model::EffectSet eff(static_cast<std::uint8_t>(mask));
       const Compared c = compare_state(cs, eff, opt);
       BOOST_TEST(c.pairs_equal, cs.name << ", " << eff.to_string() << ": pair counts differ");
-      BOOST_TEST(opt.last_dispatched_mask() == (mask & 0b101111u), "dispatched loop for " << eff.to_string());
+      BOOST_TEST(opt.last_dispatched_mask() == (mask & model::pair_term_mask),
+                 "dispatched loop for " << eff.to_string());
       worst.worst_a = std::max(worst.worst_a, c.worst_a);
       worst.worst_rho = std::max(worst.worst_rho, c.worst_rho);
     }
@@ -475,7 +479,7 @@ BOOST_AUTO_TEST_CASE(a_disabled_effect_contributes_exactly_nothing) {
   // With an effect off, the loop compiled without it gives bit for bit what the loop with it gives
   // at zero strength (g = 0, s_ff = 0, s_sf = 0, mu = 0, kT = 0): the term is absent, not small.
   const Case& cs = cases()[1];
-  const model::EffectSet all(0b111111);
+  const model::EffectSet all(model::all_effects_mask);
   struct Zero {
     model::Effect e;
     std::function<void(model::PairContext&, Vec3&)> zero;
@@ -496,7 +500,7 @@ BOOST_AUTO_TEST_CASE(a_disabled_effect_contributes_exactly_nothing) {
     ForceOutput on_zero, absent;
     b.compute(ForceInput{cs.p.id, cs.p.kind, cs.p.x, cs.p.v, cs.cfg.box, eos, ctx, all, g}, on_zero);
     b.compute(ForceInput{cs.p.id, cs.p.kind, cs.p.x, cs.p.v, cs.cfg.box, eos, ctx, off, g}, absent);
-    BOOST_TEST(b.last_dispatched_mask() == (off.mask & 0b101111u));
+    BOOST_TEST(b.last_dispatched_mask() == off.pair_terms());
     BOOST_TEST((absent.a == on_zero.a), model::to_string(z.e)
                                             << " off differs from " << model::to_string(z.e) << " at zero strength");
   }

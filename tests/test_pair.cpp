@@ -24,7 +24,7 @@ PairContext context(double kT = 1e-4) {
   return c;
 }
 
-const EffectSet all = EffectSet(0b111111);
+const EffectSet all = EffectSet(all_effects_mask);
 
 }  // namespace
 
@@ -43,7 +43,8 @@ BOOST_AUTO_TEST_CASE(every_term_is_antisymmetric_bit_for_bit) {
       const double r = rij.norm();
       if (r >= 1.0) continue;
       const PairSide si{vi, 38.0 + u(rng), 0.5 + u(rng), 4}, sj{vj, 39.0 + u(rng), 0.7 + u(rng), 9};
-      for (std::uint8_t mask = 0; mask < 64; ++mask) {
+      for (unsigned m = 0; m < effect_set_count; ++m) {
+        const auto mask = static_cast<std::uint8_t>(m);
         const EffectSet e(mask);
         const Vec3 aij = pair_acceleration(e, c, rij, r, si, sj, false);
         const Vec3 aji = pair_acceleration(e, c, rji, rji.norm(), sj, si, false);

@@ -1,0 +1,60 @@
+// The options of the pair terms that are choices rather than numbers (noise variant, the wall's
+// pressure and velocity in a fluid-wall pair), with their names in scene files.
+#pragma once
+#include <stdexcept>
+#include <string>
+
+namespace pfsph::model {
+
+enum class NoiseVariant { consistent, paper };
+
+inline NoiseVariant parse_noise_variant(const std::string& s) {
+  if (s == "consistent") return NoiseVariant::consistent;
+  if (s == "paper") return NoiseVariant::paper;
+  throw std::invalid_argument("unknown noise variant '" + s + "' (expected 'consistent' or 'paper')");
+}
+inline const char* to_string(NoiseVariant v) { return v == NoiseVariant::consistent ? "consistent" : "paper"; }
+
+/// How a wall particle enters the pressure term of a fluid-solid pair (model.md §8).
+///  mirror:       P_j/rho_j^2 := P_i/rho_i^2 (the specification's default: the wall pushes back with
+///                the fluid's own pressure, twice the gradient of the fluid's internal energy);
+///  conservative: P_j/rho_j^2 := 0, i.e. exactly minus the gradient of sum_i m u(rho_i) with the
+///                walls counted in rho_i: fluid-wall pressure forces then conserve energy;
+///  summed:       the wall particle has its own density, the kernel sum over its fluid and solid
+///                neighbours (eq. 4), and pressure P_j = P(rho_j) from the EOS: the pair term is the
+///                ordinary symmetric one, the gradient of sum over fluid AND wall particles of
+///                m u(rho): energy-conserving with the wall's internal energy counted, and a wall
+///                that pushes back where fluid crowds into it.
+enum class WallPressure { mirror, conservative, summed };
+
+inline WallPressure parse_wall_pressure(const std::string& s) {
+  if (s == "mirror") return WallPressure::mirror;
+  if (s == "conservative") return WallPressure::conservative;
+  if (s == "summed") return WallPressure::summed;
+  throw std::invalid_argument("unknown wall pressure '" + s + "' (expected 'mirror', 'conservative' or 'summed')");
+}
+inline const char* to_string(WallPressure w) {
+  return w == WallPressure::mirror ? "mirror" : w == WallPressure::conservative ? "conservative" : "summed";
+}
+
+/// What a wall particle's velocity is in the viscous (and noise) term of a fluid-wall pair (model.md §8;
+/// docs/paper-departures.md E7):
+///  wall:     v_j = the wall's velocity (model.md §8, the default).
+///  mirrored: v_j = 2 v_wall - v_i, the fluid particle's velocity reflected about the wall's, as if the
+///            wall were filled with fluid in antisymmetric motion (the no-slip mirror of Adami et al.,
+///            2012, with the fluid particle's own velocity): the fluid-wall friction doubles. The
+///            noise on fluid-wall pairs grows by sqrt(2) with it, so the pair still satisfies the
+///            fluctuation-dissipation balance. Measured (docs/manufactured.md, poiseuille and couette):
+///            with `wall` the fluid slips, the no-slip plane lies inside the wall.
+enum class WallVelocity { wall, mirrored };
+
+inline WallVelocity parse_wall_velocity(const std::string& s) {
+  if (s == "wall") return WallVelocity::wall;
+  if (s == "mirrored") return WallVelocity::mirrored;
+  throw std::invalid_argument("unknown wall velocity '" + s + "' (expected 'wall' or 'mirrored')");
+}
+inline const char* to_string(WallVelocity w) { return w == WallVelocity::wall ? "wall" : "mirrored"; }
+/// The factor on the fluid-wall friction (v_i - v_j = beta (v_i - v_wall)).
+inline double wall_friction(WallVelocity w) { return w == WallVelocity::wall ? 1.0 : 2.0; }
+
+}  // namespace pfsph::model
