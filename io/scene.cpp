@@ -1,6 +1,6 @@
 #include "io/scene.hpp"
 
-#include "io/calibration.hpp"
+#include "io/scene_table.hpp"
 
 #include <toml.hpp>
 
@@ -16,181 +16,10 @@ namespace pfsph::io {
 
 namespace {
 
+using detail::fail;
+using detail::Table;
+using detail::type_name;
 using Value = toml::value;
-
-// ---------------------------------------------------------------------------------------------
-// Errors that name the file, the key and what was expected; with the line when toml11 knows it.
-
-std::string where_line(const Value* v) {
-  if (!v) return "";
-  const auto loc = v->location();
-  if (loc.line() == 0) return "";
-  return " (line " + std::to_string(loc.line()) + ": `" + loc.line_str() + "`)";
-}
-
-[[noreturn]] void fail(const std::string& file, const std::string& key, const std::string& msg,
-                       const Value* v = nullptr) {
-  throw SceneError(file + ": " + key + ": " + msg + where_line(v));
-}
-
-const char* type_name(const Value& v) {
-  switch (v.type()) {
-    case toml::value_t::boolean:
-      return "a boolean";
-    case toml::value_t::integer:
-      return "an integer";
-    case toml::value_t::floating:
-      return "a number";
-    case toml::value_t::string:
-      return "a string";
-    case toml::value_t::array:
-      return "an array";
-    case toml::value_t::table:
-      return "a table";
-    default:
-      return "a date or time";
-  }
-}
-
-/// One table of the scene, read key by key; check_keys() rejects keys the key table does not list.
-class Table {
- public:
-  Table(const Value& v, std::string file, std::string path) : v_(v), file_(std::move(file)), path_(std::move(path)) {}
-
-  bool has(const std::string& k) const { return v_.as_table().count(k) != 0; }
-  const Value& at(const std::string& k) const { return v_.as_table().at(k); }
-  std::string key(const std::string& k) const { return path_.empty() ? k : path_ + "." + k; }
-
-  void check_keys(const std::vector<std::string>& sections) const {
-    for (const auto& [k, val] : v_.as_table()) {
-      bool known = false;
-      for (const auto& d : scene_keys())
-        if (d.key == k && std::find(sections.begin(), sections.end(), d.section) != sections.end()) known = true;
-      if (!known) {
-        std::string list;
-        for (const auto& d : scene_keys())
-          if (std::find(sections.begin(), sections.end(), d.section) != sections.end())
-            list += (list.empty() ? "" : ", ") + d.key;
-        fail(file_, key(k), "unknown key (known keys here: " + list + ")", &val);
-      }
-    }
-  }
-
-  double number(const std::string& k, double def) const { return has(k) ? number_at(k) : def; }
-  std::optional<double> opt_number(const std::string& k) const {
-    return has(k) ? std::optional<double>(number_at(k)) : std::nullopt;
-  }
-  double required_number(const std::string& k) const {
-    if (!has(k)) fail(file_, key(k), "is required (a number)");
-    return number_at(k);
-  }
-  std::int64_t integer(const std::string& k, std::int64_t def) const {
-    if (!has(k)) return def;
-    const Value& x = at(k);
-    if (!x.is_integer()) fail(file_, key(k), std::string("expected an integer, got ") + type_name(x), &x);
-    return x.as_integer();
-  }
-  std::uint64_t count(const std::string& k, std::uint64_t def) const {
-    const auto n = integer(k, static_cast<std::int64_t>(def));
-    if (n < 0) fail(file_, key(k), "must be >= 0 (got " + std::to_string(n) + ")", &at(k));
-    return static_cast<std::uint64_t>(n);
-  }
-  bool boolean(const std::string& k, bool def) const {
-    if (!has(k)) return def;
-    const Value& x = at(k);
-    if (!x.is_boolean()) fail(file_, key(k), std::string("expected true or false, got ") + type_name(x), &x);
-    return x.as_boolean();
-  }
-  std::string string(const std::string& k, const std::string& def) const {
-    if (!has(k)) return def;
-    const Value& x = at(k);
-    if (!x.is_string()) fail(file_, key(k), std::string("expected a string, got ") + type_name(x), &x);
-    return x.as_string().str;
-  }
-  std::string required_string(const std::string& k) const {
-    if (!has(k)) fail(file_, key(k), "is required (a string)");
-    return string(k, "");
-  }
-  std::vector<double> numbers(const std::string& k, std::size_t n) const {
-    const Value& x = at(k);
-    if (!x.is_array() || x.as_array().size() != n)
-      fail(file_, key(k), "expected an array of " + std::to_string(n) + " numbers", &x);
-    std::vector<double> out;
-    for (const auto& e : x.as_array()) {
-      if (e.is_integer())
-        out.push_back(static_cast<double>(e.as_integer()));
-      else if (e.is_floating())
-        out.push_back(e.as_floating());
-      else
-        fail(file_, key(k), "expected an array of " + std::to_string(n) + " numbers, found " + type_name(e), &x);
-    }
-    for (double d : out)
-      if (!std::isfinite(d)) fail(file_, key(k), "must be finite", &x);
-    return out;
-  }
-  Vec3 vec3(const std::string& k, const Vec3& def) const {
-    if (!has(k)) return def;
-    const auto a = numbers(k, 3);
-    return Vec3(a[0], a[1], a[2]);
-  }
-  Vec3 required_vec3(const std::string& k) const {
-    if (!has(k)) fail(file_, key(k), "is required (an array of 3 numbers)");
-    return vec3(k, Vec3::Zero());
-  }
-  std::vector<std::string> strings(const std::string& k) const {
-    const Value& x = at(k);
-    if (!x.is_array()) fail(file_, key(k), "expected an array of strings", &x);
-    std::vector<std::string> out;
-    for (const auto& e : x.as_array()) {
-      if (!e.is_string()) fail(file_, key(k), std::string("expected an array of strings, found ") + type_name(e), &x);
-      out.push_back(e.as_string().str);
-    }
-    return out;
-  }
-  std::array<bool, 3> bools3(const std::string& k, std::array<bool, 3> def) const {
-    if (!has(k)) return def;
-    const Value& x = at(k);
-    if (!x.is_array() || x.as_array().size() != 3) fail(file_, key(k), "expected an array of 3 booleans", &x);
-    std::array<bool, 3> out{};
-    for (std::size_t i = 0; i < 3; ++i) {
-      if (!x.as_array()[i].is_boolean()) fail(file_, key(k), "expected an array of 3 booleans", &x);
-      out[i] = x.as_array()[i].as_boolean();
-    }
-    return out;
-  }
-
-  /// Converts a parse failure of a model enum (std::invalid_argument) into a SceneError at this key.
-  template <class F>
-  auto parse_enum(const std::string& k, const std::string& def, F&& f) const {
-    const std::string s = string(k, def);
-    try {
-      return f(s);
-    } catch (const std::invalid_argument& e) {
-      fail(file_, key(k), e.what(), has(k) ? &at(k) : nullptr);
-    }
-  }
-
-  [[noreturn]] void error(const std::string& k, const std::string& msg) const {
-    fail(file_, key(k), msg, has(k) ? &at(k) : nullptr);
-  }
-
- private:
-  double number_at(const std::string& k) const {
-    const Value& x = at(k);
-    double d = 0.0;
-    if (x.is_integer())
-      d = static_cast<double>(x.as_integer());
-    else if (x.is_floating())
-      d = x.as_floating();
-    else
-      fail(file_, key(k), std::string("expected a number, got ") + type_name(x), &x);
-    if (!std::isfinite(d)) fail(file_, key(k), "must be finite", &x);
-    return d;
-  }
-
-  const Value& v_;
-  std::string file_, path_;
-};
 
 const Value* section(const Value& root, const std::string& name, const std::string& file) {
   const auto& t = root.as_table();
@@ -422,93 +251,43 @@ void finish_schedule(const Table& t, Schedule& s, const pfsph::model::ModelParam
   }
 }
 
-Scene parse_root(Value& root, const std::string& file, const std::filesystem::path& base_dir) {
-  static const std::set<std::string> sections = {"scene", "domain", "physics", "eos",      "integrator",
-                                                 "run",   "settle", "output",  "schedule", "particles"};
-  for (const auto& [k, v] : root.as_table())
-    if (!sections.count(k))
-      fail(file, k,
-           "unknown section (expected scene, domain, physics, eos, integrator, run, settle, output, schedule, "
-           "particles)",
-           &v);
+/// The plain sections in table order, and every top-level section (plain, then arrays of tables).
+std::vector<std::string> plain_sections() {
+  std::vector<std::string> out;
+  for (const auto& r : detail::key_rows())
+    if (!detail::is_array_section(r.doc.section) && std::find(out.begin(), out.end(), r.doc.section) == out.end())
+      out.push_back(r.doc.section);
+  return out;
+}
+std::vector<std::string> top_sections() {
+  std::vector<std::string> out = plain_sections();
+  for (const auto& r : detail::key_rows()) {
+    const std::string top = r.doc.section.substr(0, r.doc.section.find('.'));
+    if (std::find(out.begin(), out.end(), top) == out.end()) out.push_back(top);
+  }
+  return out;
+}
 
-  Scene s;
-  s.file = file;
-  RunConfig& rc = s.run;
+/// What a plain section must hold when it is absent, or nullptr when it may be left out.
+const char* missing_section(const std::string& name) {
+  if (name == "domain") return "section [domain] is required (lo, hi, periodic)";
+  if (name == "physics") return "section [physics] is required (at least `effects`)";
+  if (name == "run") return "section [run] is required (steps or end_time)";
+  return nullptr;
+}
+
+/// Checks across the keys of a plain section, after its rows are read.
+void finish_section(const std::string& name, const Table& t, Scene& s, const Value* v) {
+  auto& rc = s.run;
   auto& P = rc.params;
-
-  if (const Value* v = section(root, "scene", file)) {
-    const Table t(*v, file, "scene");
-    t.check_keys({"scene"});
-    s.name = t.string("name", "");
-    s.description = t.string("description", "");
-    const auto seed = t.integer("seed", 1);
-    if (seed < 0) t.error("seed", "must be >= 0");
-    rc.seed = static_cast<std::uint64_t>(seed);
-  }
-  if (s.name.empty()) s.name = std::filesystem::path(file).stem().string();
-
-  const Value* dom = section(root, "domain", file);
-  if (!dom) fail(file, "domain", "section [domain] is required (lo, hi, periodic)");
-  {
-    const Table t(*dom, file, "domain");
-    t.check_keys({"domain"});
-    rc.box.lo = t.required_vec3("lo");
-    rc.box.hi = t.required_vec3("hi");
-    rc.box.periodic = t.bools3("periodic", {false, false, false});
-  }
-
-  const Value* phys = section(root, "physics", file);
-  if (!phys) fail(file, "physics", "section [physics] is required (at least `effects`)");
-  {
-    const Table t(*phys, file, "physics");
-    t.check_keys({"physics"});
-    if (!t.has("effects")) fail(file, "physics.effects", "is required: the list of terms to compute", phys);
+  const std::string& file = t.file();
+  if (name == "domain") {
     try {
-      rc.effects = pfsph::model::EffectSet::from_names(t.strings("effects"));
+      rc.box.validate(P.h);
     } catch (const std::invalid_argument& e) {
-      t.error("effects", e.what());
+      fail(file, "domain", e.what(), v);
     }
-    P.kernel_constant = t.parse_enum("kernel", "exact", pfsph::model::parse_kernel_constant);
-    P.mass = t.number("mass", 1.0);
-    if (!(P.mass > 0.0)) t.error("mass", "must be > 0");
-    P.n0 = t.number("n0", 39.2);
-    if (!(P.n0 > 0.0)) t.error("n0", "must be > 0");
-    P.s_ff = t.number("s_ff", 0.18);
-    if (P.s_ff < 0.0) t.error("s_ff", "must be >= 0");
-    if (t.has("s_sf") && t.has("s_sf_ratio")) t.error("s_sf_ratio", "give s_sf or s_sf_ratio, not both");
-    s.s_sf_ratio = t.opt_number("s_sf_ratio");
-    if (t.has("contact_angle")) {  // wettability as a target angle, through the shipped calibration
-      if (t.has("s_sf") || t.has("s_sf_ratio"))
-        t.error("contact_angle", "give one of s_sf, s_sf_ratio and contact_angle");
-      const double th = t.number("contact_angle", 90.0);
-      try {
-        const auto& cal = angle_calibration();
-        const RatioForAngle r = ratio_for_angle(cal, th);
-        s.s_sf_ratio = r.ratio;
-        std::ostringstream m;
-        m << "contact_angle = " << th << " degrees gives s_sf/s_ff = " << r.ratio << " +- " << r.error
-          << " from the calibration table (data/contact-angle-calibration.csv: "
-          << cal.comment.substr(0, cal.comment.find('\n')) << ")";
-        if (std::abs(P.s_ff - 0.18) > 1e-12) m << "; the table's s_ff is 0.18, this scene has " << P.s_ff;
-        s.warnings.push_back(m.str());
-      } catch (const std::invalid_argument& e) {
-        t.error("contact_angle", e.what());
-      }
-    }
-    P.s_sf = s.s_sf_ratio ? *s.s_sf_ratio * P.s_ff : t.number("s_sf", 0.0);
-    if (P.s_sf < 0.0) t.error(s.s_sf_ratio ? "s_sf_ratio" : "s_sf", "must be >= 0");
-    P.mu = t.number("viscosity", 0.1);
-    if (P.mu < 0.0) t.error("viscosity", "must be >= 0 (got " + std::to_string(P.mu) + ")");
-    P.g = t.number("gravity", 0.0);
-    if (P.g < 0.0) t.error("gravity", "is a magnitude and must be >= 0 (its direction comes from alpha)");
-    P.alpha_deg = t.number("alpha", 0.0);
-    if (P.alpha_deg < -180.0 || P.alpha_deg > 180.0) t.error("alpha", "must lie in [-180, 180] degrees");
-    P.kT = t.number("kT", 0.0);
-    if (P.kT < 0.0) t.error("kT", "must be >= 0");
-    P.noise = t.parse_enum("noise", "consistent", pfsph::model::parse_noise_variant);
-    P.wall_pressure = t.parse_enum("wall_pressure", "mirror", pfsph::model::parse_wall_pressure);
-    P.wall_velocity = t.parse_enum("wall_velocity", "wall", pfsph::model::parse_wall_velocity);
+  } else if (name == "physics") {
     if (t.has("contact_angle") && P.wall_pressure != pfsph::model::WallPressure::summed)
       s.warnings.push_back(std::string("the contact-angle calibration was measured with wall_pressure = summed; this "
                                        "scene has ") +
@@ -516,86 +295,41 @@ Scene parse_root(Value& root, const std::string& file, const std::filesystem::pa
     if (const auto need = pfsph::model::effect_needs_problem(rc.effects, P.mu); !need.why.empty())
       t.error(need.missing_effect ? "effects" : "viscosity", need.why);
     if (rc.effects.viscosity() && P.mu == 0.0) s.warnings.push_back("viscosity is enabled with viscosity = 0");
-  }
-  try {
-    rc.box.validate(P.h);
-  } catch (const std::invalid_argument& e) {
-    fail(file, "domain", e.what(), dom);
-  }
-
-  if (const Value* v = section(root, "eos", file)) {
-    const Table t(*v, file, "eos");
-    t.check_keys({"eos"});
-    P.eos.kind = t.parse_enum("kind", "linear", pfsph::model::parse_eos_kind);
-    P.eos.c0_sq = t.number("c0_sq", 1.0);
-    if (!(P.eos.c0_sq > 0.0)) t.error("c0_sq", "must be > 0");
-    if (auto r = t.opt_number("rho0")) {
-      if (!(*r > 0.0)) t.error("rho0", "must be > 0");
-      P.eos.rho0 = *r;
-      P.rho0_explicit = true;
-    }
-    P.eos.clamp = t.boolean("clamp", true);
-    P.eos.kT = t.number("kT", 1.6);
-    P.eos.a = t.number("a", 3.0);
-    P.eos.b = t.number("b", 1.0 / 3.0);
-    P.eos.rho_s = t.number("rho_s", 0.0);
-    if (P.eos.rho_s < 0.0) t.error("rho_s", "must be > 0");
+  } else if (name == "eos") {
     if (P.eos.kind == pfsph::model::EosKind::linear)
       for (const char* k : {"kT", "a", "b", "rho_s"})
         if (t.has(k)) t.error(k, "belongs to kind = \"van_der_waals\"");
+    try {
+      pfsph::model::Eos check(P.eos);
+    } catch (const std::invalid_argument& e) {
+      fail(file, "eos", e.what());
+    }
   }
-  if (!P.rho0_explicit) P.eos.rho0 = pfsph::model::default_rho0(P, rc.effects);
-  try {
-    pfsph::model::Eos check(P.eos);
-  } catch (const std::invalid_argument& e) {
-    fail(file, "eos", e.what());
-  }
+}
 
-  if (const Value* v = section(root, "integrator", file)) {
-    const Table t(*v, file, "integrator");
-    t.check_keys({"integrator"});
-    rc.integrator.dt = t.number("dt", 0.04);
-    if (!(rc.integrator.dt > 0.0)) t.error("dt", "must be > 0");
-    rc.integrator.adaptive = t.boolean("adaptive", false);
-    rc.integrator.safety = t.number("safety", 1.0);
-    if (!(rc.integrator.safety > 0.0 && rc.integrator.safety <= 1.0)) t.error("safety", "must lie in (0, 1]");
-    rc.integrator.lambda = t.number("lambda", 0.5);
-    if (rc.integrator.lambda < 0.0 || rc.integrator.lambda > 1.0) t.error("lambda", "must lie in [0, 1]");
-    rc.integrator.force = t.boolean("force", false);
-  }
+Scene parse_root(Value& root, const std::string& file, const std::filesystem::path& base_dir) {
+  const std::vector<std::string> sections = top_sections();
+  for (const auto& [k, v] : root.as_table())
+    if (std::find(sections.begin(), sections.end(), k) == sections.end()) {
+      std::string list;
+      for (const auto& n : sections) list += (list.empty() ? "" : ", ") + n;
+      fail(file, k, "unknown section (expected " + list + ")", &v);
+    }
 
-  const Value* run = section(root, "run", file);
-  if (!run) fail(file, "run", "section [run] is required (steps or end_time)");
-  {
-    const Table t(*run, file, "run");
-    t.check_keys({"run"});
-    rc.steps = t.count("steps", 0);
-    rc.end_time = t.opt_number("end_time");
-    if (t.has("steps") == t.has("end_time")) fail(file, "run", "give exactly one of steps and end_time", run);
-    if (rc.end_time && !(*rc.end_time > 0.0)) t.error("end_time", "must be > 0");
-    rc.mach_warning = t.number("mach_warning", 0.1);
-    rc.mach_limit = t.number("mach_limit", 1.0);
-    if (!(rc.mach_warning > 0.0)) t.error("mach_warning", "must be > 0");
-    if (!(rc.mach_limit > rc.mach_warning)) t.error("mach_limit", "must exceed mach_warning");
-  }
-
-  if (const Value* v = section(root, "settle", file)) {
-    const Table t(*v, file, "settle");
-    t.check_keys({"settle"});
-    rc.settle.steps = t.count("steps", 0);
-    rc.settle.damping = t.number("damping", 0.02);
-    if (rc.settle.damping < 0.0 || rc.settle.damping >= 1.0) t.error("damping", "must lie in [0, 1)");
-  }
-
-  if (const Value* v = section(root, "output", file)) {
-    const Table t(*v, file, "output");
-    t.check_keys({"output"});
-    s.output.every = t.count("every", 0);
-    s.output.series_every = t.count("series_every", 1);
-    if (s.output.series_every == 0) t.error("series_every", "must be >= 1");
-    s.output.vtu = t.boolean("vtu", true);
-    s.output.csv_particles = t.boolean("csv_particles", false);
-    s.output.checkpoint_every = t.count("checkpoint_every", 0);
+  Scene s;
+  s.file = file;
+  RunConfig& rc = s.run;
+  auto& P = rc.params;
+  static const Value empty = toml::table{};
+  for (const auto& name : plain_sections()) {
+    const Value* v = section(root, name, file);
+    if (!v)
+      if (const char* why = missing_section(name)) fail(file, name, why);
+    const Table t(v ? *v : empty, file, name);
+    t.check_keys({name});
+    for (const auto& r : detail::key_rows())
+      if (r.doc.section == name && r.read) r.read(t, s);
+    finish_section(name, t, s, v);
   }
 
   auto array_of_tables = [&](const char* name) -> std::vector<const Value*> {
@@ -662,52 +396,18 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
 
 std::string resolved_toml(const Scene& s) {
   const auto& rc = s.run;
-  const auto& P = rc.params;
   std::ostringstream o;
   o << std::setprecision(17);
-  auto v3 = [&](const Vec3& v) {
-    std::ostringstream t;
-    t << std::setprecision(17) << "[" << v[0] << ", " << v[1] << ", " << v[2] << "]";
-    return t.str();
-  };
-  auto b = [](bool x) { return x ? "true" : "false"; };
-  auto q = [](const std::string& x) {
-    std::string r = "\"";
-    for (char c : x) {
-      if (c == '"' || c == '\\') r += '\\';
-      r += c;
-    }
-    return r + "\"";
-  };
-  o << "# resolved scene: every value as used by the run\n[scene]\nname = " << q(s.name)
-    << "\ndescription = " << q(s.description) << "\nseed = " << rc.seed << "\n\n[domain]\nlo = " << v3(rc.box.lo)
-    << "\nhi = " << v3(rc.box.hi) << "\nperiodic = [" << b(rc.box.periodic[0]) << ", " << b(rc.box.periodic[1]) << ", "
-    << b(rc.box.periodic[2]) << "]\n\n[physics]\neffects = [";
-  const auto names = rc.effects.names();
-  for (std::size_t i = 0; i < names.size(); ++i) o << (i ? ", " : "") << q(names[i]);
-  o << "]\nkernel = " << q(pfsph::model::to_string(P.kernel_constant)) << "\nmass = " << P.mass << "\nn0 = " << P.n0
-    << "\ns_ff = " << P.s_ff << "\ns_sf = " << P.s_sf << "\nviscosity = " << P.mu << "\ngravity = " << P.g
-    << "\nalpha = " << P.alpha_deg << "\nkT = " << P.kT << "\nnoise = " << q(pfsph::model::to_string(P.noise))
-    << "\nwall_pressure = " << q(pfsph::model::to_string(P.wall_pressure))
-    << "\nwall_velocity = " << q(pfsph::model::to_string(P.wall_velocity))
-    << "\n\n[eos]\nkind = " << q(pfsph::model::to_string(P.eos.kind)) << "\nc0_sq = " << P.eos.c0_sq
-    << "\nrho0 = " << P.eos.rho0 << "\nclamp = " << b(P.eos.clamp);
-  if (P.eos.kind == pfsph::model::EosKind::van_der_waals) {
-    const pfsph::model::Eos e(P.eos);
-    o << "\nkT = " << P.eos.kT << "\na = " << P.eos.a << "\nb = " << P.eos.b << "\nrho_s = " << e.rho_scale();
+  auto v3 = [](const Vec3& v) { return detail::toml_vec3(v); };
+  auto q = [](const std::string& x) { return detail::toml_string(x); };
+  o << "# resolved scene: every value as used by the run\n";
+  bool first = true;
+  for (const auto& name : plain_sections()) {
+    o << (first ? "" : "\n") << "[" << name << "]\n";
+    first = false;
+    for (const auto& r : detail::key_rows())
+      if (r.doc.section == name && r.write) r.write(o, s);
   }
-  o << "\n\n[integrator]\ndt = " << rc.integrator.dt << "\nadaptive = " << b(rc.integrator.adaptive)
-    << "\nsafety = " << rc.integrator.safety << "\nlambda = " << rc.integrator.lambda
-    << "\nforce = " << b(rc.integrator.force) << "\n\n[run]\n";
-  if (rc.end_time)
-    o << "end_time = " << *rc.end_time << "\n";
-  else
-    o << "steps = " << rc.steps << "\n";
-  o << "mach_warning = " << rc.mach_warning << "\nmach_limit = " << rc.mach_limit
-    << "\n\n[settle]\nsteps = " << rc.settle.steps << "\ndamping = " << rc.settle.damping
-    << "\n\n[output]\nevery = " << s.output.every << "\nseries_every = " << s.output.series_every
-    << "\nvtu = " << b(s.output.vtu) << "\ncsv_particles = " << b(s.output.csv_particles)
-    << "\ncheckpoint_every = " << s.output.checkpoint_every << "\n";
   for (const auto& sc : rc.schedules) {
     o << "\n[[schedule]]\nparameter = " << q(to_string(sc.param))
       << "\nkind = " << q(sc.kind == Schedule::Kind::ramp ? "ramp" : "steps")

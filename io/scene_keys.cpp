@@ -1,141 +1,457 @@
-// The table of every scene key. It validates scene files (scene.cpp rejects keys not listed here for
-// their section) and generates docs/scene-keys.md, so the documentation cannot drift from the parser.
+// The table of every scene key: one row per key, with its documentation, its typed default, the
+// member it binds to and its checks. From it come the parser of the plain sections (io/scene.cpp reads
+// a section by running its rows), the unknown-key validation, the resolved scene (resolved_toml writes
+// the rows) and docs/scene-keys.md (`pfsph keys`), so none of them can drift from another.
+// [[schedule]] and [[particles]] rows are documentation and validation; their readers and writer are
+// the hooks in io/scene.cpp (their keys depend on the kind and type of each entry).
+#include <iomanip>
 #include <sstream>
 
-#include "io/scene.hpp"
+#include "io/calibration.hpp"
+#include "io/scene_table.hpp"
 
 namespace pfsph::io {
 
-const std::vector<KeyDoc>& scene_keys() {
-  static const std::vector<KeyDoc> keys = {
-      // section, key, type, unit, default, source, meaning
-      {"scene", "name", "string", "-", "file name", "-", "Name used in outputs and messages."},
-      {"scene", "description", "string", "-", "\"\"", "-", "Free text, copied into provenance."},
-      {"scene", "seed", "integer", "-", "1", "model.md §7", "Seed of the counter-based noise generator (Philox key)."},
+namespace detail {
 
-      {"domain", "lo", "array of 3 numbers", "h", "required", "model.md §12a", "Lower corner of the box."},
-      {"domain", "hi", "array of 3 numbers", "h", "required", "model.md §12a", "Upper corner of the box."},
-      {"domain", "periodic", "array of 3 booleans", "-", "[false, false, false]", "model.md §12a",
-       "Periodic (minimum image) or open (unbounded) per axis; a periodic axis must be at least 2h."},
+std::string toml_string(const std::string& x) {
+  std::string r = "\"";
+  for (char c : x) {
+    if (c == '"' || c == '\\') r += '\\';
+    r += c;
+  }
+  return r + "\"";
+}
 
-      {"physics", "effects", "array of strings", "-", "required", "model.md §5",
-       "Terms computed: pressure, viscosity, cohesion, adhesion, gravity, noise. Absent terms are not computed."},
-      {"physics", "kernel", "string", "-", "\"exact\"", "model.md §2",
-       "Kernel constant: exact 9/(40 pi) or literature 81/(359 pi)."},
-      {"physics", "mass", "number", "m", "1", "model.md §1", "Particle mass (operator tests scale it as n0 dx^3)."},
-      {"physics", "n0", "number", "m/h^3", "39.2", "model.md §1",
-       "Reference density; sets the default lattice spacing."},
-      {"physics", "s_ff", "number", "m h/t^2", "0.18", "model.md §6, §13", "Fluid-fluid interaction strength (eq. 3)."},
-      {"physics", "s_sf", "number", "m h/t^2", "0", "model.md §6, §13", "Fluid-solid interaction strength (eq. 3)."},
-      {"physics", "s_sf_ratio", "number", "-", "unset", "model.md §13",
-       "s_sf as a ratio to s_ff (exclusive with s_sf)."},
-      {"physics", "contact_angle", "number", "degree", "unset", "docs/verification.md (contact-angle)",
-       "Wettability as a target static angle: s_sf/s_ff from the shipped calibration table (exclusive with s_sf, "
-       "s_sf_ratio; the uncertainty is reported)."},
-      {"physics", "viscosity", "number", "m/(h t)", "0.1", "model.md §5, §13", "Dynamic viscosity mu (eq. 2), >= 0."},
-      {"physics", "gravity", "number", "h/t^2", "0", "model.md §8, §13", "Magnitude of g."},
-      {"physics", "alpha", "number", "degree", "0", "model.md §8",
-       "Plate inclination: g = |g| (sin a, 0, -cos a), +x downhill."},
-      {"physics", "kT", "number", "m h^2/t^2", "0", "model.md §7", "Thermal energy kT* of the noise (eq. 16)."},
-      {"physics", "wall_pressure", "string", "-", "\"mirror\"", "model.md §8",
-       "Fluid-wall pressure: mirror (wall takes P_i, rho_i), conservative (wall adds no P_j/rho_j^2 term; "
-       "energy-conserving) or summed (wall has its own density and EOS pressure; energy-conserving, used by the "
-       "verification cases)."},
-      {"physics", "wall_velocity", "string", "-", "\"wall\"", "model.md §8; docs/paper-departures.md E7",
-       "Wall particle's velocity in the viscous and noise terms: wall (its prescribed velocity) or mirrored (2 v_wall "
-       "- v_i: doubled fluid-wall friction, no-slip at the wall surface; used by the channel-flow cases)."},
-      {"physics", "noise", "string", "-", "\"consistent\"", "model.md §7",
-       "Noise variant: consistent (FDT with Morris) or paper (eq. 15-16 as printed)."},
+std::string toml_vec3(const Vec3& v) {
+  std::ostringstream t;
+  t << std::setprecision(17) << "[" << v[0] << ", " << v[1] << ", " << v[2] << "]";
+  return t.str();
+}
 
-      {"eos", "kind", "string", "-", "\"linear\"", "model.md §4", "Equation of state: linear or van_der_waals."},
-      {"eos", "c0_sq", "number", "h^2/t^2", "1", "model.md §4", "Linear law: squared sound speed c0^2."},
-      {"eos", "rho0", "number", "m/h^3", "n0 - 8.05 s_ff/c0^2 with cohesion, else n0", "model.md §4",
-       "Density where P = 0; derived from the resolved s_ff unless set."},
-      {"eos", "clamp", "boolean", "-", "true", "model.md §4", "Clamp P at >= 0."},
-      {"eos", "kT", "number", "-", "1.6", "paper eq. 5", "van der Waals kT."},
-      {"eos", "a", "number", "-", "3", "paper eq. 5", "van der Waals a."},
-      {"eos", "b", "number", "-", "1/3", "paper eq. 5", "van der Waals b."},
-      {"eos", "rho_s", "number", "m/h^3", "rho0/2.306 (P(rho0) = 0)", "model.md §4",
-       "van der Waals density scale of the reduced density rho/rho_s; 1 is the paper's literal law (refused)."},
+namespace {
 
-      {"integrator", "dt", "number", "t", "0.04", "model.md §9, §13", "Time step (adaptive: its upper limit)."},
-      {"integrator", "adaptive", "boolean", "-", "false", "model.md §9",
-       "dt = safety x min(stability bounds) each step."},
-      {"integrator", "safety", "number", "-", "1", "model.md §9", "Factor on the bounds for the adaptive step."},
-      {"integrator", "lambda", "number", "-", "0.5", "model.md §9", "Velocity prediction v~ = v + lambda dt a."},
-      {"integrator", "force", "boolean", "-", "false", "model.md §9",
-       "Run a fixed dt beyond the stability bounds anyway."},
+using Bools3 = std::array<bool, 3>;
 
-      {"run", "steps", "integer", "-", "required unless end_time", "-", "Measured steps (after settling)."},
-      {"run", "end_time", "number", "t", "unset", "-", "Run this long after settling instead of a step count."},
-      {"run", "mach_warning", "number", "-", "0.1", "model.md §10", "Warn when max|v|/c exceeds this."},
-      {"run", "mach_limit", "number", "-", "1", "model.md §10",
-       "Stop (invariant violation) when max|v|/c exceeds this."},
+// How each C++ type is read, written and documented.
+double read_value(const Table& t, const std::string& k, double def) { return t.number(k, def); }
+std::uint64_t read_value(const Table& t, const std::string& k, std::uint64_t def) { return t.count(k, def); }
+bool read_value(const Table& t, const std::string& k, bool def) { return t.boolean(k, def); }
+std::string read_value(const Table& t, const std::string& k, const std::string& def) { return t.string(k, def); }
+Bools3 read_value(const Table& t, const std::string& k, const Bools3& def) { return t.bools3(k, def); }
 
-      {"settle", "steps", "integer", "-", "0", "model.md §9", "Damped settling steps before the measured run."},
-      {"settle", "damping", "number", "-", "0.02", "model.md §9",
-       "During settling v <- (1 - damping) v after each step."},
+const char* bool_text(bool x) { return x ? "true" : "false"; }
+void write_value(std::ostream& o, double x) { o << x; }
+void write_value(std::ostream& o, std::uint64_t x) { o << x; }
+void write_value(std::ostream& o, bool x) { o << bool_text(x); }
+void write_value(std::ostream& o, const std::string& x) { o << toml_string(x); }
+void write_value(std::ostream& o, const Bools3& x) {
+  o << "[" << bool_text(x[0]) << ", " << bool_text(x[1]) << ", " << bool_text(x[2]) << "]";
+}
 
-      {"schedule", "parameter", "string", "-", "required", "model.md §9", "alpha, g, s_sf or kT."},
-      {"schedule", "kind", "string", "-", "\"ramp\"", "model.md §9", "ramp (linear) or steps (increments)."},
-      {"schedule", "clock", "string", "-", "\"step\"", "model.md §9", "Measure start/end/every in steps or in time."},
-      {"schedule", "start", "number", "step or t", "0", "model.md §9", "When the schedule begins."},
-      {"schedule", "end", "number", "step or t", "required for ramp", "model.md §9",
-       "Ramp: when the value reaches `to`."},
-      {"schedule", "from", "number", "unit of the parameter", "the parameter's value", "model.md §9",
-       "Value at start."},
-      {"schedule", "to", "number", "unit of the parameter", "required for ramp", "model.md §9",
-       "Ramp: value at end (held after)."},
-      {"schedule", "every", "number", "step or t", "required for steps", "model.md §9",
-       "Steps: interval between increments."},
-      {"schedule", "by", "number", "unit of the parameter", "required for steps", "model.md §9", "Steps: increment."},
-      {"schedule", "limit", "number", "unit of the parameter", "unset", "model.md §9", "Steps: value not passed."},
+template <class T>
+std::string type_text();
+template <>
+std::string type_text<double>() {
+  return "number";
+}
+template <>
+std::string type_text<std::uint64_t>() {
+  return "integer";
+}
+template <>
+std::string type_text<bool>() {
+  return "boolean";
+}
+template <>
+std::string type_text<std::string>() {
+  return "string";
+}
+template <>
+std::string type_text<Bools3>() {
+  return "array of 3 booleans";
+}
 
-      {"output", "every", "integer", "steps", "0 (first and last frame)", "-", "VTU frame cadence."},
-      {"output", "series_every", "integer", "steps", "1", "-", "Time-series row cadence."},
-      {"output", "vtu", "boolean", "-", "true", "-", "Write VTU frames and the PVD index."},
-      {"output", "csv_particles", "boolean", "-", "false", "-", "Also write each frame's particles as CSV."},
-      {"output", "checkpoint_every", "integer", "steps", "0 (end and signals only)", "model.md §9",
-       "Checkpoint cadence."},
+template <class T>
+std::string default_text(const T& x) {
+  std::ostringstream o;  // the default precision: 0.18, 39.2
+  write_value(o, x);
+  return o.str();
+}
 
-      {"particles", "type", "string", "-", "required", "model.md §1, §8", "block, drop, plate, film or csv."},
-      {"particles.block", "kind", "string", "-", "\"fluid\"", "model.md §1", "fluid or solid."},
-      {"particles.block", "lattice", "string", "-", "\"fcc\"", "model.md §1",
-       "fcc (cube side 0.4673 h) or sc (0.2944 h)."},
-      {"particles.block", "spacing", "number", "h", "from n0/mass", "model.md §1", "Lattice constant."},
-      {"particles.block", "lo", "array of 3 numbers", "h", "required", "-", "Lower corner of the block."},
-      {"particles.block", "hi", "array of 3 numbers", "h", "required", "-", "Upper corner of the block."},
-      {"particles.block", "velocity", "array of 3 numbers", "h/t", "[0, 0, 0]", "-", "Initial velocity."},
-      {"particles.drop", "lattice", "string", "-", "\"fcc\"", "model.md §1", "Lattice the sphere is cut from."},
-      {"particles.drop", "spacing", "number", "h", "from n0/mass", "model.md §1", "Lattice constant."},
-      {"particles.drop", "centre", "array of 3 numbers", "h", "required", "model.md §11", "Centre of the sphere."},
-      {"particles.drop", "radius", "number", "h", "required", "model.md §11", "Radius of the sphere."},
-      {"particles.drop", "velocity", "array of 3 numbers", "h/t", "[0, 0, 0]", "-", "Initial velocity."},
-      {"particles.plate", "surface", "number", "h", "required", "model.md §8",
-       "Height of the wall surface (half a layer beyond the outer solid layer)."},
-      {"particles.plate", "side", "string", "-", "\"below\"", "model.md §8",
-       "Solid below the surface (floor) or above it (fracture's upper wall)."},
-      {"particles.plate", "layers", "integer", "-", "enough for >= 4 layers and >= h", "model.md §8", "Solid layers."},
-      {"particles.plate", "lattice", "string", "-", "\"fcc\"", "model.md §1", "fcc or sc."},
-      {"particles.plate", "spacing", "number", "h", "from n0/mass", "model.md §1", "Lattice constant."},
-      {"particles.plate", "lo", "array of 2 numbers", "h", "domain x-y", "-", "x-y lower corner."},
-      {"particles.plate", "hi", "array of 2 numbers", "h", "domain x-y", "-", "x-y upper corner."},
-      {"particles.plate", "velocity", "array of 3 numbers", "h/t", "[0, 0, 0]", "model.md §8",
-       "Prescribed wall velocity (rigid translation)."},
-      {"particles.film", "surface", "number", "h", "required", "model.md §8",
-       "Height of the wall surface the film lies on."},
-      {"particles.film", "thickness", "number", "h", "required", "model.md §8, §11",
-       "Film thickness (0.3-0.5 h in the paper)."},
-      {"particles.film", "lattice", "string", "-", "\"fcc\"", "model.md §1", "fcc or sc."},
-      {"particles.film", "spacing", "number", "h", "from n0/mass", "model.md §1", "Lattice constant."},
-      {"particles.film", "lo", "array of 2 numbers", "h", "domain x-y", "-", "x-y lower corner."},
-      {"particles.film", "hi", "array of 2 numbers", "h", "domain x-y", "-", "x-y upper corner."},
-      {"particles.csv", "file", "string", "-", "required", "-",
-       "CSV with a header naming x, y, z and optionally kind (fluid/solid or 0/1), vx, vy, vz; path relative to the "
-       "scene."},
-      {"particles.csv", "kind", "string", "-", "\"fluid\"", "-", "Kind for rows without a kind column."},
+/// A check of a read value against the scene read so far: the message of what is wrong, or "".
+template <class T>
+using Check = std::function<std::string(const T&, const Scene&)>;
+
+Check<double> above(double lo, std::string msg = "must be > 0") {
+  return [lo, msg](const double& x, const Scene&) { return x > lo ? "" : msg; };
+}
+Check<double> at_least(double lo, std::string msg = "must be >= 0") {
+  return [lo, msg](const double& x, const Scene&) { return x >= lo ? "" : msg; };
+}
+
+/// The documentation columns of a row (type and default are filled from the typed default unless given).
+struct Doc {
+  std::string section, key, unit, source, meaning, type = {}, default_value = {};
+};
+
+/// A key bound to the member `get(scene)` (a lambda returning a reference into Scene), read with
+/// the typed default `def`, checked by `check`, written as it is.
+template <class T, class Get>
+KeyRow bound(Doc d, T def, Get get, Check<T> check = {}) {
+  const std::string k = d.key;
+  KeyRow r{{d.section, d.key, d.type.empty() ? type_text<T>() : d.type, d.unit,
+            d.default_value.empty() ? default_text(def) : d.default_value, d.source, d.meaning},
+           {},
+           {}};
+  r.read = [k, def, get, check](const Table& t, Scene& s) {
+    get(s) = read_value(t, k, def);
+    if (check)
+      if (const std::string why = check(get(s), s); !why.empty()) t.error(k, why);
   };
-  return keys;
+  r.write = [k, get](std::ostream& o, const Scene& s) {
+    o << k << " = ";
+    write_value(o, get(s));
+    o << "\n";
+  };
+  return r;
+}
+
+/// A key naming one of the choices of a model enum: parse(name) -> E (throws std::invalid_argument
+/// with the valid names), name(E) -> const char*.
+template <class E, class Get, class Parse, class Name>
+KeyRow choice(Doc d, const std::string& def, Get get, Parse parse, Name name) {
+  const std::string k = d.key;
+  KeyRow r{{d.section, d.key, "string", d.unit, d.default_value.empty() ? "\"" + def + "\"" : d.default_value, d.source,
+            d.meaning},
+           {},
+           {}};
+  r.read = [k, def, get, parse](const Table& t, Scene& s) { get(s) = t.parse_enum(k, def, parse); };
+  r.write = [k, get, name](std::ostream& o, const Scene& s) { o << k << " = " << toml_string(name(get(s))) << "\n"; };
+  return r;
+}
+
+/// A key with its own reader and writer (either may be empty).
+KeyRow custom(KeyDoc d, std::function<void(const Table&, Scene&)> read,
+              std::function<void(std::ostream&, const Scene&)> write) {
+  return {std::move(d), std::move(read), std::move(write)};
+}
+
+/// A key documented and validated here, read and written by a generator or schedule hook.
+KeyRow doc_only(KeyDoc d) { return {std::move(d), {}, {}}; }
+
+#define PFSPH_AT(member) \
+  [](auto& s) -> auto& { return s.member; }
+
+/// s_sf, s_sf_ratio and contact_angle: one of them gives s_sf (the ratio to the resolved s_ff).
+void read_s_sf(const Table& t, Scene& s) {
+  auto& P = s.run.params;
+  if (t.has("s_sf") && t.has("s_sf_ratio")) t.error("s_sf_ratio", "give s_sf or s_sf_ratio, not both");
+  s.s_sf_ratio = t.opt_number("s_sf_ratio");
+  if (t.has("contact_angle")) {  // wettability as a target angle, through the shipped calibration
+    if (t.has("s_sf") || t.has("s_sf_ratio"))
+      t.error("contact_angle", "give one of s_sf, s_sf_ratio and contact_angle");
+    const double th = t.number("contact_angle", 90.0);
+    try {
+      const auto& cal = angle_calibration();
+      const RatioForAngle r = ratio_for_angle(cal, th);
+      s.s_sf_ratio = r.ratio;
+      std::ostringstream m;
+      m << "contact_angle = " << th << " degrees gives s_sf/s_ff = " << r.ratio << " +- " << r.error
+        << " from the calibration table (data/contact-angle-calibration.csv: "
+        << cal.comment.substr(0, cal.comment.find('\n')) << ")";
+      if (std::abs(P.s_ff - 0.18) > 1e-12) m << "; the table's s_ff is 0.18, this scene has " << P.s_ff;
+      s.warnings.push_back(m.str());
+    } catch (const std::invalid_argument& e) {
+      t.error("contact_angle", e.what());
+    }
+  }
+  P.s_sf = s.s_sf_ratio ? *s.s_sf_ratio * P.s_ff : t.number("s_sf", 0.0);
+  if (P.s_sf < 0.0) t.error(s.s_sf_ratio ? "s_sf_ratio" : "s_sf", "must be >= 0");
+}
+
+/// A van der Waals parameter: read (its default is the EosParams one), written only with that law.
+KeyRow vdw(Doc d, double def, double model::EosParams::*member) {
+  KeyRow r = bound(
+      std::move(d), def, [member](auto& s) -> auto& { return s.run.params.eos.*member; });
+  auto write = r.write;
+  r.write = [write](std::ostream& o, const Scene& s) {
+    if (s.run.params.eos.kind == model::EosKind::van_der_waals) write(o, s);
+  };
+  return r;
+}
+
+}  // namespace
+
+const std::vector<KeyRow>& key_rows() {
+  using model::ModelParams;
+  static const std::vector<KeyRow> rows = {
+      custom(
+          {"scene", "name", "string", "-", "file name", "-", "Name used in outputs and messages."},
+          [](const Table& t, Scene& s) {
+            s.name = t.string("name", "");
+            if (s.name.empty()) s.name = std::filesystem::path(t.file()).stem().string();
+          },
+          [](std::ostream& o, const Scene& s) { o << "name = " << toml_string(s.name) << "\n"; }),
+      bound<std::string>({"scene", "description", "-", "-", "Free text, copied into provenance.", {}, "\"\""}, "",
+                         PFSPH_AT(description)),
+      custom(
+          {"scene", "seed", "integer", "-", "1", "model.md §7",
+           "Seed of the counter-based noise generator (Philox key)."},
+          [](const Table& t, Scene& s) {
+            const auto seed = t.integer("seed", 1);
+            if (seed < 0) t.error("seed", "must be >= 0");
+            s.run.seed = static_cast<std::uint64_t>(seed);
+          },
+          [](std::ostream& o, const Scene& s) { o << "seed = " << s.run.seed << "\n"; }),
+
+      custom(
+          {"domain", "lo", "array of 3 numbers", "h", "required", "model.md §12a", "Lower corner of the box."},
+          [](const Table& t, Scene& s) { s.run.box.lo = t.required_vec3("lo"); },
+          [](std::ostream& o, const Scene& s) { o << "lo = " << toml_vec3(s.run.box.lo) << "\n"; }),
+      custom(
+          {"domain", "hi", "array of 3 numbers", "h", "required", "model.md §12a", "Upper corner of the box."},
+          [](const Table& t, Scene& s) { s.run.box.hi = t.required_vec3("hi"); },
+          [](std::ostream& o, const Scene& s) { o << "hi = " << toml_vec3(s.run.box.hi) << "\n"; }),
+      bound<Bools3>({"domain", "periodic", "-", "model.md §12a",
+                     "Periodic (minimum image) or open (unbounded) per axis; a periodic axis must be at least 2h."},
+                    {false, false, false}, PFSPH_AT(run.box.periodic)),
+
+      custom(
+          {"physics", "effects", "array of strings", "-", "required", "model.md §5",
+           "Terms computed: " + model::effect_names_list() + ". Absent terms are not computed."},
+          [](const Table& t, Scene& s) {
+            if (!t.has("effects"))
+              fail(t.file(), "physics.effects", "is required: the list of terms to compute", &t.value());
+            try {
+              s.run.effects = model::EffectSet::from_names(t.strings("effects"));
+            } catch (const std::invalid_argument& e) {
+              t.error("effects", e.what());
+            }
+          },
+          [](std::ostream& o, const Scene& s) {
+            o << "effects = [";
+            const auto names = s.run.effects.names();
+            for (std::size_t i = 0; i < names.size(); ++i) o << (i ? ", " : "") << toml_string(names[i]);
+            o << "]\n";
+          }),
+      choice<model::KernelConstant>(
+          {"physics", "kernel", "-", "model.md §2", "Kernel constant: exact 9/(40 pi) or literature 81/(359 pi)."},
+          "exact", PFSPH_AT(run.params.kernel_constant), model::parse_kernel_constant,
+          [](model::KernelConstant k) { return model::to_string(k); }),
+      bound<double>({"physics", "mass", "m", "model.md §1", "Particle mass (operator tests scale it as n0 dx^3)."},
+                    model::PairParams{}.mass, PFSPH_AT(run.params.mass), above(0.0)),
+      bound<double>({"physics", "n0", "m/h^3", "model.md §1", "Reference density; sets the default lattice spacing."},
+                    ModelParams{}.n0, PFSPH_AT(run.params.n0), above(0.0)),
+      bound<double>({"physics", "s_ff", "m h/t^2", "model.md §6, §13", "Fluid-fluid interaction strength (eq. 3)."},
+                    model::PairParams{}.s_ff, PFSPH_AT(run.params.s_ff), at_least(0.0)),
+      custom({"physics", "s_sf", "number", "m h/t^2", default_text(model::PairParams{}.s_sf), "model.md §6, §13",
+              "Fluid-solid interaction strength (eq. 3)."},
+             read_s_sf, [](std::ostream& o, const Scene& s) { o << "s_sf = " << s.run.params.s_sf << "\n"; }),
+      custom({"physics", "s_sf_ratio", "number", "-", "unset", "model.md §13",
+              "s_sf as a ratio to s_ff (exclusive with s_sf)."},
+             {}, {}),  // read with s_sf
+      custom({"physics", "contact_angle", "number", "degree", "unset", "docs/verification.md (contact-angle)",
+              "Wettability as a target static angle: s_sf/s_ff from the shipped calibration table (exclusive with "
+              "s_sf, s_sf_ratio; the uncertainty is reported)."},
+             {}, {}),  // read with s_sf
+      bound<double>({"physics", "viscosity", "m/(h t)", "model.md §5, §13", "Dynamic viscosity mu (eq. 2), >= 0."},
+                    model::PairParams{}.mu, PFSPH_AT(run.params.mu),
+                    [](const double& mu, const Scene&) {
+                      return mu < 0.0 ? "must be >= 0 (got " + std::to_string(mu) + ")" : std::string();
+                    }),
+      bound<double>({"physics", "gravity", "h/t^2", "model.md §8, §13", "Magnitude of g."}, ModelParams{}.g,
+                    PFSPH_AT(run.params.g),
+                    at_least(0.0, "is a magnitude and must be >= 0 (its direction comes from alpha)")),
+      bound<double>(
+          {"physics", "alpha", "degree", "model.md §8", "Plate inclination: g = |g| (sin a, 0, -cos a), +x downhill."},
+          ModelParams{}.alpha_deg, PFSPH_AT(run.params.alpha_deg),
+          [](const double& a, const Scene&) {
+            return a < -180.0 || a > 180.0 ? "must lie in [-180, 180] degrees" : "";
+          }),
+      bound<double>({"physics", "kT", "m h^2/t^2", "model.md §7", "Thermal energy kT* of the noise (eq. 16)."},
+                    model::PairParams{}.kT, PFSPH_AT(run.params.kT), at_least(0.0)),
+      choice<model::NoiseVariant>({"physics", "noise", "-", "model.md §7",
+                                   "Noise variant: consistent (FDT with Morris) or paper (eq. 15-16 as printed)."},
+                                  "consistent", PFSPH_AT(run.params.noise), model::parse_noise_variant,
+                                  [](model::NoiseVariant v) { return model::to_string(v); }),
+      choice<model::WallPressure>(
+          {"physics", "wall_pressure", "-", "model.md §8",
+           "Fluid-wall pressure: mirror (wall takes P_i, rho_i), conservative (wall adds no P_j/rho_j^2 term; "
+           "energy-conserving) or summed (wall has its own density and EOS pressure; energy-conserving, used by the "
+           "verification cases)."},
+          "mirror", PFSPH_AT(run.params.wall_pressure), model::parse_wall_pressure,
+          [](model::WallPressure w) { return model::to_string(w); }),
+      choice<model::WallVelocity>(
+          {"physics", "wall_velocity", "-", "model.md §8; docs/paper-departures.md E7",
+           "Wall particle's velocity in the viscous and noise terms: wall (its prescribed velocity) or mirrored (2 "
+           "v_wall - v_i: doubled fluid-wall friction, no-slip at the wall surface; used by the channel-flow cases)."},
+          "wall", PFSPH_AT(run.params.wall_velocity), model::parse_wall_velocity,
+          [](model::WallVelocity w) { return model::to_string(w); }),
+
+      choice<model::EosKind>({"eos", "kind", "-", "model.md §4", "Equation of state: linear or van_der_waals."},
+                             "linear", PFSPH_AT(run.params.eos.kind), model::parse_eos_kind,
+                             [](model::EosKind k) { return model::to_string(k); }),
+      bound<double>({"eos", "c0_sq", "h^2/t^2", "model.md §4", "Linear law: squared sound speed c0^2."},
+                    model::EosParams{}.c0_sq, PFSPH_AT(run.params.eos.c0_sq), above(0.0)),
+      custom(
+          {"eos", "rho0", "number", "m/h^3", "n0 - 8.05 s_ff/c0^2 with cohesion, else n0", "model.md §4",
+           "Density where P = 0; derived from the resolved s_ff unless set."},
+          [](const Table& t, Scene& s) {
+            auto& P = s.run.params;
+            P.rho0_explicit = t.has("rho0");
+            if (const auto r = t.opt_number("rho0")) {
+              if (!(*r > 0.0)) t.error("rho0", "must be > 0");
+              P.eos.rho0 = *r;
+            } else {
+              P.eos.rho0 = model::default_rho0(P, s.run.effects);
+            }
+          },
+          [](std::ostream& o, const Scene& s) { o << "rho0 = " << s.run.params.eos.rho0 << "\n"; }),
+      bound<bool>({"eos", "clamp", "-", "model.md §4", "Clamp P at >= 0."}, model::EosParams{}.clamp,
+                  PFSPH_AT(run.params.eos.clamp)),
+      vdw({"eos", "kT", "-", "paper eq. 5", "van der Waals kT."}, model::EosParams{}.kT, &model::EosParams::kT),
+      vdw({"eos", "a", "-", "paper eq. 5", "van der Waals a."}, model::EosParams{}.a, &model::EosParams::a),
+      vdw({"eos", "b", "-", "paper eq. 5", "van der Waals b.", {}, "1/3"}, model::EosParams{}.b, &model::EosParams::b),
+      custom(
+          {"eos", "rho_s", "number", "m/h^3", "rho0/2.306 (P(rho0) = 0)", "model.md §4",
+           "van der Waals density scale of the reduced density rho/rho_s; 1 is the paper's literal law (refused)."},
+          [](const Table& t, Scene& s) {
+            s.run.params.eos.rho_s = t.number("rho_s", 0.0);
+            if (s.run.params.eos.rho_s < 0.0) t.error("rho_s", "must be > 0");
+          },
+          [](std::ostream& o, const Scene& s) {
+            if (s.run.params.eos.kind != model::EosKind::van_der_waals) return;
+            o << "rho_s = " << model::Eos(s.run.params.eos).rho_scale() << "\n";
+          }),
+
+      bound<double>({"integrator", "dt", "t", "model.md §9, §13", "Time step (adaptive: its upper limit)."},
+                    IntegratorConfig{}.dt, PFSPH_AT(run.integrator.dt), above(0.0)),
+      bound<bool>({"integrator", "adaptive", "-", "model.md §9", "dt = safety x min(stability bounds) each step."},
+                  IntegratorConfig{}.adaptive, PFSPH_AT(run.integrator.adaptive)),
+      bound<double>({"integrator", "safety", "-", "model.md §9", "Factor on the bounds for the adaptive step."},
+                    IntegratorConfig{}.safety, PFSPH_AT(run.integrator.safety),
+                    [](const double& x, const Scene&) { return x > 0.0 && x <= 1.0 ? "" : "must lie in (0, 1]"; }),
+      bound<double>({"integrator", "lambda", "-", "model.md §9", "Velocity prediction v~ = v + lambda dt a."},
+                    IntegratorConfig{}.lambda, PFSPH_AT(run.integrator.lambda),
+                    [](const double& x, const Scene&) { return x < 0.0 || x > 1.0 ? "must lie in [0, 1]" : ""; }),
+      bound<bool>({"integrator", "force", "-", "model.md §9", "Run a fixed dt beyond the stability bounds anyway."},
+                  IntegratorConfig{}.force, PFSPH_AT(run.integrator.force)),
+
+      custom(
+          {"run", "steps", "integer", "-", "required unless end_time", "-", "Measured steps (after settling)."},
+          [](const Table& t, Scene& s) { s.run.steps = t.count("steps", 0); },
+          [](std::ostream& o, const Scene& s) {
+            if (!s.run.end_time) o << "steps = " << s.run.steps << "\n";
+          }),
+      custom(
+          {"run", "end_time", "number", "t", "unset", "-", "Run this long after settling instead of a step count."},
+          [](const Table& t, Scene& s) {
+            s.run.end_time = t.opt_number("end_time");
+            if (t.has("steps") == t.has("end_time"))
+              fail(t.file(), "run", "give exactly one of steps and end_time", &t.value());
+            if (s.run.end_time && !(*s.run.end_time > 0.0)) t.error("end_time", "must be > 0");
+          },
+          [](std::ostream& o, const Scene& s) {
+            if (s.run.end_time) o << "end_time = " << *s.run.end_time << "\n";
+          }),
+      bound<double>({"run", "mach_warning", "-", "model.md §10", "Warn when max|v|/c exceeds this."},
+                    RunConfig{}.mach_warning, PFSPH_AT(run.mach_warning), above(0.0)),
+      bound<double>(
+          {"run", "mach_limit", "-", "model.md §10", "Stop (invariant violation) when max|v|/c exceeds this."},
+          RunConfig{}.mach_limit, PFSPH_AT(run.mach_limit),
+          [](const double& x, const Scene& s) { return x > s.run.mach_warning ? "" : "must exceed mach_warning"; }),
+
+      bound<std::uint64_t>({"settle", "steps", "-", "model.md §9", "Damped settling steps before the measured run."}, 0,
+                           PFSPH_AT(run.settle.steps)),
+      bound<double>({"settle", "damping", "-", "model.md §9", "During settling v <- (1 - damping) v after each step."},
+                    0.02, PFSPH_AT(run.settle.damping),
+                    [](const double& x, const Scene&) { return x < 0.0 || x >= 1.0 ? "must lie in [0, 1)" : ""; }),
+
+      doc_only({"schedule", "parameter", "string", "-", "required", "model.md §9", "alpha, g, s_sf or kT."}),
+      doc_only({"schedule", "kind", "string", "-", "\"ramp\"", "model.md §9", "ramp (linear) or steps (increments)."}),
+      doc_only({"schedule", "clock", "string", "-", "\"step\"", "model.md §9",
+                "Measure start/end/every in steps or in time."}),
+      doc_only({"schedule", "start", "number", "step or t", "0", "model.md §9", "When the schedule begins."}),
+      doc_only({"schedule", "end", "number", "step or t", "required for ramp", "model.md §9",
+                "Ramp: when the value reaches `to`."}),
+      doc_only({"schedule", "from", "number", "unit of the parameter", "the parameter's value", "model.md §9",
+                "Value at start."}),
+      doc_only({"schedule", "to", "number", "unit of the parameter", "required for ramp", "model.md §9",
+                "Ramp: value at end (held after)."}),
+      doc_only({"schedule", "every", "number", "step or t", "required for steps", "model.md §9",
+                "Steps: interval between increments."}),
+      doc_only({"schedule", "by", "number", "unit of the parameter", "required for steps", "model.md §9",
+                "Steps: increment."}),
+      doc_only(
+          {"schedule", "limit", "number", "unit of the parameter", "unset", "model.md §9", "Steps: value not passed."}),
+
+      bound<std::uint64_t>({"output", "every", "steps", "-", "VTU frame cadence.", {}, "0 (first and last frame)"},
+                           OutputSpec{}.every, PFSPH_AT(output.every)),
+      bound<std::uint64_t>({"output", "series_every", "steps", "-", "Time-series row cadence."},
+                           OutputSpec{}.series_every, PFSPH_AT(output.series_every),
+                           [](const std::uint64_t& n, const Scene&) { return n == 0 ? "must be >= 1" : ""; }),
+      bound<bool>({"output", "vtu", "-", "-", "Write VTU frames and the PVD index."}, OutputSpec{}.vtu,
+                  PFSPH_AT(output.vtu)),
+      bound<bool>({"output", "csv_particles", "-", "-", "Also write each frame's particles as CSV."},
+                  OutputSpec{}.csv_particles, PFSPH_AT(output.csv_particles)),
+      bound<std::uint64_t>(
+          {"output", "checkpoint_every", "steps", "model.md §9", "Checkpoint cadence.", {}, "0 (end and signals only)"},
+          OutputSpec{}.checkpoint_every, PFSPH_AT(output.checkpoint_every)),
+
+      doc_only({"particles", "type", "string", "-", "required", "model.md §1, §8", "block, drop, plate, film or csv."}),
+      doc_only({"particles.block", "kind", "string", "-", "\"fluid\"", "model.md §1", "fluid or solid."}),
+      doc_only({"particles.block", "lattice", "string", "-", "\"fcc\"", "model.md §1",
+                "fcc (cube side 0.4673 h) or sc (0.2944 h)."}),
+      doc_only({"particles.block", "spacing", "number", "h", "from n0/mass", "model.md §1", "Lattice constant."}),
+      doc_only({"particles.block", "lo", "array of 3 numbers", "h", "required", "-", "Lower corner of the block."}),
+      doc_only({"particles.block", "hi", "array of 3 numbers", "h", "required", "-", "Upper corner of the block."}),
+      doc_only({"particles.block", "velocity", "array of 3 numbers", "h/t", "[0, 0, 0]", "-", "Initial velocity."}),
+      doc_only(
+          {"particles.drop", "lattice", "string", "-", "\"fcc\"", "model.md §1", "Lattice the sphere is cut from."}),
+      doc_only({"particles.drop", "spacing", "number", "h", "from n0/mass", "model.md §1", "Lattice constant."}),
+      doc_only(
+          {"particles.drop", "centre", "array of 3 numbers", "h", "required", "model.md §11", "Centre of the sphere."}),
+      doc_only({"particles.drop", "radius", "number", "h", "required", "model.md §11", "Radius of the sphere."}),
+      doc_only({"particles.drop", "velocity", "array of 3 numbers", "h/t", "[0, 0, 0]", "-", "Initial velocity."}),
+      doc_only({"particles.plate", "surface", "number", "h", "required", "model.md §8",
+                "Height of the wall surface (half a layer beyond the outer solid layer)."}),
+      doc_only({"particles.plate", "side", "string", "-", "\"below\"", "model.md §8",
+                "Solid below the surface (floor) or above it (fracture's upper wall)."}),
+      doc_only({"particles.plate", "layers", "integer", "-", "enough for >= 4 layers and >= h", "model.md §8",
+                "Solid layers."}),
+      doc_only({"particles.plate", "lattice", "string", "-", "\"fcc\"", "model.md §1", "fcc or sc."}),
+      doc_only({"particles.plate", "spacing", "number", "h", "from n0/mass", "model.md §1", "Lattice constant."}),
+      doc_only({"particles.plate", "lo", "array of 2 numbers", "h", "domain x-y", "-", "x-y lower corner."}),
+      doc_only({"particles.plate", "hi", "array of 2 numbers", "h", "domain x-y", "-", "x-y upper corner."}),
+      doc_only({"particles.plate", "velocity", "array of 3 numbers", "h/t", "[0, 0, 0]", "model.md §8",
+                "Prescribed wall velocity (rigid translation)."}),
+      doc_only({"particles.film", "surface", "number", "h", "required", "model.md §8",
+                "Height of the wall surface the film lies on."}),
+      doc_only({"particles.film", "thickness", "number", "h", "required", "model.md §8, §11",
+                "Film thickness (0.3-0.5 h in the paper)."}),
+      doc_only({"particles.film", "lattice", "string", "-", "\"fcc\"", "model.md §1", "fcc or sc."}),
+      doc_only({"particles.film", "spacing", "number", "h", "from n0/mass", "model.md §1", "Lattice constant."}),
+      doc_only({"particles.film", "lo", "array of 2 numbers", "h", "domain x-y", "-", "x-y lower corner."}),
+      doc_only({"particles.film", "hi", "array of 2 numbers", "h", "domain x-y", "-", "x-y upper corner."}),
+      doc_only({"particles.csv", "file", "string", "-", "required", "-",
+                "CSV with a header naming x, y, z and optionally kind (fluid/solid or 0/1), vx, vy, vz; path relative "
+                "to the "
+                "scene."}),
+      doc_only({"particles.csv", "kind", "string", "-", "\"fluid\"", "-", "Kind for rows without a kind column."}),
+  };
+  return rows;
+}
+
+}  // namespace detail
+
+const std::vector<KeyDoc>& scene_keys() {
+  static const std::vector<KeyDoc> docs = [] {
+    std::vector<KeyDoc> d;
+    for (const auto& r : detail::key_rows()) d.push_back(r.doc);
+    return d;
+  }();
+  return docs;
 }
 
 std::string scene_keys_markdown() {
