@@ -160,7 +160,9 @@ void read_s_sf(const Table& t, Scene& s) {
       m << "contact_angle = " << th << " degrees gives s_sf/s_ff = " << r.ratio << " +- " << r.error
         << " from the calibration table (data/contact-angle-calibration.csv: "
         << cal.comment.substr(0, cal.comment.find('\n')) << ")";
-      if (std::abs(P.s_ff - 0.18) > 1e-12) m << "; the table's s_ff is 0.18, this scene has " << P.s_ff;
+      const double table_s_ff = model::PairParams{}.s_ff;  // the table is measured at the default (its header)
+      if (std::abs(P.s_ff - table_s_ff) > 1e-12)
+        m << "; the table's s_ff is " << table_s_ff << ", this scene has " << P.s_ff;
       s.warnings.push_back(m.str());
     } catch (const std::invalid_argument& e) {
       t.error("contact_angle", e.what());

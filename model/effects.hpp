@@ -21,14 +21,17 @@
 #include <string>
 #include <vector>
 
-#define PFSPH_EFFECTS(X)                                                                            \
-  X(pressure, true, true, true, 0u, false, "", "EOS pressure gradient, eq. (1) first term")         \
-  X(viscosity, true, true, true, 0u, false, "", "Morris viscosity, eq. (2)")                        \
-  X(cohesion, true, true, false, 0u, false, "", "fluid-fluid interaction force, eq. (3) with s_ff") \
-  X(adhesion, true, false, true, 0u, false, "", "fluid-solid interaction force, eq. (3) with s_sf") \
-  X(gravity, false, false, false, 0u, false, "", "body force g")                                    \
-  X(noise, true, true, true, bit(Effect::viscosity), true,                                          \
-    "the random force balances the viscous friction, model.md §7", "thermal fluctuations, eq. (15)-(16)")
+// clang-format off
+#define PFSPH_EFFECTS(X) \
+  X(pressure,  true,  true,  true,  0u, false, "", "EOS pressure gradient, eq. (1) first term") \
+  X(viscosity, true,  true,  true,  0u, false, "", "Morris viscosity, eq. (2)") \
+  X(cohesion,  true,  true,  false, 0u, false, "", "fluid-fluid interaction force, eq. (3) with s_ff") \
+  X(adhesion,  true,  false, true,  0u, false, "", "fluid-solid interaction force, eq. (3) with s_sf") \
+  X(gravity,   false, false, false, 0u, false, "", "body force g") \
+  X(noise,     true,  true,  true,  bit(Effect::viscosity), true, \
+    "the random force balances the viscous friction, model.md §7", "thermal fluctuations, eq. (15)-(16)") \
+  /* end of the table */
+// clang-format on
 
 namespace pfsph::model {
 
