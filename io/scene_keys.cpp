@@ -253,7 +253,7 @@ const std::vector<KeyRow>& key_rows() {
       custom({"physics", "s_sf_ratio", "number", "-", "unset", "model.md §13",
               "s_sf as a ratio to s_ff (exclusive with s_sf)."},
              {}, {}),  // read with s_sf
-      custom({"physics", "contact_angle", "number", "degree", "unset", "docs/verification.md (contact-angle)",
+      custom({"physics", "contact_angle", "number", "degree", "unset", "docs/reports/verification.md (contact-angle)",
               "Wettability as a target static angle: s_sf/s_ff from the shipped calibration table (exclusive with "
               "s_sf, s_sf_ratio; the uncertainty is reported)."},
              {}, {}),  // read with s_sf

@@ -44,7 +44,7 @@ inline const char* to_string(WallPressure w) {
 ///            wall were filled with fluid in antisymmetric motion (the no-slip mirror of Adami et al.,
 ///            2012, with the fluid particle's own velocity): the fluid-wall friction doubles. The
 ///            noise on fluid-wall pairs grows by sqrt(2) with it, so the pair still satisfies the
-///            fluctuation-dissipation balance. Measured (docs/manufactured.md, poiseuille and couette):
+///            fluctuation-dissipation balance. Measured (docs/reports/manufactured.md, poiseuille and couette):
 ///            with `wall` the fluid slips, the no-slip plane lies inside the wall.
 enum class WallVelocity { wall, mirrored };
 

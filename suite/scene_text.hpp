@@ -15,8 +15,8 @@
 namespace pfsph::verify {
 
 /// A scene's text. The defaults are written out (seed 1, integrator.force = false): the scene the parser
-/// makes when they are left out. [settle] is written when it has steps or a damping: without the
-/// section the parser's damping is 0, with it 0.02 (the same run when there are no settling steps).
+/// makes when they are left out. [settle] is written when it has steps or a damping; left out, the
+/// parser takes the key's documented default (0.02), which no run uses without settling steps.
 struct SceneText {
   using Keys = std::vector<std::pair<std::string, std::string>>;  ///< key, value as TOML text, in order
   std::string name = "scene";
@@ -29,7 +29,7 @@ struct SceneText {
   double dt = 0.04;
   bool force = false;
   std::uint64_t settle = 0;
-  std::optional<double> damping = 0.02;  ///< [settle] damping (nullopt: the parser's, 0 without the section)
+  std::optional<double> damping = 0.02;  ///< [settle] damping (nullopt: the key's default)
   std::uint64_t steps = 100;
   std::string run_extra;  ///< extra [run] lines
   std::string schedules;  ///< [[schedule]] tables (ramp(), stepped())

@@ -368,8 +368,8 @@ BOOST_AUTO_TEST_CASE(fragments_cite_measurements_by_name) {
   BOOST_CHECK_THROW(expand_fragment("{{ratio", r, "demo.md"), std::invalid_argument);
 }
 
-// SceneText leaves [settle] out when it has neither steps nor a damping (the parser then takes damping 0,
-// as the suites' scenes always had), and round-trips its numbers exactly.
+// SceneText leaves [settle] out when it has neither steps nor a damping (the parser then takes the key's
+// documented default, 0.02, unused without settling steps), and round-trips its numbers exactly.
 BOOST_AUTO_TEST_CASE(scene_text_parses_to_the_numbers_it_was_given) {
   SceneText s;
   s.name = "t";
@@ -381,7 +381,8 @@ BOOST_AUTO_TEST_CASE(scene_text_parses_to_the_numbers_it_was_given) {
   const io::Scene a = io::parse_scene(s.str(), "t");
   BOOST_TEST(a.run.box.hi[0] == 0.1 + 2.2);
   BOOST_TEST(a.run.params.s_ff == 0.1 * 3);
-  BOOST_TEST(a.run.settle.damping == 0.0);
-  s.damping = 0.02;
-  BOOST_TEST(io::parse_scene(s.str(), "t").run.settle.damping == 0.02);
+  BOOST_TEST(a.run.settle.damping == 0.02);
+  BOOST_TEST(s.str().find("[settle]") == std::string::npos);
+  s.damping = 0.5;
+  BOOST_TEST(io::parse_scene(s.str(), "t").run.settle.damping == 0.5);
 }
