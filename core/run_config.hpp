@@ -55,7 +55,7 @@ struct IntegratorConfig {
 
 struct SettleConfig {
   std::uint64_t steps = 0;  ///< damped steps before the measured run (0: no settling)
-  double damping = 0.0;     ///< v <- (1 - damping) v after every settling step
+  double damping = 0.02;    ///< v <- (1 - damping) v after every settling step (model.md §9)
 };
 
 struct RunConfig {

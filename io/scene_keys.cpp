@@ -198,10 +198,10 @@ const std::vector<KeyRow>& key_rows() {
       bound<std::string>({"scene", "description", "-", "-", "Free text, copied into provenance.", {}, "\"\""}, "",
                          PFSPH_AT(description)),
       custom(
-          {"scene", "seed", "integer", "-", "1", "model.md §7",
+          {"scene", "seed", "integer", "-", std::to_string(RunConfig{}.seed), "model.md §7",
            "Seed of the counter-based noise generator (Philox key)."},
           [](const Table& t, Scene& s) {
-            const auto seed = t.integer("seed", 1);
+            const auto seed = t.integer("seed", static_cast<std::int64_t>(RunConfig{}.seed));
             if (seed < 0) t.error("seed", "must be >= 0");
             s.run.seed = static_cast<std::uint64_t>(seed);
           },
@@ -239,8 +239,8 @@ const std::vector<KeyRow>& key_rows() {
           }),
       choice<model::KernelConstant>(
           {"physics", "kernel", "-", "model.md §2", "Kernel constant: exact 9/(40 pi) or literature 81/(359 pi)."},
-          "exact", PFSPH_AT(run.params.kernel_constant), model::parse_kernel_constant,
-          [](model::KernelConstant k) { return model::to_string(k); }),
+          model::to_string(model::ModelParams{}.kernel_constant), PFSPH_AT(run.params.kernel_constant),
+          model::parse_kernel_constant, [](model::KernelConstant k) { return model::to_string(k); }),
       bound<double>({"physics", "mass", "m", "model.md §1", "Particle mass (operator tests scale it as n0 dx^3)."},
                     model::PairParams{}.mass, PFSPH_AT(run.params.mass), above(0.0)),
       bound<double>({"physics", "n0", "m/h^3", "model.md §1", "Reference density; sets the default lattice spacing."},
@@ -275,25 +275,26 @@ const std::vector<KeyRow>& key_rows() {
                     model::PairParams{}.kT, PFSPH_AT(run.params.kT), at_least(0.0)),
       choice<model::NoiseVariant>({"physics", "noise", "-", "model.md §7",
                                    "Noise variant: consistent (FDT with Morris) or paper (eq. 15-16 as printed)."},
-                                  "consistent", PFSPH_AT(run.params.noise), model::parse_noise_variant,
+                                  model::to_string(model::PairParams{}.noise), PFSPH_AT(run.params.noise),
+                                  model::parse_noise_variant,
                                   [](model::NoiseVariant v) { return model::to_string(v); }),
       choice<model::WallPressure>(
           {"physics", "wall_pressure", "-", "model.md §8",
            "Fluid-wall pressure: mirror (wall takes P_i, rho_i), conservative (wall adds no P_j/rho_j^2 term; "
            "energy-conserving) or summed (wall has its own density and EOS pressure; energy-conserving, used by the "
            "verification cases)."},
-          "mirror", PFSPH_AT(run.params.wall_pressure), model::parse_wall_pressure,
-          [](model::WallPressure w) { return model::to_string(w); }),
+          model::to_string(model::PairParams{}.wall_pressure), PFSPH_AT(run.params.wall_pressure),
+          model::parse_wall_pressure, [](model::WallPressure w) { return model::to_string(w); }),
       choice<model::WallVelocity>(
           {"physics", "wall_velocity", "-", "model.md §8; docs/paper-departures.md E7",
            "Wall particle's velocity in the viscous and noise terms: wall (its prescribed velocity) or mirrored (2 "
            "v_wall - v_i: doubled fluid-wall friction, no-slip at the wall surface; used by the channel-flow cases)."},
-          "wall", PFSPH_AT(run.params.wall_velocity), model::parse_wall_velocity,
-          [](model::WallVelocity w) { return model::to_string(w); }),
+          model::to_string(model::PairParams{}.wall_velocity), PFSPH_AT(run.params.wall_velocity),
+          model::parse_wall_velocity, [](model::WallVelocity w) { return model::to_string(w); }),
 
       choice<model::EosKind>({"eos", "kind", "-", "model.md §4", "Equation of state: linear or van_der_waals."},
-                             "linear", PFSPH_AT(run.params.eos.kind), model::parse_eos_kind,
-                             [](model::EosKind k) { return model::to_string(k); }),
+                             model::to_string(model::EosParams{}.kind), PFSPH_AT(run.params.eos.kind),
+                             model::parse_eos_kind, [](model::EosKind k) { return model::to_string(k); }),
       bound<double>({"eos", "c0_sq", "h^2/t^2", "model.md §4", "Linear law: squared sound speed c0^2."},
                     model::EosParams{}.c0_sq, PFSPH_AT(run.params.eos.c0_sq), above(0.0)),
       custom(
@@ -364,10 +365,10 @@ const std::vector<KeyRow>& key_rows() {
           RunConfig{}.mach_limit, PFSPH_AT(run.mach_limit),
           [](const double& x, const Scene& s) { return x > s.run.mach_warning ? "" : "must exceed mach_warning"; }),
 
-      bound<std::uint64_t>({"settle", "steps", "-", "model.md §9", "Damped settling steps before the measured run."}, 0,
-                           PFSPH_AT(run.settle.steps)),
+      bound<std::uint64_t>({"settle", "steps", "-", "model.md §9", "Damped settling steps before the measured run."},
+                           SettleConfig{}.steps, PFSPH_AT(run.settle.steps)),
       bound<double>({"settle", "damping", "-", "model.md §9", "During settling v <- (1 - damping) v after each step."},
-                    0.02, PFSPH_AT(run.settle.damping),
+                    SettleConfig{}.damping, PFSPH_AT(run.settle.damping),
                     [](const double& x, const Scene&) { return x < 0.0 || x >= 1.0 ? "must lie in [0, 1)" : ""; }),
 
       doc_only({"schedule", "parameter", "string", "-", "required", "model.md §9", "alpha, g, s_sf or kT."}),

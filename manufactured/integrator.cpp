@@ -31,7 +31,7 @@ using verify::toml;
 
 namespace {
 
-constexpr double kS = model::ModelParams{}.s_ff;  // the model's default (model/params.hpp)
+constexpr double kS = model::ModelParams{}.s_ff;  // the model's default (model::PairParams, model/pair.hpp)
 constexpr double kR0 = 0.40;
 
 struct PairState {
@@ -186,7 +186,7 @@ verify::CaseResult run_integrator(const verify::Context& ctx) {
        << (row[1] == 0 ? "reference" : "optimized") << " | " << verify::fmt(row[2]) << " | " << verify::fmt(row[3])
        << " | " << verify::fmt(row[4]) << " |\n";
   r.notes.push_back(md.str());
-  r.notes.push_back("Pair: s = 0.18, m = 1, r0 = 0.40 h at rest, t = 12 (" + verify::fmt(ex.r) +
+  r.notes.push_back("Pair: s = " + verify::fmt(kS) + ", m = 1, r0 = 0.40 h at rest, t = 12 (" + verify::fmt(ex.r) +
                     " h at the end, exact). Wave: 500-particle periodic fcc box (5 cells, 2.34 h), pressure only "
                     "with rho0 = 30 (c0^2 = 1), v = 0.01 (sin ky, sin kz, sin kx), k = 2π/L, to t = " +
                     verify::fmt(Tw) + ". Errors are the maxima over particles at the end.");

@@ -44,7 +44,7 @@ namespace {
 
 constexpr double kN0 = 39.2;
 constexpr double kPerturbation = 0.1;               // of dx, per coordinate (the "up to 10 %")
-constexpr double kSff = model::ModelParams{}.s_ff;  // the model's default (model/params.hpp)
+constexpr double kSff = model::ModelParams{}.s_ff;  // the model's default (model::PairParams, model/pair.hpp)
 constexpr double kMu = 1.0;
 constexpr double kEps = 2.220446049250313e-16;
 

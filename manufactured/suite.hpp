@@ -1,7 +1,7 @@
 // `pfsph manufactured` (issue 5; docs/reports/manufactured.md): tests whose exact answer is known by
 // construction. Each case asserts error bounds and, where it runs a sequence of resolutions, the
 // observed order of convergence against the expected one, with the band's derivation beside it. The
-// cases run through the verification suite's driver (verification/driver.hpp): CASE.json, CSV data
+// cases run through the shared suite driver (suite/driver.hpp): CASE.json, CSV data
 // and a plot per case; the full mode regenerates docs/reports/manufactured.md.
 #pragma once
 #include "suite/case.hpp"

@@ -13,7 +13,7 @@ void ReferenceBackend::compute(const ForceInput& in, ForceOutput& out) {
   out.resize(n);
 
   // Density, eq. (4): rho_i = sum_j m W(r_ij), self and solid neighbours included. Wall particles
-  // get one too when the wall pressure is summed from their own neighbours (model/params.hpp).
+  // get one too when the wall pressure is summed from their own neighbours (model/pair_options.hpp, WallPressure).
   const bool solid_density = in.pair.wall_pressure == model::WallPressure::summed;
   for (std::size_t i = 0; i < n; ++i) {
     if (in.kind[i] != Kind::fluid && !solid_density) {

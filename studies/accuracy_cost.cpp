@@ -52,7 +52,7 @@ std::string machine() {
 
 namespace {
 
-constexpr double kSff = model::ModelParams{}.s_ff;  // the model's default (model/params.hpp)
+constexpr double kSff = model::ModelParams{}.s_ff;  // the model's default (model::PairParams, model/pair.hpp)
 
 template <class F>
 double timed(F&& f) {
@@ -131,7 +131,8 @@ CaseResult run_sigma_resolution(const Context& ctx) {
   r.notes.push_back(
       "sigma_R = R_eq P0 / 2 (virial pressure, the young-laplace case's protocol: settling at the l = 2 mode's "
       "critical damping, then sampling); error against the slab's sigma, the flat interface, so it contains the "
-      "curvature correction (Tolman length 0.04 +- 0.03 h, docs/reports/verification.md) besides the discretisation");
+      "curvature correction (the Tolman length the young-laplace case measures, docs/reports/verification.md) "
+      "besides the discretisation");
   pts.write(ctx);
   return r;
 }

@@ -225,9 +225,13 @@ void write_report(const Suite& suite, const fs::path& results, const fs::path& r
         continue;
       }
       o << "Provenance: " << provenance[c->name] << ".\n\n";
-      if (const auto f = fragment(c->name))
-        o << "**What the full runs showed** (`" << suite.fragments << "/" << c->name
-          << ".md`): " << expand_fragment(*f, *r, (fragments / (c->name + ".md")).string()) << "\n\n";
+      // every case has its prose: a renamed case without its fragment stops the report (as the intro does)
+      const auto f = fragment(c->name);
+      if (!f)
+        throw std::invalid_argument("the report's fragment " + (fragments / (c->name + ".md")).string() +
+                                    " for case '" + c->name + "' is missing");
+      o << "**What the full runs showed** (`" << suite.fragments << "/" << c->name
+        << ".md`): " << expand_fragment(*f, *r, (fragments / (c->name + ".md")).string()) << "\n\n";
       o << "Command: `" << cmd << " " << (r->mode == "quick" ? "--quick " : "") << c->name << "`; mode " << r->mode
         << ", " << seconds(r->seconds) << "; verdict " << (r->pass() ? "**pass**" : "**FAIL**") << ".\n\n";
       for (const auto& n : r->notes) o << n << "\n\n";

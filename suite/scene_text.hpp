@@ -10,26 +10,28 @@
 #include <utility>
 #include <vector>
 
+#include "core/run_config.hpp"
 #include "model/vec.hpp"
 
 namespace pfsph::verify {
 
-/// A scene's text. The defaults are written out (seed 1, integrator.force = false): the scene the parser
-/// makes when they are left out. [settle] is written when it has steps or a damping; left out, the
-/// parser takes the key's documented default (0.02), which no run uses without settling steps.
+/// A scene's text. The defaults are written out (seed, dt and damping: the run configuration's own
+/// defaults; integrator.force = false): the scene the parser makes when they are left out. [settle] is written when it
+/// has steps or a damping; left out, the parser takes the key's default (SettleConfig{}.damping), which no run uses
+/// without settling steps.
 struct SceneText {
   using Keys = std::vector<std::pair<std::string, std::string>>;  ///< key, value as TOML text, in order
   std::string name = "scene";
-  std::uint64_t seed = 1;
+  std::uint64_t seed = RunConfig{}.seed;
   std::array<double, 3> lo{-8.0, -8.0, -8.0}, hi{8.0, 8.0, 8.0};
   std::array<bool, 3> periodic{false, false, false};
   std::vector<std::string> effects{"pressure", "viscosity", "cohesion"};
   Keys physics;  ///< [physics] keys besides effects
   Keys eos;      ///< [eos] keys ("" : none)
-  double dt = 0.04;
+  double dt = IntegratorConfig{}.dt;
   bool force = false;
   std::uint64_t settle = 0;
-  std::optional<double> damping = 0.02;  ///< [settle] damping (nullopt: the key's default)
+  std::optional<double> damping = SettleConfig{}.damping;  ///< [settle] damping (nullopt: the key's default)
   std::uint64_t steps = 100;
   std::string run_extra;  ///< extra [run] lines
   std::string schedules;  ///< [[schedule]] tables (ramp(), stepped())

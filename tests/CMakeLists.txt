@@ -114,11 +114,15 @@ add_test(NAME sweep_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli.sh $<TARGE
                                  ${CMAKE_BINARY_DIR}/sweep-cli ${pfsph_sweep_long})
 set_tests_properties(sweep_cli PROPERTIES LABELS cli TIMEOUT 600 ENVIRONMENT "${PFSPH_TEST_ENV}")
 
-# docs/model.md's "where each term lives": every repository path it names exists (and the check is shown
+# docs/model.md's "where each term lives", the architecture page, the README and the suites' READMEs: every
+# repository path they name exists (and the check is shown
 # to fail on a missing path by its self-test).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME docs_model_paths COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/check_doc_paths.py
-                                       ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/docs/model.md)
+                                       ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/docs/model.md
+                                       ${CMAKE_SOURCE_DIR}/docs/architecture.md ${CMAKE_SOURCE_DIR}/docs/units.md
+                                       ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_SOURCE_DIR}/verification/README.md
+                                       ${CMAKE_SOURCE_DIR}/manufactured/README.md ${CMAKE_SOURCE_DIR}/optimized/README.md)
 add_test(NAME docs_model_paths_self_test COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/check_doc_paths.py --self-test)
 set_tests_properties(docs_model_paths docs_model_paths_self_test PROPERTIES LABELS unit TIMEOUT 60)
 

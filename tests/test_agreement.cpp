@@ -463,7 +463,9 @@ BOOST_AUTO_TEST_CASE(every_effect_combination_matches_the_reference) {
       const model::EffectSet eff(static_cast<std::uint8_t>(mask));
       const Compared c = compare_state(cs, eff, opt);
       BOOST_TEST(c.pairs_equal, cs.name << ", " << eff.to_string() << ": pair counts differ");
-      BOOST_TEST(opt.last_dispatched_mask() == (mask & model::pair_term_mask),
+      // stated independently of the effect table's pair-term column: every effect is a pair term but
+      // gravity, the body force added per particle (a new per-particle effect is named here too)
+      BOOST_TEST(opt.last_dispatched_mask() == eff.without(model::Effect::gravity).mask,
                  "dispatched loop for " << eff.to_string());
       worst.worst_a = std::max(worst.worst_a, c.worst_a);
       worst.worst_rho = std::max(worst.worst_rho, c.worst_rho);

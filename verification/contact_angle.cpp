@@ -22,7 +22,7 @@ namespace pfsph::verify {
 
 namespace {
 
-constexpr double kSff = model::ModelParams{}.s_ff;  // the model's default (model/params.hpp)
+constexpr double kSff = model::ModelParams{}.s_ff;  // the model's default (model::PairParams, model/pair.hpp)
 constexpr double kSigma = 0.25;                     // g for Bo = 1 uses the paper's sigma = 0.25 (eq. 8)
 constexpr double kAngleResolution = 1.0;            // degrees: the resolution asked of the calibration
 // Placement: s_sf ramps UP from 0.35 s_ff (theta ~ 110 degrees) to its target while the drop is

@@ -26,7 +26,7 @@ namespace pfsph::verify {
 
 namespace {
 
-constexpr double kSff = model::ModelParams{}.s_ff;  // the model's default (model/params.hpp)
+constexpr double kSff = model::ModelParams{}.s_ff;  // the model's default (model::PairParams, model/pair.hpp)
 constexpr std::uint64_t kPerDegree = 500, kEvery = 50;
 
 struct Protocol {

@@ -28,7 +28,7 @@ namespace pfsph::verify {
 
 namespace {
 
-constexpr double kSff = model::ModelParams{}.s_ff;  // the model's default (model/params.hpp)
+constexpr double kSff = model::ModelParams{}.s_ff;  // the model's default (model::PairParams, model/pair.hpp)
 constexpr std::size_t kBlocks = 8;
 
 struct Protocol {
