@@ -125,6 +125,10 @@ add_test(NAME docs_model_paths COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}
                                        ${CMAKE_SOURCE_DIR}/manufactured/README.md ${CMAKE_SOURCE_DIR}/optimized/README.md)
 add_test(NAME docs_model_paths_self_test COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/check_doc_paths.py --self-test)
 set_tests_properties(docs_model_paths docs_model_paths_self_test PROPERTIES LABELS unit TIMEOUT 60)
+# The before/after comparison of a change of structure (tools/capture_outputs.sh, tools/compare_outputs.py):
+# its self-test shows equal captures compare equal and a changed row or value is reported.
+add_test(NAME compare_outputs_self_test COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/compare_outputs.py --self-test)
+set_tests_properties(compare_outputs_self_test PROPERTIES LABELS unit TIMEOUT 60)
 
 # The include layering (docs/architecture.md, folder table): no #include runs upward, and the check
 # itself fails on trees with an upward include (tests/test_layering.py).
