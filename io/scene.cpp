@@ -120,135 +120,86 @@ void apply_override(Value& root, const std::string& spec) {
 
 // ---------------------------------------------------------------------------------------------
 
-Lattice parse_lattice(const std::string& s) {
-  if (s == "fcc") return Lattice::fcc;
-  if (s == "sc") return Lattice::sc;
-  throw std::invalid_argument("unknown lattice '" + s + "' (expected 'fcc' or 'sc')");
-}
-const char* to_string(Lattice l) { return l == Lattice::fcc ? "fcc" : "sc"; }
+/// An entry of an array of tables (E: Schedule or GeneratorSpec) keyed by the rows of `sections`,
+/// through their EntryKey `m` (KeyRow::schedule or KeyRow::generator).
+template <class E>
+using EntryMember = detail::EntryKey<E> detail::KeyRow::*;
 
-Kind parse_kind(const std::string& s) {
-  if (s == "fluid") return Kind::fluid;
-  if (s == "solid") return Kind::solid;
-  throw std::invalid_argument("unknown particle kind '" + s + "' (expected 'fluid' or 'solid')");
+template <class E>
+int last_stage(EntryMember<E> m) {
+  int last = -1;
+  for (const auto& r : detail::key_rows()) last = std::max(last, (r.*m).stage);
+  return last;
 }
+
+/// Calls f(row) for the rows of `sections` keying the entry `e` at `stage`.
+template <class E, class F>
+void for_entry_keys(const std::vector<std::string>& sections, EntryMember<E> m, const E& e, int stage, F&& f) {
+  for (const auto& r : detail::key_rows()) {
+    const auto& x = r.*m;
+    if (x.stage == stage && std::find(sections.begin(), sections.end(), r.doc.section) != sections.end() &&
+        (!x.applies || x.applies(e)))
+      f(r, x);
+  }
+}
+
+/// Reads the stages first..last of an entry: each stage's keys, then their checks.
+template <class E>
+void read_entry(const Table& t, const Scene& s, E& e, const std::vector<std::string>& sections, EntryMember<E> m,
+                int first, int last) {
+  for (int stage = first; stage <= last; ++stage) {
+    for_entry_keys(sections, m, e, stage, [&](const auto&, const auto& x) {
+      if (x.read) x.read(t, s, e);
+    });
+    for_entry_keys(sections, m, e, stage, [&](const auto&, const auto& x) {
+      if (x.check) x.check(t, e);
+    });
+  }
+}
+
+/// Refuses the keys that belong to other entries than `e` (a ramp's every/by/limit, a steps' end/to).
+template <class E>
+void refuse_others_keys(const Table& t, const E& e, const std::vector<std::string>& sections, EntryMember<E> m) {
+  std::string names, first, when;
+  bool present = false;
+  for (const auto& r : detail::key_rows()) {
+    const auto& x = r.*m;
+    if (x.stage < 0 || !x.applies || x.applies(e) ||
+        std::find(sections.begin(), sections.end(), r.doc.section) == sections.end())
+      continue;
+    names += (names.empty() ? "" : "/") + r.doc.key;
+    if (first.empty()) first = r.doc.key, when = x.applies_when;
+    present = present || t.has(r.doc.key);
+  }
+  if (present) t.error(first, names + " belong to " + when);
+}
+
+template <class E>
+void write_entry(std::ostream& o, const E& e, const std::vector<std::string>& sections, EntryMember<E> m) {
+  for (int stage = 0; stage <= last_stage(m); ++stage)
+    for_entry_keys(sections, m, e, stage, [&](const auto&, const auto& x) {
+      if (x.write) x.write(o, e);
+    });
+}
+
+const std::vector<std::string> schedule_sections = {"schedule"};
+std::vector<std::string> generator_sections(const GeneratorSpec& g) { return {"particles", "particles." + g.type}; }
 
 GeneratorSpec read_generator(const Table& t, const Scene& s) {
   GeneratorSpec g;
-  g.type = t.required_string("type");
-  static const std::set<std::string> types = {"block", "drop", "plate", "film", "csv"};
-  if (!types.count(g.type))
-    t.error("type", "unknown generator type '" + g.type + "' (expected block, drop, plate, film or csv)");
-  t.check_keys({"particles", "particles." + g.type});
-  const auto& P = s.run.params;
-  const auto& box = s.run.box;
-  if (g.type != "csv") {
-    g.lattice = t.parse_enum("lattice", "fcc", parse_lattice);
-    g.spacing = t.number("spacing", default_spacing(g.lattice, P.n0, P.mass));
-    if (!(g.spacing > 0.0)) t.error("spacing", "must be > 0");
-  }
-  if (g.type == "block") {
-    g.kind = t.parse_enum("kind", "fluid", parse_kind);
-    g.lo = t.required_vec3("lo");
-    g.hi = t.required_vec3("hi");
-    for (int d = 0; d < 3; ++d)
-      if (!(g.hi[d] > g.lo[d])) t.error("hi", "must exceed lo on every axis");
-    g.velocity = t.vec3("velocity", Vec3::Zero());
-  } else if (g.type == "drop") {
-    g.centre = t.required_vec3("centre");
-    g.radius = t.required_number("radius");
-    if (!(g.radius > 0.0)) t.error("radius", "must be > 0");
-    g.velocity = t.vec3("velocity", Vec3::Zero());
-  } else if (g.type == "plate" || g.type == "film") {
-    g.kind = g.type == "plate" ? Kind::solid : Kind::fluid;
-    g.surface = t.required_number("surface");
-    g.lo = Vec3(box.lo[0], box.lo[1], 0.0);
-    g.hi = Vec3(box.hi[0], box.hi[1], 0.0);
-    if (t.has("lo")) {
-      const auto v = t.numbers("lo", 2);
-      g.lo = Vec3(v[0], v[1], 0.0);
-    }
-    if (t.has("hi")) {
-      const auto v = t.numbers("hi", 2);
-      g.hi = Vec3(v[0], v[1], 0.0);
-    }
-    for (int d = 0; d < 2; ++d)
-      if (!(g.hi[d] > g.lo[d])) t.error("hi", "must exceed lo in x and y");
-    if (g.type == "plate") {
-      g.side = t.string("side", "below");
-      if (g.side != "below" && g.side != "above") t.error("side", "expected 'below' or 'above', got '" + g.side + "'");
-      const double d = layer_spacing(g.lattice, g.spacing);
-      const auto auto_layers = std::max<std::int64_t>(4, static_cast<std::int64_t>(std::ceil(P.h / d - 1e-9)));
-      const auto layers = t.integer("layers", auto_layers);
-      if (layers > 1000000) t.error("layers", "at most 10^6 layers, got " + std::to_string(layers));
-      if (layers < 4 || layers * d < P.h - 1e-9)
-        t.error("layers", "a wall needs at least 4 layers and a thickness of at least h (model.md §8): " +
-                              std::to_string(layers) + " layers of " + std::to_string(d) + " h");
-      g.layers = static_cast<int>(layers);
-      g.velocity = t.vec3("velocity", Vec3::Zero());
-    } else {
-      g.thickness = t.required_number("thickness");
-      if (!(g.thickness > 0.0)) t.error("thickness", "must be > 0");
-    }
-  } else {  // csv
-    g.file = t.required_string("file");
-    g.kind = t.parse_enum("kind", "fluid", parse_kind);
-  }
+  read_entry(t, s, g, {"particles"}, &detail::KeyRow::generator, 0, 0);  // the type: it names the other sections
+  t.check_keys(generator_sections(g));
+  if (g.type == "plate") g.kind = Kind::solid;  // a plate is solid: its kind is not a key
+  read_entry(t, s, g, generator_sections(g), &detail::KeyRow::generator, 1, last_stage(&detail::KeyRow::generator));
   return g;
 }
 
-Schedule read_schedule(const Table& t) {
-  t.check_keys({"schedule"});
-  Schedule s;
-  t.required_string("parameter");
-  s.param = t.parse_enum("parameter", "", parse_scheduled_param);
-  const std::string kind = t.string("kind", "ramp");
-  if (kind == "ramp")
-    s.kind = Schedule::Kind::ramp;
-  else if (kind == "steps")
-    s.kind = Schedule::Kind::steps;
-  else
-    t.error("kind", "expected 'ramp' or 'steps', got '" + kind + "'");
-  const std::string clock = t.string("clock", "step");
-  if (clock == "step")
-    s.clock = Schedule::Clock::step;
-  else if (clock == "time")
-    s.clock = Schedule::Clock::time;
-  else
-    t.error("clock", "expected 'step' or 'time', got '" + clock + "'");
-  s.start = t.number("start", 0.0);
-  if (s.start < 0.0) t.error("start", "must be >= 0");
-  return s;
-}
-
-double base_value(const pfsph::model::ModelParams& p, ScheduledParam q) {
-  switch (q) {
-    case ScheduledParam::alpha:
-      return p.alpha_deg;
-    case ScheduledParam::g:
-      return p.g;
-    case ScheduledParam::s_sf:
-      return p.s_sf;
-    case ScheduledParam::kT:
-      return p.kT;
-  }
-  return 0.0;
-}
-
-void finish_schedule(const Table& t, Schedule& s, const pfsph::model::ModelParams& p) {
-  s.from = t.number("from", base_value(p, s.param));
-  if (s.kind == Schedule::Kind::ramp) {
-    s.end = t.required_number("end");
-    s.to = t.required_number("to");
-    if (!(s.end > s.start)) t.error("end", "must be later than start");
-    if (t.has("every") || t.has("by") || t.has("limit")) t.error("every", "every/by/limit belong to kind = \"steps\"");
-  } else {
-    s.every = t.required_number("every");
-    s.by = t.required_number("by");
-    s.limit = t.opt_number("limit");
-    if (!(s.every > 0.0)) t.error("every", "must be > 0");
-    if (t.has("end") || t.has("to")) t.error("end", "end/to belong to kind = \"ramp\"");
-  }
+Schedule read_schedule(const Table& t, const Scene& s) {
+  t.check_keys(schedule_sections);
+  Schedule sc;
+  read_entry(t, s, sc, schedule_sections, &detail::KeyRow::schedule, 0, last_stage(&detail::KeyRow::schedule));
+  refuse_others_keys(t, sc, schedule_sections, &detail::KeyRow::schedule);
+  return sc;
 }
 
 /// The plain sections in table order, and every top-level section (plain, then arrays of tables).
@@ -319,7 +270,6 @@ Scene parse_root(Value& root, const std::string& file, const std::filesystem::pa
   Scene s;
   s.file = file;
   RunConfig& rc = s.run;
-  auto& P = rc.params;
   static const Value empty = toml::table{};
   for (const auto& name : plain_sections()) {
     const Value* v = section(root, name, file);
@@ -349,9 +299,7 @@ Scene parse_root(Value& root, const std::string& file, const std::filesystem::pa
   std::size_t k = 0;
   for (const Value* v : array_of_tables("schedule")) {
     const Table t(*v, file, "schedule." + std::to_string(k++));
-    Schedule sc = read_schedule(t);
-    finish_schedule(t, sc, P);
-    rc.schedules.push_back(sc);
+    rc.schedules.push_back(read_schedule(t, s));
   }
   k = 0;
   for (const Value* v : array_of_tables("particles")) {
@@ -398,8 +346,6 @@ std::string resolved_toml(const Scene& s) {
   const auto& rc = s.run;
   std::ostringstream o;
   o << std::setprecision(17);
-  auto v3 = [](const Vec3& v) { return detail::toml_vec3(v); };
-  auto q = [](const std::string& x) { return detail::toml_string(x); };
   o << "# resolved scene: every value as used by the run\n";
   bool first = true;
   for (const auto& name : plain_sections()) {
@@ -409,33 +355,12 @@ std::string resolved_toml(const Scene& s) {
       if (r.doc.section == name && r.write) r.write(o, s);
   }
   for (const auto& sc : rc.schedules) {
-    o << "\n[[schedule]]\nparameter = " << q(to_string(sc.param))
-      << "\nkind = " << q(sc.kind == Schedule::Kind::ramp ? "ramp" : "steps")
-      << "\nclock = " << q(sc.clock == Schedule::Clock::step ? "step" : "time") << "\nstart = " << sc.start
-      << "\nfrom = " << sc.from << "\n";
-    if (sc.kind == Schedule::Kind::ramp)
-      o << "end = " << sc.end << "\nto = " << sc.to << "\n";
-    else {
-      o << "every = " << sc.every << "\nby = " << sc.by << "\n";
-      if (sc.limit) o << "limit = " << *sc.limit << "\n";
-    }
+    o << "\n[[schedule]]\n";
+    write_entry(o, sc, schedule_sections, &detail::KeyRow::schedule);
   }
   for (const auto& g : s.generators) {
-    o << "\n[[particles]]\ntype = " << q(g.type) << "\n";
-    if (g.type != "csv") o << "lattice = " << q(to_string(g.lattice)) << "\nspacing = " << g.spacing << "\n";
-    if (g.type == "block")
-      o << "kind = " << q(g.kind == Kind::fluid ? "fluid" : "solid") << "\nlo = " << v3(g.lo) << "\nhi = " << v3(g.hi)
-        << "\nvelocity = " << v3(g.velocity) << "\n";
-    if (g.type == "drop")
-      o << "centre = " << v3(g.centre) << "\nradius = " << g.radius << "\nvelocity = " << v3(g.velocity) << "\n";
-    if (g.type == "plate" || g.type == "film")
-      o << "surface = " << g.surface << "\nlo = [" << g.lo[0] << ", " << g.lo[1] << "]\nhi = [" << g.hi[0] << ", "
-        << g.hi[1] << "]\n";
-    if (g.type == "plate")
-      o << "side = " << q(g.side) << "\nlayers = " << g.layers << "\nvelocity = " << v3(g.velocity) << "\n";
-    if (g.type == "film") o << "thickness = " << g.thickness << "\n";
-    if (g.type == "csv")
-      o << "file = " << q(g.file) << "\nkind = " << q(g.kind == Kind::fluid ? "fluid" : "solid") << "\n";
+    o << "\n[[particles]]\n";
+    write_entry(o, g, generator_sections(g), &detail::KeyRow::generator);
   }
   return o.str();
 }

@@ -2,8 +2,9 @@
 // member it binds to and its checks. From it come the parser of the plain sections (io/scene.cpp reads
 // a section by running its rows), the unknown-key validation, the resolved scene (resolved_toml writes
 // the rows) and docs/scene-keys.md (`pfsph keys`), so none of them can drift from another.
-// [[schedule]] and [[particles]] rows are documentation and validation; their readers and writer are
-// the hooks in io/scene.cpp (their keys depend on the kind and type of each entry).
+// The keys of a [[schedule]] or [[particles]] entry are rows too, bound to a member of the Schedule
+// or GeneratorSpec the entry is read into (io/scene.cpp reads and writes an entry by running the rows
+// of its sections: "schedule", or "particles" and "particles.<type>").
 #include <iomanip>
 #include <sstream>
 
@@ -45,6 +46,7 @@ void write_value(std::ostream& o, double x) { o << x; }
 void write_value(std::ostream& o, std::uint64_t x) { o << x; }
 void write_value(std::ostream& o, bool x) { o << bool_text(x); }
 void write_value(std::ostream& o, const std::string& x) { o << toml_string(x); }
+void write_value(std::ostream& o, const Vec3& x) { o << toml_vec3(x); }
 void write_value(std::ostream& o, const Bools3& x) {
   o << "[" << bool_text(x[0]) << ", " << bool_text(x[1]) << ", " << bool_text(x[2]) << "]";
 }
@@ -103,6 +105,8 @@ KeyRow bound(Doc d, T def, Get get, Check<T> check = {}) {
   KeyRow r{{d.section, d.key, d.type.empty() ? type_text<T>() : d.type, d.unit,
             d.default_value.empty() ? default_text(def) : d.default_value, d.source, d.meaning},
            {},
+           {},
+           {},
            {}};
   r.read = [k, def, get, check](const Table& t, Scene& s) {
     get(s) = read_value(t, k, def);
@@ -125,6 +129,8 @@ KeyRow choice(Doc d, const std::string& def, Get get, Parse parse, Name name) {
   KeyRow r{{d.section, d.key, "string", d.unit, d.default_value.empty() ? "\"" + def + "\"" : d.default_value, d.source,
             d.meaning},
            {},
+           {},
+           {},
            {}};
   r.read = [k, def, get, parse](const Table& t, Scene& s) { get(s) = t.parse_enum(k, def, parse); };
   r.write = [k, get, name](std::ostream& o, const Scene& s) { o << k << " = " << toml_string(name(get(s))) << "\n"; };
@@ -134,11 +140,8 @@ KeyRow choice(Doc d, const std::string& def, Get get, Parse parse, Name name) {
 /// A key with its own reader and writer (either may be empty).
 KeyRow custom(KeyDoc d, std::function<void(const Table&, Scene&)> read,
               std::function<void(std::ostream&, const Scene&)> write) {
-  return {std::move(d), std::move(read), std::move(write)};
+  return {std::move(d), std::move(read), std::move(write), {}, {}};
 }
-
-/// A key documented and validated here, read and written by a generator or schedule hook.
-KeyRow doc_only(KeyDoc d) { return {std::move(d), {}, {}}; }
 
 #define PFSPH_AT(member) \
   [](auto& s) -> auto& { return s.member; }
@@ -180,6 +183,225 @@ KeyRow vdw(Doc d, double def, double model::EosParams::*member) {
   r.write = [write](std::ostream& o, const Scene& s) {
     if (s.run.params.eos.kind == model::EosKind::van_der_waals) write(o, s);
   };
+  return r;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Keys of the entries of [[schedule]] (Schedule) and [[particles]] (GeneratorSpec).
+
+template <class E>
+EntryKey<E>& entry_key(KeyRow& r);
+template <>
+EntryKey<Schedule>& entry_key<Schedule>(KeyRow& r) {
+  return r.schedule;
+}
+template <>
+EntryKey<GeneratorSpec>& entry_key<GeneratorSpec>(KeyRow& r) {
+  return r.generator;
+}
+
+/// An entry key's default: a value, computed from the scene and the entry's earlier stages, or
+/// neither (the key is required).
+template <class E, class T>
+struct Default {
+  std::optional<T> value = {};
+  std::function<T(const Scene&, const E&)> from = {};
+  std::optional<T> at(const Scene& s, const E& e) const { return from ? std::optional<T>(from(s, e)) : value; }
+};
+
+double read_entry_value(const Table& t, const std::string& k, const std::optional<double>& def) {
+  return def ? t.number(k, *def) : t.required_number(k);
+}
+Vec3 read_entry_value(const Table& t, const std::string& k, const std::optional<Vec3>& def) {
+  return def ? t.vec3(k, *def) : t.required_vec3(k);
+}
+std::string read_entry_value(const Table& t, const std::string& k, const std::optional<std::string>& def) {
+  return def ? t.string(k, *def) : t.required_string(k);
+}
+template <>
+std::string type_text<Vec3>() {
+  return "array of 3 numbers";
+}
+
+/// A check of an entry's value against the entry read so far: the message of what is wrong, or "".
+template <class E, class T>
+using EntryCheck = std::function<std::string(const T&, const E&)>;
+
+/// An entry key with its own reader and writer (either may be empty) at `stage`.
+template <class E>
+KeyRow entry_custom(KeyDoc d, int stage, std::function<void(const Table&, const Scene&, E&)> read,
+                    std::function<void(std::ostream&, const E&)> write) {
+  KeyRow r{std::move(d), {}, {}, {}, {}};
+  auto& x = entry_key<E>(r);
+  x.stage = stage;
+  x.read = std::move(read);
+  x.write = std::move(write);
+  return r;
+}
+
+/// An entry key bound to the member `get(entry)`, read with the default `def`, checked by `check`.
+template <class E, class T, class Get>
+KeyRow entry(Doc d, int stage, Default<E, T> def, Get get, EntryCheck<E, T> check = {}) {
+  const std::string k = d.key;
+  const std::string def_text = !d.default_value.empty() ? d.default_value
+                               : def.value              ? default_text(*def.value)
+                                                        : std::string("required");
+  KeyRow r = entry_custom<E>(
+      {d.section, d.key, d.type.empty() ? type_text<T>() : d.type, d.unit, def_text, d.source, d.meaning}, stage,
+      [k, def, get](const Table& t, const Scene& s, E& e) { get(e) = read_entry_value(t, k, def.at(s, e)); },
+      [k, get](std::ostream& o, const E& e) {
+        o << k << " = ";
+        write_value(o, get(e));
+        o << "\n";
+      });
+  if (check)
+    entry_key<E>(r).check = [k, get, check](const Table& t, const E& e) {
+      if (const std::string why = check(get(e), e); !why.empty()) t.error(k, why);
+    };
+  return r;
+}
+
+/// An entry key naming one of the choices of an enum (parse: throws std::invalid_argument with the
+/// valid names); `def` unset: the key is required.
+template <class E, class Get, class Parse, class Name>
+KeyRow entry_choice(Doc d, int stage, std::optional<std::string> def, Get get, Parse parse, Name name) {
+  const std::string k = d.key;
+  return entry_custom<E>(
+      {d.section, d.key, "string", d.unit,
+       !d.default_value.empty() ? d.default_value
+       : def                    ? "\"" + *def + "\""
+                                : std::string("required"),
+       d.source, d.meaning},
+      stage,
+      [k, def, get, parse](const Table& t, const Scene&, E& e) {
+        if (!def) t.required_string(k);
+        get(e) = t.parse_enum(k, def.value_or(""), parse);
+      },
+      [k, get, name](std::ostream& o, const E& e) { o << k << " = " << toml_string(name(get(e))) << "\n"; });
+}
+
+// The schedule's choices.
+constexpr const char* schedule_kind_key = "kind";  // named by the kind-specific keys' messages
+const char* to_string(Schedule::Kind k) { return k == Schedule::Kind::ramp ? "ramp" : "steps"; }
+Schedule::Kind parse_schedule_kind(const std::string& s) {
+  for (auto k : {Schedule::Kind::ramp, Schedule::Kind::steps})
+    if (s == to_string(k)) return k;
+  throw std::invalid_argument("expected 'ramp' or 'steps', got '" + s + "'");
+}
+const char* to_string(Schedule::Clock c) { return c == Schedule::Clock::step ? "step" : "time"; }
+Schedule::Clock parse_schedule_clock(const std::string& s) {
+  for (auto c : {Schedule::Clock::step, Schedule::Clock::time})
+    if (s == to_string(c)) return c;
+  throw std::invalid_argument("expected 'step' or 'time', got '" + s + "'");
+}
+
+/// A key that belongs to schedules of one kind (read and written only there; refused elsewhere).
+KeyRow only_for(Schedule::Kind kind, KeyRow r) {
+  r.schedule.applies = [kind](const Schedule& s) { return s.kind == kind; };
+  r.schedule.applies_when = std::string(schedule_kind_key) + " = " + toml_string(to_string(kind));
+  return r;
+}
+
+/// The value a schedule of `q` starts from unless `from` is given: the parameter's resolved value.
+double base_value(const model::ModelParams& p, ScheduledParam q) {
+  switch (q) {
+    case ScheduledParam::alpha:
+      return p.alpha_deg;
+    case ScheduledParam::g:
+      return p.g;
+    case ScheduledParam::s_sf:
+      return p.s_sf;
+    case ScheduledParam::kT:
+      return p.kT;
+  }
+  return 0.0;
+}
+
+/// A schedule's number bound to `member`: required, belonging to schedules of `kind`.
+KeyRow schedule_number(Schedule::Kind kind, Doc d, double Schedule::*member, EntryCheck<Schedule, double> check = {}) {
+  return only_for(kind, entry<Schedule, double>(
+                            std::move(d), 2, {}, [member](auto& s) -> auto& { return s.*member; }, check));
+}
+
+// The generators' choices.
+Lattice parse_lattice(const std::string& s) {
+  if (s == "fcc") return Lattice::fcc;
+  if (s == "sc") return Lattice::sc;
+  throw std::invalid_argument("unknown lattice '" + s + "' (expected 'fcc' or 'sc')");
+}
+const char* to_string(Lattice l) { return l == Lattice::fcc ? "fcc" : "sc"; }
+Kind parse_kind(const std::string& s) {
+  if (s == "fluid") return Kind::fluid;
+  if (s == "solid") return Kind::solid;
+  throw std::invalid_argument("unknown particle kind '" + s + "' (expected 'fluid' or 'solid')");
+}
+const char* kind_name(Kind k) { return k == Kind::fluid ? "fluid" : "solid"; }
+
+/// The generator types: the sections "particles.<type>" in table order.
+std::vector<std::string> generator_types() {
+  std::vector<std::string> out;
+  for (const auto& r : key_rows())
+    if (r.doc.section.rfind("particles.", 0) == 0) {
+      const std::string type = r.doc.section.substr(std::string("particles.").size());
+      if (std::find(out.begin(), out.end(), type) == out.end()) out.push_back(type);
+    }
+  return out;
+}
+
+std::string check_generator_type(const std::string& type, const GeneratorSpec&) {
+  const auto types = generator_types();
+  if (std::find(types.begin(), types.end(), type) != types.end()) return "";
+  std::string list;
+  for (std::size_t i = 0; i < types.size(); ++i)
+    list += (i == 0 ? "" : i + 1 == types.size() ? " or " : ", ") + types[i];
+  return "unknown generator type '" + type + "' (expected " + list + ")";
+}
+
+std::string xy_above_lo(const Vec3& hi, const GeneratorSpec& g) {
+  for (int d = 0; d < 2; ++d)
+    if (!(hi[d] > g.lo[d])) return "must exceed lo in x and y";
+  return "";
+}
+
+// Keys several generator types share (a row per type: their docs differ), each at its stage.
+KeyRow lattice_key(const std::string& section, const std::string& meaning) {
+  return entry_choice<GeneratorSpec>({section, "lattice", "-", "model.md §1", meaning}, 1,
+                                     std::string(to_string(GeneratorSpec{}.lattice)), PFSPH_AT(lattice), parse_lattice,
+                                     [](Lattice l) { return to_string(l); });
+}
+KeyRow spacing_key(const std::string& section) {
+  return entry<GeneratorSpec, double>(
+      {section, "spacing", "h", "model.md §1", "Lattice constant.", {}, "from n0/mass"}, 1,
+      {{},
+       [](const Scene& s, const GeneratorSpec& g) {
+         return default_spacing(g.lattice, s.run.params.n0, s.run.params.mass);
+       }},
+      PFSPH_AT(spacing), [](const double& a, const GeneratorSpec&) { return a > 0.0 ? "" : "must be > 0"; });
+}
+KeyRow velocity_key(const std::string& section, int stage, const std::string& source, const std::string& meaning) {
+  return entry<GeneratorSpec, Vec3>({section, "velocity", "h/t", source, meaning}, stage,
+                                    {Vec3(GeneratorSpec{}.velocity)}, PFSPH_AT(velocity));
+}
+/// A plate's or film's x-y corner, defaulting to the domain's.
+KeyRow xy_key(const std::string& section, const std::string& key, const std::string& meaning,
+              Vec3 GeneratorSpec::*member, Vec3 model::Box::*corner, EntryCheck<GeneratorSpec, Vec3> check = {}) {
+  KeyRow r = entry_custom<GeneratorSpec>(
+      {section, key, "array of 2 numbers", "h", "domain x-y", "-", meaning}, 3,
+      [key, member, corner](const Table& t, const Scene& s, GeneratorSpec& g) {
+        const Vec3& c = s.run.box.*corner;
+        g.*member = Vec3(c[0], c[1], 0.0);
+        if (t.has(key)) {
+          const auto v = t.numbers(key, 2);
+          g.*member = Vec3(v[0], v[1], 0.0);
+        }
+      },
+      [key, member](std::ostream& o, const GeneratorSpec& g) {
+        o << key << " = [" << (g.*member)[0] << ", " << (g.*member)[1] << "]\n";
+      });
+  if (check)
+    r.generator.check = [key, member, check](const Table& t, const GeneratorSpec& g) {
+      if (const std::string why = check(g.*member, g); !why.empty()) t.error(key, why);
+    };
   return r;
 }
 
@@ -371,23 +593,63 @@ const std::vector<KeyRow>& key_rows() {
                     SettleConfig{}.damping, PFSPH_AT(run.settle.damping),
                     [](const double& x, const Scene&) { return x < 0.0 || x >= 1.0 ? "must lie in [0, 1)" : ""; }),
 
-      doc_only({"schedule", "parameter", "string", "-", "required", "model.md §9", "alpha, g, s_sf or kT."}),
-      doc_only({"schedule", "kind", "string", "-", "\"ramp\"", "model.md §9", "ramp (linear) or steps (increments)."}),
-      doc_only({"schedule", "clock", "string", "-", "\"step\"", "model.md §9",
-                "Measure start/end/every in steps or in time."}),
-      doc_only({"schedule", "start", "number", "step or t", "0", "model.md §9", "When the schedule begins."}),
-      doc_only({"schedule", "end", "number", "step or t", "required for ramp", "model.md §9",
-                "Ramp: when the value reaches `to`."}),
-      doc_only({"schedule", "from", "number", "unit of the parameter", "the parameter's value", "model.md §9",
-                "Value at start."}),
-      doc_only({"schedule", "to", "number", "unit of the parameter", "required for ramp", "model.md §9",
-                "Ramp: value at end (held after)."}),
-      doc_only({"schedule", "every", "number", "step or t", "required for steps", "model.md §9",
-                "Steps: interval between increments."}),
-      doc_only({"schedule", "by", "number", "unit of the parameter", "required for steps", "model.md §9",
-                "Steps: increment."}),
-      doc_only(
-          {"schedule", "limit", "number", "unit of the parameter", "unset", "model.md §9", "Steps: value not passed."}),
+      entry_choice<Schedule>({"schedule", "parameter", "-", "model.md §9", "alpha, g, s_sf or kT."}, 0, std::nullopt,
+                             PFSPH_AT(param), parse_scheduled_param, [](ScheduledParam q) { return to_string(q); }),
+      entry_choice<Schedule>(
+          {"schedule", schedule_kind_key, "-", "model.md §9", "ramp (linear) or steps (increments)."}, 0,
+          std::string(to_string(Schedule{}.kind)), PFSPH_AT(kind), parse_schedule_kind,
+          [](Schedule::Kind k) { return to_string(k); }),
+      entry_choice<Schedule>({"schedule", "clock", "-", "model.md §9", "Measure start/end/every in steps or in time."},
+                             0, std::string(to_string(Schedule{}.clock)), PFSPH_AT(clock), parse_schedule_clock,
+                             [](Schedule::Clock c) { return to_string(c); }),
+      entry<Schedule, double>({"schedule", "start", "step or t", "model.md §9", "When the schedule begins."}, 0,
+                              {Schedule{}.start}, PFSPH_AT(start),
+                              [](const double& x, const Schedule&) { return x < 0.0 ? "must be >= 0" : ""; }),
+      schedule_number(
+          Schedule::Kind::ramp,
+          {"schedule",
+           "end",
+           "step or t",
+           "model.md §9",
+           "Ramp: when the value reaches `to`.",
+           {},
+           "required for ramp"},
+          &Schedule::end,
+          [](const double& x, const Schedule& sc) { return x > sc.start ? "" : "must be later than start"; }),
+      entry<Schedule, double>(
+          {"schedule", "from", "unit of the parameter", "model.md §9", "Value at start.", {}, "the parameter's value"},
+          1, {{}, [](const Scene& s, const Schedule& sc) { return base_value(s.run.params, sc.param); }},
+          PFSPH_AT(from)),
+      schedule_number(Schedule::Kind::ramp,
+                      {"schedule",
+                       "to",
+                       "unit of the parameter",
+                       "model.md §9",
+                       "Ramp: value at end (held after).",
+                       {},
+                       "required for ramp"},
+                      &Schedule::to),
+      schedule_number(Schedule::Kind::steps,
+                      {"schedule",
+                       "every",
+                       "step or t",
+                       "model.md §9",
+                       "Steps: interval between increments.",
+                       {},
+                       "required for steps"},
+                      &Schedule::every, [](const double& x, const Schedule&) { return x > 0.0 ? "" : "must be > 0"; }),
+      schedule_number(
+          Schedule::Kind::steps,
+          {"schedule", "by", "unit of the parameter", "model.md §9", "Steps: increment.", {}, "required for steps"},
+          &Schedule::by),
+      only_for(Schedule::Kind::steps,
+               entry_custom<Schedule>(
+                   {"schedule", "limit", "number", "unit of the parameter", "unset", "model.md §9",
+                    "Steps: value not passed."},
+                   2, [](const Table& t, const Scene&, Schedule& sc) { sc.limit = t.opt_number("limit"); },
+                   [](std::ostream& o, const Schedule& sc) {
+                     if (sc.limit) o << "limit = " << *sc.limit << "\n";
+                   })),
 
       bound<std::uint64_t>({"output", "every", "steps", "-", "VTU frame cadence.", {}, "0 (first and last frame)"},
                            OutputSpec{}.every, PFSPH_AT(output.every)),
@@ -402,46 +664,79 @@ const std::vector<KeyRow>& key_rows() {
           {"output", "checkpoint_every", "steps", "model.md §9", "Checkpoint cadence.", {}, "0 (end and signals only)"},
           OutputSpec{}.checkpoint_every, PFSPH_AT(output.checkpoint_every)),
 
-      doc_only({"particles", "type", "string", "-", "required", "model.md §1, §8", "block, drop, plate, film or csv."}),
-      doc_only({"particles.block", "kind", "string", "-", "\"fluid\"", "model.md §1", "fluid or solid."}),
-      doc_only({"particles.block", "lattice", "string", "-", "\"fcc\"", "model.md §1",
-                "fcc (cube side 0.4673 h) or sc (0.2944 h)."}),
-      doc_only({"particles.block", "spacing", "number", "h", "from n0/mass", "model.md §1", "Lattice constant."}),
-      doc_only({"particles.block", "lo", "array of 3 numbers", "h", "required", "-", "Lower corner of the block."}),
-      doc_only({"particles.block", "hi", "array of 3 numbers", "h", "required", "-", "Upper corner of the block."}),
-      doc_only({"particles.block", "velocity", "array of 3 numbers", "h/t", "[0, 0, 0]", "-", "Initial velocity."}),
-      doc_only(
-          {"particles.drop", "lattice", "string", "-", "\"fcc\"", "model.md §1", "Lattice the sphere is cut from."}),
-      doc_only({"particles.drop", "spacing", "number", "h", "from n0/mass", "model.md §1", "Lattice constant."}),
-      doc_only(
-          {"particles.drop", "centre", "array of 3 numbers", "h", "required", "model.md §11", "Centre of the sphere."}),
-      doc_only({"particles.drop", "radius", "number", "h", "required", "model.md §11", "Radius of the sphere."}),
-      doc_only({"particles.drop", "velocity", "array of 3 numbers", "h/t", "[0, 0, 0]", "-", "Initial velocity."}),
-      doc_only({"particles.plate", "surface", "number", "h", "required", "model.md §8",
-                "Height of the wall surface (half a layer beyond the outer solid layer)."}),
-      doc_only({"particles.plate", "side", "string", "-", "\"below\"", "model.md §8",
-                "Solid below the surface (floor) or above it (fracture's upper wall)."}),
-      doc_only({"particles.plate", "layers", "integer", "-", "enough for >= 4 layers and >= h", "model.md §8",
-                "Solid layers."}),
-      doc_only({"particles.plate", "lattice", "string", "-", "\"fcc\"", "model.md §1", "fcc or sc."}),
-      doc_only({"particles.plate", "spacing", "number", "h", "from n0/mass", "model.md §1", "Lattice constant."}),
-      doc_only({"particles.plate", "lo", "array of 2 numbers", "h", "domain x-y", "-", "x-y lower corner."}),
-      doc_only({"particles.plate", "hi", "array of 2 numbers", "h", "domain x-y", "-", "x-y upper corner."}),
-      doc_only({"particles.plate", "velocity", "array of 3 numbers", "h/t", "[0, 0, 0]", "model.md §8",
-                "Prescribed wall velocity (rigid translation)."}),
-      doc_only({"particles.film", "surface", "number", "h", "required", "model.md §8",
-                "Height of the wall surface the film lies on."}),
-      doc_only({"particles.film", "thickness", "number", "h", "required", "model.md §8, §11",
-                "Film thickness (0.3-0.5 h in the paper)."}),
-      doc_only({"particles.film", "lattice", "string", "-", "\"fcc\"", "model.md §1", "fcc or sc."}),
-      doc_only({"particles.film", "spacing", "number", "h", "from n0/mass", "model.md §1", "Lattice constant."}),
-      doc_only({"particles.film", "lo", "array of 2 numbers", "h", "domain x-y", "-", "x-y lower corner."}),
-      doc_only({"particles.film", "hi", "array of 2 numbers", "h", "domain x-y", "-", "x-y upper corner."}),
-      doc_only({"particles.csv", "file", "string", "-", "required", "-",
-                "CSV with a header naming x, y, z and optionally kind (fluid/solid or 0/1), vx, vy, vz; path relative "
-                "to the "
-                "scene."}),
-      doc_only({"particles.csv", "kind", "string", "-", "\"fluid\"", "-", "Kind for rows without a kind column."}),
+      entry<GeneratorSpec, std::string>(
+          {"particles", "type", "-", "model.md §1, §8", "block, drop, plate, film or csv."}, 0, {}, PFSPH_AT(type),
+          check_generator_type),
+      entry_choice<GeneratorSpec>({"particles.block", "kind", "-", "model.md §1", "fluid or solid."}, 2,
+                                  std::string(kind_name(GeneratorSpec{}.kind)), PFSPH_AT(kind), parse_kind, kind_name),
+      lattice_key("particles.block", "fcc (cube side 0.4673 h) or sc (0.2944 h)."),
+      spacing_key("particles.block"),
+      entry<GeneratorSpec, Vec3>({"particles.block", "lo", "h", "-", "Lower corner of the block."}, 3, {},
+                                 PFSPH_AT(lo)),
+      entry<GeneratorSpec, Vec3>({"particles.block", "hi", "h", "-", "Upper corner of the block."}, 3, {}, PFSPH_AT(hi),
+                                 [](const Vec3& hi, const GeneratorSpec& g) {
+                                   for (int d = 0; d < 3; ++d)
+                                     if (!(hi[d] > g.lo[d])) return "must exceed lo on every axis";
+                                   return "";
+                                 }),
+      velocity_key("particles.block", 4, "-", "Initial velocity."),
+      lattice_key("particles.drop", "Lattice the sphere is cut from."),
+      spacing_key("particles.drop"),
+      entry<GeneratorSpec, Vec3>({"particles.drop", "centre", "h", "model.md §11", "Centre of the sphere."}, 2, {},
+                                 PFSPH_AT(centre)),
+      entry<GeneratorSpec, double>({"particles.drop", "radius", "h", "model.md §11", "Radius of the sphere."}, 2, {},
+                                   PFSPH_AT(radius),
+                                   [](const double& r, const GeneratorSpec&) { return r > 0.0 ? "" : "must be > 0"; }),
+      velocity_key("particles.drop", 4, "-", "Initial velocity."),
+      entry<GeneratorSpec, double>({"particles.plate", "surface", "h", "model.md §8",
+                                    "Height of the wall surface (half a layer beyond the outer solid layer)."},
+                                   2, {}, PFSPH_AT(surface)),
+      entry<GeneratorSpec, std::string>({"particles.plate", "side", "-", "model.md §8",
+                                         "Solid below the surface (floor) or above it (fracture's upper wall)."},
+                                        4, {GeneratorSpec{}.side}, PFSPH_AT(side),
+                                        [](const std::string& side, const GeneratorSpec&) {
+                                          return side == "below" || side == "above"
+                                                     ? ""
+                                                     : "expected 'below' or 'above', got '" + side + "'";
+                                        }),
+      entry_custom<GeneratorSpec>(
+          {"particles.plate", "layers", "integer", "-", "enough for >= 4 layers and >= h", "model.md §8",
+           "Solid layers."},
+          5,
+          [](const Table& t, const Scene& s, GeneratorSpec& g) {
+            const double h = s.run.params.h;
+            const double d = layer_spacing(g.lattice, g.spacing);
+            const auto auto_layers = std::max<std::int64_t>(4, static_cast<std::int64_t>(std::ceil(h / d - 1e-9)));
+            const auto layers = t.integer("layers", auto_layers);
+            if (layers > 1000000) t.error("layers", "at most 10^6 layers, got " + std::to_string(layers));
+            if (layers < 4 || layers * d < h - 1e-9)
+              t.error("layers", "a wall needs at least 4 layers and a thickness of at least h (model.md §8): " +
+                                    std::to_string(layers) + " layers of " + std::to_string(d) + " h");
+            g.layers = static_cast<int>(layers);
+          },
+          [](std::ostream& o, const GeneratorSpec& g) { o << "layers = " << g.layers << "\n"; }),
+      lattice_key("particles.plate", "fcc or sc."),
+      spacing_key("particles.plate"),
+      xy_key("particles.plate", "lo", "x-y lower corner.", &GeneratorSpec::lo, &model::Box::lo),
+      xy_key("particles.plate", "hi", "x-y upper corner.", &GeneratorSpec::hi, &model::Box::hi, xy_above_lo),
+      velocity_key("particles.plate", 6, "model.md §8", "Prescribed wall velocity (rigid translation)."),
+      entry<GeneratorSpec, double>(
+          {"particles.film", "surface", "h", "model.md §8", "Height of the wall surface the film lies on."}, 2, {},
+          PFSPH_AT(surface)),
+      entry<GeneratorSpec, double>(
+          {"particles.film", "thickness", "h", "model.md §8, §11", "Film thickness (0.3-0.5 h in the paper)."}, 4, {},
+          PFSPH_AT(thickness), [](const double& x, const GeneratorSpec&) { return x > 0.0 ? "" : "must be > 0"; }),
+      lattice_key("particles.film", "fcc or sc."),
+      spacing_key("particles.film"),
+      xy_key("particles.film", "lo", "x-y lower corner.", &GeneratorSpec::lo, &model::Box::lo),
+      xy_key("particles.film", "hi", "x-y upper corner.", &GeneratorSpec::hi, &model::Box::hi, xy_above_lo),
+      entry<GeneratorSpec, std::string>(
+          {"particles.csv", "file", "-", "-",
+           "CSV with a header naming x, y, z and optionally kind (fluid/solid or 0/1), vx, vy, vz; path relative "
+           "to the scene."},
+          2, {}, PFSPH_AT(file)),
+      entry_choice<GeneratorSpec>({"particles.csv", "kind", "-", "-", "Kind for rows without a kind column."}, 2,
+                                  std::string(kind_name(GeneratorSpec{}.kind)), PFSPH_AT(kind), parse_kind, kind_name),
   };
   return rows;
 }

@@ -195,14 +195,31 @@ class Table {
   std::string file_, path_;
 };
 
+/// How a key of an array-of-tables entry (E: a Schedule or a GeneratorSpec) is read into the entry and
+/// written from it. An entry is read and written stage by stage, in table order within a stage (the
+/// docs keep table order): a key's default, condition or check may use the keys of earlier stages,
+/// and the checks of a stage run once all its keys are read. stage < 0: not a key of such an entry.
+template <class E>
+struct EntryKey {
+  int stage = -1;
+  std::function<bool(const E&)> applies;  ///< empty: always; else the key belongs to entries where it holds
+  std::string applies_when;               ///< ... and those entries are, for messages ("kind = \"steps\"")
+  std::function<void(const Table&, const Scene&, E&)> read;
+  std::function<void(const Table&, const E&)> check;
+  std::function<void(std::ostream&, const E&)> write;
+};
+
 /// One row of the key table (io/scene_keys.cpp): the key's documentation, how it is read into the
-/// scene (with its typed default and checks) and how the resolved scene writes it. `read` empty: the
-/// key is read by a generator or schedule reader, or by another row's hook (named in its meaning);
-/// `write` empty or writing nothing: the key does not appear in the resolved scene (or not now).
+/// scene (with its typed default and checks) and how the resolved scene writes it. A plain section's
+/// key uses `read` and `write` (`read` empty: read by another row's hook, named in its meaning; `write`
+/// empty or writing nothing: not in the resolved scene, or not now); a [[schedule]] key uses
+/// `schedule`, a [[particles]] key `generator`.
 struct KeyRow {
   KeyDoc doc;
   std::function<void(const Table&, Scene&)> read;
   std::function<void(std::ostream&, const Scene&)> write;
+  EntryKey<Schedule> schedule = {};
+  EntryKey<GeneratorSpec> generator = {};
 };
 const std::vector<KeyRow>& key_rows();
 
