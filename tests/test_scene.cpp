@@ -5,6 +5,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <sstream>
 
@@ -247,6 +248,40 @@ BOOST_AUTO_TEST_CASE(key_table_drives_validation) {
       BOOST_TEST(msg.find(k.section + "." + k.key) != std::string::npos);
     }
   }
+}
+
+BOOST_AUTO_TEST_CASE(key_table_drives_entries) {
+  // The same for the keys of [[particles]] and [[schedule]] entries: each is read by the entry reader
+  // from its row (a row the reader skipped would pass silently), on an entry that is valid otherwise.
+  const std::map<std::string, std::string> entry = {
+      {"particles", "{ type = \"drop\", centre = [2.3, 2.3, 1.5], radius = 1.2 }"},
+      {"particles.block", "{ type = \"block\", lo = [1, 1, 1], hi = [2, 2, 2] }"},
+      {"particles.drop", "{ type = \"drop\", centre = [2.3, 2.3, 1.5], radius = 1.2 }"},
+      {"particles.plate", "{ type = \"plate\", surface = 0.0 }"},
+      {"particles.film", "{ type = \"film\", surface = 0.0, thickness = 0.4 }"},
+      {"particles.csv", "{ type = \"csv\", file = \"absent.csv\" }"}};
+  const std::vector<std::string> schedules = {
+      "\n[[schedule]]\nparameter = \"alpha\"\nkind = \"ramp\"\nend = 10\nto = 5\n",
+      "\n[[schedule]]\nparameter = \"alpha\"\nkind = \"steps\"\nevery = 1\nby = 1\n"};
+  std::size_t checked = 0;
+  for (const auto& k : scene_keys()) {
+    const bool generator = k.section.rfind("particles", 0) == 0;
+    if (!generator && k.section != "schedule") continue;
+    const std::string bad = k.type.find("string") != std::string::npos ? "{ x = 1 }" : "\"wrong\"";
+    const std::string key = (generator ? "particles.0." : "schedule.0.") + k.key;
+    std::vector<std::string> msgs;
+    if (generator) {
+      BOOST_REQUIRE_MESSAGE(entry.count(k.section), "test bug: no valid entry for " << k.section);
+      msgs.push_back(error_of(kBase, {"particles.0=" + entry.at(k.section), key + "=" + bad}));
+    } else {  // a key of one schedule kind: named by the error of at least the entry of that kind
+      for (const auto& sc : schedules) msgs.push_back(error_of(kBase + sc, {key + "=" + bad}));
+    }
+    const bool named = std::any_of(msgs.begin(), msgs.end(),
+                                   [&](const std::string& m) { return m.find(key + ": ") != std::string::npos; });
+    BOOST_TEST_CONTEXT(k.section << "." << k.key << ": " << msgs.front()) { BOOST_TEST(named); }
+    ++checked;
+  }
+  BOOST_TEST(checked > 30u);
 }
 
 BOOST_AUTO_TEST_CASE(generated_key_reference_is_current) {
