@@ -45,7 +45,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(restart_is_bit_identical, B, test::Backends) {
   cfg.params.kT = 1e-5;
   cfg.seed = 99;
 #ifdef PFSPH_INSTRUMENTED
-  // -O0 builds: the O(N^2) reference with noise costs ~1 s a step under gcov, several under gcov + ASan
+  // -O0 builds: the O(N^2) reference with noise costs ~1 s a step under gcov, more under ASan
   // (the restart is still split in the middle: 2 steps, checkpoint, 2 steps, against 4 in one go)
   cfg.steps = 4;
 #else
