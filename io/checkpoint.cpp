@@ -13,7 +13,10 @@ namespace pfsph::io {
 namespace {
 
 constexpr char kMagic[8] = {'P', 'F', 'S', 'P', 'H', 'C', 'K', 'P'};
-constexpr std::uint32_t kVersion = 2;  // 2: + the list anchor; version 1 files are still read
+// 2: + the list anchor. 3: the same layout, written by runs whose thermal noise draws from Philox4x32-10
+// (model/noise.hpp); versions 1 and 2 were written with the Philox4x64-10 stream and are refused, since a
+// restart from them would continue the run with other random numbers (docs/paper-departures.md E9).
+constexpr std::uint32_t kVersion = 3;
 
 std::uint64_t fnv1a(const char* data, std::size_t n) {
   std::uint64_t h = 1469598103934665603ull;
@@ -113,7 +116,14 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
   Reader r(buf, name);
   for (std::size_t i = 0; i < sizeof kMagic; ++i) r.get<char>();
   const auto version = r.get<std::uint32_t>();
-  if (version != kVersion && version != 1)
+  if (version == 1 || version == 2)
+    throw std::runtime_error(name + ": checkpoint format version " + std::to_string(version) +
+                             " was written with the old noise generator (Philox4x64-10); this pfsph draws the noise "
+                             "from Philox4x32-10 (format " +
+                             std::to_string(kVersion) +
+                             "), so a restart would continue the run with other random numbers: start the run again "
+                             "from its scene");
+  if (version != kVersion)
     throw std::runtime_error(name + ": checkpoint format version " + std::to_string(version) +
                              " is not supported (expected " + std::to_string(kVersion) + ")");
   if (fnv1a(buf.data(), buf.size() - sizeof stored) != stored)
@@ -147,14 +157,12 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
     for (int d = 0; d < 3; ++d) im[d] = r.get<std::int32_t>();
     p.image.push_back(im);
   }
-  if (version >= 2) {
-    const auto na = r.get<std::uint64_t>();
-    if (na != 0 && na != n) throw std::runtime_error(name + ": checkpoint's list anchor does not match its particles");
-    r.need(na * 24);
-    c.list_anchor.resize(na);
-    for (auto& x : c.list_anchor)
-      for (int d = 0; d < 3; ++d) x[d] = r.get<double>();
-  }
+  const auto na = r.get<std::uint64_t>();
+  if (na != 0 && na != n) throw std::runtime_error(name + ": checkpoint's list anchor does not match its particles");
+  r.need(na * 24);
+  c.list_anchor.resize(na);
+  for (auto& x : c.list_anchor)
+    for (int d = 0; d < 3; ++d) x[d] = r.get<double>();
   if (r.pos() + sizeof stored != buf.size()) throw std::runtime_error(name + ": checkpoint has trailing bytes");
   return c;
 }

@@ -500,6 +500,12 @@ const std::vector<KeyRow>& key_rows() {
                                   model::to_string(model::PairParams{}.noise), PFSPH_AT(run.params.noise),
                                   model::parse_noise_variant,
                                   [](model::NoiseVariant v) { return model::to_string(v); }),
+      choice<model::NoiseDistribution>(
+          {"physics", "noise_distribution", "-", "model.md §7",
+           "Distribution of the noise's variates: gaussian (standard normals) or uniform (sqrt(3)(2u-1), zero mean, "
+           "unit variance, as Groot-Warren DPD; cheaper)."},
+          model::to_string(model::PairParams{}.noise_distribution), PFSPH_AT(run.params.noise_distribution),
+          model::parse_noise_distribution, [](model::NoiseDistribution d) { return model::to_string(d); }),
       choice<model::WallPressure>(
           {"physics", "wall_pressure", "-", "model.md §8",
            "Fluid-wall pressure: mirror (wall takes P_i, rho_i), conservative (wall adds no P_j/rho_j^2 term; "

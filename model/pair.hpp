@@ -41,6 +41,7 @@ struct PairParams {
   double mu = 0.1;         ///< dynamic viscosity (eq. 2), mass/(h time)
   double kT = 0.0;         ///< thermal energy kT* of the noise (eq. 16), mass h^2/time^2
   NoiseVariant noise = NoiseVariant::consistent;
+  NoiseDistribution noise_distribution = NoiseDistribution::gaussian;
   WallPressure wall_pressure = WallPressure::mirror;
   WallVelocity wall_velocity = WallVelocity::wall;
 };
@@ -94,22 +95,44 @@ inline PairCoefficients pair_coefficients(const E& eff, const PairContext& c, do
   return k;
 }
 
-/// The random pair force of eq. (15)-(16) as dv_i/dt, for 0 < r < h (model.md §7).
+/// The consistent random pair force of eq. (15)-(16) as dv_i/dt, for 0 < r < h (model.md §7):
+///   a_i = sign sqrt(4 kT mu m_i m_j F) xi / (m_i sqrt(dt)),  F = -W'(r) / (rho_i rho_j r) >= 0,
+/// xi the pair's first 3 variates of distribution D, sign = +1 on the smaller id's side. Plain
+/// scalars in and out, no branches but selects: the optimised backend runs it in vector lanes.
+template <NoiseDistribution D>
+PFSPH_FORCE_INLINE void pair_noise_consistent(const PairContext& c, double r, double rho_i, double rho_j,
+                                              std::uint32_t id_i, std::uint32_t id_j, bool j_solid, double& ax,
+                                              double& ay, double& az) {
+  rho_j = j_solid ? rho_i : rho_j;  // wall mirror, §8
+  const double m = c.mass;
+  const double friction = -c.kernel.dW(r) / (rho_i * rho_j * r) * (j_solid ? c.wall_friction : 1.0);  // >= 0
+  const double sign = id_i < id_j ? 1.0 : -1.0;
+  const Variates4 n = c.random.variates4<D>(id_i, id_j);
+  const double amp = std::sqrt(4.0 * c.kT * c.mu * m * m * friction) * c.inv_sqrt_dt;
+  const double f = sign * amp / m;
+  ax = f * n.v0;
+  ay = f * n.v1;
+  az = f * n.v2;
+}
+
+/// The random pair force of eq. (15)-(16) as dv_i/dt, for 0 < r < h (model.md §7), either variant.
 inline Vec3 pair_noise(const PairContext& c, const Vec3& rij, double r, double rho_i, double rho_j, std::uint32_t id_i,
                        std::uint32_t id_j, bool j_solid) {
+  if (c.noise == NoiseVariant::consistent) {
+    Vec3 a;
+    if (c.noise_distribution == NoiseDistribution::gaussian)
+      pair_noise_consistent<NoiseDistribution::gaussian>(c, r, rho_i, rho_j, id_i, id_j, j_solid, a[0], a[1], a[2]);
+    else
+      pair_noise_consistent<NoiseDistribution::uniform>(c, r, rho_i, rho_j, id_i, id_j, j_solid, a[0], a[1], a[2]);
+    return a;
+  }
   if (j_solid) rho_j = rho_i;  // wall mirror, §8
   const double m = c.mass;
   const double friction = -c.kernel.dW(r) / (rho_i * rho_j * r) * (j_solid ? c.wall_friction : 1.0);  // >= 0
-  if (c.noise == NoiseVariant::consistent) {
-    // Pair orientation: xi is drawn for (min id, max id) and used with + on the smaller id's side.
-    const double sign = id_i < id_j ? 1.0 : -1.0;
-    const auto n = c.random.normals4(id_i, id_j);
-    const double amp = std::sqrt(4.0 * c.kT * c.mu * m * m * friction) * c.inv_sqrt_dt;
-    return (sign * amp / m) * Vec3(n[0], n[1], n[2]);
-  }
-  const auto n0 = c.random.normals4(id_i, id_j, 0);
-  const auto n1 = c.random.normals4(id_i, id_j, 1);
-  const auto n2 = c.random.normals4(id_i, id_j, 2);
+  // Pair orientation is not needed: e_ji = -e_ij makes the term antisymmetric (below).
+  const auto n0 = c.random.variates4(id_i, id_j, 0, c.noise_distribution);
+  const auto n1 = c.random.variates4(id_i, id_j, 1, c.noise_distribution);
+  const auto n2 = c.random.variates4(id_i, id_j, 2, c.noise_distribution);
   Eigen::Matrix3d w;
   w << n0[0], n0[1], n0[2], n0[3], n1[0], n1[1], n1[2], n1[3], n2[0];
   Eigen::Matrix3d s = 0.5 * (w + w.transpose());

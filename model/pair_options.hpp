@@ -15,6 +15,19 @@ inline NoiseVariant parse_noise_variant(const std::string& s) {
 }
 inline const char* to_string(NoiseVariant v) { return v == NoiseVariant::consistent ? "consistent" : "paper"; }
 
+/// The distribution of the noise's variates (model/noise.hpp): both have zero mean and unit
+/// variance, all the fluctuation-dissipation balance asks of them (model.md §7).
+///  gaussian: standard normals (Box-Muller), the Wiener increments of eq. (15)-(16) (default);
+///  uniform:  sqrt(3) (2u - 1), u uniform in (0, 1), as Groot-Warren DPD uses: cheaper to draw.
+enum class NoiseDistribution { gaussian, uniform };
+
+inline NoiseDistribution parse_noise_distribution(const std::string& s) {
+  if (s == "gaussian") return NoiseDistribution::gaussian;
+  if (s == "uniform") return NoiseDistribution::uniform;
+  throw std::invalid_argument("unknown noise distribution '" + s + "' (expected 'gaussian' or 'uniform')");
+}
+inline const char* to_string(NoiseDistribution d) { return d == NoiseDistribution::gaussian ? "gaussian" : "uniform"; }
+
 /// How a wall particle enters the pressure term of a fluid-solid pair (model.md §8).
 ///  mirror:       P_j/rho_j^2 := P_i/rho_i^2 (the specification's default: the wall pushes back with
 ///                the fluid's own pressure, twice the gradient of the fluid's internal energy);

@@ -31,6 +31,31 @@ struct Scratch {
 
 constexpr double kFar = 1e30;
 
+/// The consistent noise (model::pair_noise_consistent, eq. 15-16) of one block of 8 list entries, in
+/// vector lanes: the counter-based generator and the transform to variates run lane by lane. T holds
+/// the block's transposed records, idx the block's list entries; lanes at r >= h get 0. (img by value:
+/// its fields are loaded under a condition, which blocks the vectoriser when they sit behind a pointer.)
+template <model::NoiseDistribution D, bool JSolid>
+PFSPH_FORCE_INLINE void noise_lanes(const model::PairContext& ctx, const model::MinimumImage img, double h2, double px,
+                                    double py, double pz, double rho_i, std::uint32_t id_i, const double (&T)[8][8],
+                                    const std::uint32_t* ids, const std::uint32_t* idx, double (&N)[3][8]) {
+  alignas(64) std::uint32_t id_j[8];
+  for (int l = 0; l < 8; ++l) id_j[l] = ids[idx[l]];
+#pragma omp simd
+  for (int l = 0; l < 8; ++l) {
+    const double dx = img(px - T[kX][l], 0), dy = img(py - T[kY][l], 1), dz = img(pz - T[kZ][l], 2);
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    // 1 inside h, 0 beyond (the terms are finite there): a multiply, since a select on the result lets
+    // the compiler move the whole computation under a branch, which stops it vectorising.
+    const double keep = r2 < h2 ? 1.0 : 0.0;
+    double ax, ay, az;
+    model::pair_noise_consistent<D>(ctx, std::sqrt(r2), rho_i, T[kRho][l], id_i, id_j[l], JSolid, ax, ay, az);
+    N[0][l] = keep * ax;
+    N[1][l] = keep * ay;
+    N[2][l] = keep * az;
+  }
+}
+
 }  // namespace
 
 OptimizedBackend::OptimizedBackend(int threads, double skin)
@@ -273,8 +298,10 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
             if (len == 0) return;
             const std::uint32_t* L = list.entries;
             const double* Q = reinterpret_cast<const double*>(js ? S : F);
-            if constexpr (eff.noise()) {  // eq. (15)-(16): counter-based, so one pair at a time
-              const std::uint32_t id_i = fluid_id_[i];
+            const std::uint32_t* ids = js ? solid_id_.data() : fluid_id_.data();  // sized count + 1 (padding)
+            const std::uint32_t id_i = fluid_id_[i];
+            const bool paper_noise = eff.noise() && ctx.noise == model::NoiseVariant::paper;
+            if (paper_noise) {  // the paper's variant (9 variates and a 3x3 matrix per pair): one pair at a time
               for (std::size_t k = 0; k < padded; ++k) {
                 nx[k] = ny[k] = nz[k] = 0.0;
                 if (k >= len) continue;
@@ -282,8 +309,7 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
                 const Vec3 rij(img(px - q[kX], 0), img(py - q[kY], 1), img(pz - q[kZ], 2));
                 const double r2 = rij.squaredNorm();
                 if (!(r2 < h2_)) continue;
-                const Vec3 f = model::pair_noise(ctx, rij, std::sqrt(r2), prho, q[kRho], id_i,
-                                                 js ? solid_id_[L[k]] : fluid_id_[L[k]], js);
+                const Vec3 f = model::pair_noise(ctx, rij, std::sqrt(r2), prho, q[kRho], id_i, ids[L[k]], js);
                 nx[k] = f[0];
                 ny[k] = f[1];
                 nz[k] = f[2];
@@ -291,8 +317,24 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
             }
             constexpr double share = js ? 1.0 : 0.5;  // a fluid pair's energy is split between the two
             alignas(64) double T[8][8];
+            alignas(64) double N[3][8];  // the block's noise accelerations (eq. 15-16)
             for (std::size_t k0 = 0; k0 < padded; k0 += B) {
               opt::gather_transpose8(Q, L + k0, T);
+              if constexpr (eff.noise()) {
+                if (paper_noise) {
+                  for (std::size_t l = 0; l < B; ++l) {
+                    N[0][l] = nx[k0 + l];
+                    N[1][l] = ny[k0 + l];
+                    N[2][l] = nz[k0 + l];
+                  }
+                } else if (ctx.noise_distribution == model::NoiseDistribution::gaussian) {
+                  noise_lanes<model::NoiseDistribution::gaussian, js>(ctx, img, h2_, px, py, pz, prho, id_i, T, ids,
+                                                                      L + k0, N);
+                } else {
+                  noise_lanes<model::NoiseDistribution::uniform, js>(ctx, img, h2_, px, py, pz, prho, id_i, T, ids,
+                                                                     L + k0, N);
+                }
+              }
               // The pair terms of model/pair.hpp (eq. 1-3), vectorised over a block of the list.
 #pragma omp simd
               for (std::size_t l = 0; l < B; ++l) {
@@ -310,9 +352,9 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
                 double fy = cr * dy + cv * (pvy - T[kVy][l]);
                 double fz = cr * dz + cv * (pvz - T[kVz][l]);
                 if constexpr (eff.noise()) {
-                  fx += nx[k];
-                  fy += ny[k];
-                  fz += nz[k];
+                  fx += N[0][l];
+                  fy += N[1][l];
+                  fz += N[2][l];
                 }
                 fxs[k] = fx;
                 fys[k] = fy;
@@ -398,8 +440,8 @@ void OptimizedBackend::compute(const ForceInput& in, ForceOutput& out) {
   // It is far outside any box (also after a minimum-image shift), so every pair term with it is 0.
   fluid_.resize(nf + 1);
   solid_.resize(ns + 1);
-  fluid_id_.resize(nf);
-  solid_id_.resize(ns);
+  fluid_id_.resize(nf + 1);  // + the padding's dummy (its noise is masked: it is beyond h)
+  solid_id_.resize(ns + 1);
   acc_.resize(nf);
   P_.resize(nf);
   auto load = [&](Neighbour& q, std::size_t k) {
@@ -409,6 +451,7 @@ void OptimizedBackend::compute(const ForceInput& in, ForceOutput& out) {
     q = Neighbour{x[0], x[1], x[2], 0.0, in.v[k][0], in.v[k][1], in.v[k][2], 0.0};
   };
   fluid_[nf] = solid_[ns] = Neighbour{kFar, kFar, kFar, 0.0, 0.0, 0.0, 0.0, 1.0};
+  fluid_id_[nf] = solid_id_[ns] = 0;
 #pragma omp parallel num_threads(threads_)
   {
 #pragma omp for schedule(static) nowait

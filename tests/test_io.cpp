@@ -155,6 +155,15 @@ BOOST_AUTO_TEST_CASE(corrupted_or_truncated_checkpoints_are_refused) {
   expect_refusal(good.substr(0, good.size() - 20), "checksum");
   expect_refusal("not a checkpoint at all", "not a pfsph checkpoint");
   expect_refusal("", "not a pfsph checkpoint");
+  // A checkpoint of the old noise stream (format 2, Philox4x64-10) or of an unknown format is refused by name.
+  auto with_version = [&](std::uint32_t v) {
+    std::string b = good;
+    std::memcpy(b.data() + 8, &v, sizeof v);  // after the 8-byte magic
+    return b;
+  };
+  expect_refusal(with_version(2), "format version 2 was written with the old noise generator");
+  expect_refusal(with_version(1), "format version 1 was written with the old noise generator");
+  expect_refusal(with_version(7), "format version 7 is not supported (expected 3)");
   BOOST_CHECK_THROW(io::read_checkpoint(d / "missing.pfc"), std::runtime_error);
   fs::remove_all(d);
 }
