@@ -36,6 +36,17 @@
 
 namespace pfsph::model {
 
+/// a*b + c, fused (one rounding) where the target has FMA, else as written. Explicit, so that the
+/// polynomials' bits do not depend on the compiler's contraction choices in the loop they are
+/// inlined into.
+PFSPH_FORCE_INLINE double fmadd(double a, double b, double c) {
+#if defined(__FMA__)
+  return std::fma(a, b, c);
+#else
+  return a * b + c;
+#endif
+}
+
 /// Four 32-bit words, the counter or the output of Philox4x32. Named members rather than an array:
 /// inside a `#pragma omp simd` loop an array indexed by operator[] is addressable and becomes a
 /// per-lane memory array (scatter stores), while named members stay in registers.
@@ -79,15 +90,15 @@ PFSPH_FORCE_INLINE double log_unit(double u) {
   const double e = static_cast<double>(exponent + (high ? 1 : 0));
   const double s = (m - 1.0) / (m + 1.0), s2 = s * s;
   double p = 1.0 / 21.0;
-  p = p * s2 + 1.0 / 19.0;
-  p = p * s2 + 1.0 / 17.0;
-  p = p * s2 + 1.0 / 15.0;
-  p = p * s2 + 1.0 / 13.0;
-  p = p * s2 + 1.0 / 11.0;
-  p = p * s2 + 1.0 / 9.0;
-  p = p * s2 + 1.0 / 7.0;
-  p = p * s2 + 1.0 / 5.0;
-  p = p * s2 + 1.0 / 3.0;
+  p = fmadd(p, s2, 1.0 / 19.0);
+  p = fmadd(p, s2, 1.0 / 17.0);
+  p = fmadd(p, s2, 1.0 / 15.0);
+  p = fmadd(p, s2, 1.0 / 13.0);
+  p = fmadd(p, s2, 1.0 / 11.0);
+  p = fmadd(p, s2, 1.0 / 9.0);
+  p = fmadd(p, s2, 1.0 / 7.0);
+  p = fmadd(p, s2, 1.0 / 5.0);
+  p = fmadd(p, s2, 1.0 / 3.0);
   constexpr double ln2_hi = 0.693147180369123816490;  // 32 significant bits: e * ln2_hi is exact
   constexpr double ln2_lo = 1.90821492927058770002e-10;
   return e * ln2_hi + (e * ln2_lo + 2.0 * s + 2.0 * s * s2 * p);
@@ -103,22 +114,22 @@ PFSPH_FORCE_INLINE void sincos_2pi_unit(std::uint32_t k, double& c, double& s) {
   const double t = static_cast<double>(rem) * (std::numbers::pi / 2.0 / 1073741824.0);
   const double t2 = t * t;
   double ps = -1.0 / 355687428096000.0;  // -1/17!
-  ps = ps * t2 + 1.0 / 1307674368000.0;
-  ps = ps * t2 - 1.0 / 6227020800.0;
-  ps = ps * t2 + 1.0 / 39916800.0;
-  ps = ps * t2 - 1.0 / 362880.0;
-  ps = ps * t2 + 1.0 / 5040.0;
-  ps = ps * t2 - 1.0 / 120.0;
-  ps = ps * t2 + 1.0 / 6.0;
+  ps = fmadd(ps, t2, 1.0 / 1307674368000.0);
+  ps = fmadd(ps, t2, -1.0 / 6227020800.0);
+  ps = fmadd(ps, t2, 1.0 / 39916800.0);
+  ps = fmadd(ps, t2, -1.0 / 362880.0);
+  ps = fmadd(ps, t2, 1.0 / 5040.0);
+  ps = fmadd(ps, t2, -1.0 / 120.0);
+  ps = fmadd(ps, t2, 1.0 / 6.0);
   const double sn = t - t * t2 * ps;
   double pc = 1.0 / 20922789888000.0;  // 1/16!
-  pc = pc * t2 - 1.0 / 87178291200.0;
-  pc = pc * t2 + 1.0 / 479001600.0;
-  pc = pc * t2 - 1.0 / 3628800.0;
-  pc = pc * t2 + 1.0 / 40320.0;
-  pc = pc * t2 - 1.0 / 720.0;
-  pc = pc * t2 + 1.0 / 24.0;
-  pc = pc * t2 - 0.5;
+  pc = fmadd(pc, t2, -1.0 / 87178291200.0);
+  pc = fmadd(pc, t2, 1.0 / 479001600.0);
+  pc = fmadd(pc, t2, -1.0 / 3628800.0);
+  pc = fmadd(pc, t2, 1.0 / 40320.0);
+  pc = fmadd(pc, t2, -1.0 / 720.0);
+  pc = fmadd(pc, t2, 1.0 / 24.0);
+  pc = fmadd(pc, t2, -0.5);
   const double cs = 1.0 + t2 * pc;
   const std::uint32_t quarter = q & 3u;  // rotate (cs, sn) by quarter * pi/2
   c = quarter == 0 ? cs : quarter == 1 ? -sn : quarter == 2 ? -cs : sn;

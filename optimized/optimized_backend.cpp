@@ -38,21 +38,27 @@ constexpr double kFar = 1e30;
 template <model::NoiseDistribution D, bool JSolid>
 PFSPH_FORCE_INLINE void noise_lanes(const model::PairContext& ctx, const model::MinimumImage img, double h2, double px,
                                     double py, double pz, double rho_i, std::uint32_t id_i, const double (&T)[8][8],
-                                    const std::uint32_t* ids, const std::uint32_t* idx, double (&N)[3][8]) {
+                                    const std::uint32_t* ids, const std::uint32_t* idx, double* nx, double* ny,
+                                    double* nz) {
   alignas(64) std::uint32_t id_j[8];
   for (int l = 0; l < 8; ++l) id_j[l] = ids[idx[l]];
+  // The block's records through a pointer the compiler cannot see through: otherwise it merges this
+  // loop's r and W'(r) with those of the deterministic terms' loop that follows, and where it then
+  // fuses multiply-adds in that loop would depend on whether noise is on (other bits for the same pair).
+  const double(*R)[8] = T;
+  asm("" : "+r"(R));
 #pragma omp simd
   for (int l = 0; l < 8; ++l) {
-    const double dx = img(px - T[kX][l], 0), dy = img(py - T[kY][l], 1), dz = img(pz - T[kZ][l], 2);
+    const double dx = img(px - R[kX][l], 0), dy = img(py - R[kY][l], 1), dz = img(pz - R[kZ][l], 2);
     const double r2 = dx * dx + dy * dy + dz * dz;
     // 1 inside h, 0 beyond (the terms are finite there): a multiply, since a select on the result lets
     // the compiler move the whole computation under a branch, which stops it vectorising.
     const double keep = r2 < h2 ? 1.0 : 0.0;
     double ax, ay, az;
-    model::pair_noise_consistent<D>(ctx, std::sqrt(r2), rho_i, T[kRho][l], id_i, id_j[l], JSolid, ax, ay, az);
-    N[0][l] = keep * ax;
-    N[1][l] = keep * ay;
-    N[2][l] = keep * az;
+    model::pair_noise_consistent<D>(ctx, std::sqrt(r2), rho_i, R[kRho][l], id_i, id_j[l], JSolid, ax, ay, az);
+    nx[l] = keep * ax;
+    ny[l] = keep * ay;
+    nz[l] = keep * az;
   }
 }
 
@@ -316,23 +322,19 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
               }
             }
             constexpr double share = js ? 1.0 : 0.5;  // a fluid pair's energy is split between the two
+            const double *nxp = nx.data(), *nyp = ny.data(), *nzp = nz.data();
             alignas(64) double T[8][8];
-            alignas(64) double N[3][8];  // the block's noise accelerations (eq. 15-16)
             for (std::size_t k0 = 0; k0 < padded; k0 += B) {
               opt::gather_transpose8(Q, L + k0, T);
-              if constexpr (eff.noise()) {
-                if (paper_noise) {
-                  for (std::size_t l = 0; l < B; ++l) {
-                    N[0][l] = nx[k0 + l];
-                    N[1][l] = ny[k0 + l];
-                    N[2][l] = nz[k0 + l];
-                  }
-                } else if (ctx.noise_distribution == model::NoiseDistribution::gaussian) {
+              if constexpr (eff.noise()) {  // the consistent variant's block of nx, ny, nz (the paper's: above)
+                if (!paper_noise && ctx.noise_distribution == model::NoiseDistribution::gaussian) {
                   noise_lanes<model::NoiseDistribution::gaussian, js>(ctx, img, h2_, px, py, pz, prho, id_i, T, ids,
-                                                                      L + k0, N);
-                } else {
+                                                                      L + k0, nx.data() + k0, ny.data() + k0,
+                                                                      nz.data() + k0);
+                } else if (!paper_noise) {
                   noise_lanes<model::NoiseDistribution::uniform, js>(ctx, img, h2_, px, py, pz, prho, id_i, T, ids,
-                                                                     L + k0, N);
+                                                                     L + k0, nx.data() + k0, ny.data() + k0,
+                                                                     nz.data() + k0);
                 }
               }
               // The pair terms of model/pair.hpp (eq. 1-3), vectorised over a block of the list.
@@ -352,9 +354,9 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
                 double fy = cr * dy + cv * (pvy - T[kVy][l]);
                 double fz = cr * dz + cv * (pvz - T[kVz][l]);
                 if constexpr (eff.noise()) {
-                  fx += N[0][l];
-                  fy += N[1][l];
-                  fz += N[2][l];
+                  fx += nxp[k];
+                  fy += nyp[k];
+                  fz += nzp[k];
                 }
                 fxs[k] = fx;
                 fys[k] = fy;
