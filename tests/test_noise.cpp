@@ -149,10 +149,15 @@ Verdict check_known_answers(const PhiloxFn& f, std::size_t n) {
 // --- 2. Accuracy of the transform's log, cos and sin -----------------------------------------
 
 /// 32-bit words for the accuracy checks: the edges (0, 1, 2, the octant and quarter points and
-/// their neighbours, 2^32 - 1), 1000 words in each binade [2^j, 2^(j+1)) (the small u of the
-/// logarithm's tail) and n words uniform over the whole range.
+/// their neighbours, 2^32 - 1), the worst words known, 1000 words in each binade [2^j, 2^(j+1))
+/// (the small u of the logarithm's tail) and n words uniform over the whole range.
 std::vector<std::uint32_t> accuracy_words(std::size_t n) {
-  std::vector<std::uint32_t> w = {0u, 1u, 2u, 0xFFFFFFFFu, 0xFFFFFFFEu};
+  // The edges, and the words of the largest errors found off-line (compiled as here, without FMA):
+  // by an exhaustive search, the cosine series 1.85e-16 at 529587902 and the sine series 1.35e-16
+  // at 501905058 (the series depend only on the remainder, even or odd in it, and the quadrants only
+  // swap and negate them, so k in [0, 2^29] covers every word: 1.85e-16 is the largest error of
+  // either output over all 2^32 words); log 2.29e-16 at 3034084581 over 2e8 random words.
+  std::vector<std::uint32_t> w = {0u, 1u, 2u, 0xFFFFFFFFu, 0xFFFFFFFEu, 529587902u, 501905058u, 3034084581u};
   for (std::uint32_t e = 1; e < 8; ++e)  // multiples of 2^29: octant (quadrant rounding) and quarter points
     for (std::int32_t d = -1; d <= 1; ++d) w.push_back(e * (1u << 29) + static_cast<std::uint32_t>(d));
   std::mt19937 rng(4242);
