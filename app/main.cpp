@@ -248,6 +248,9 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   bench->add_option("--skin", bo.skin, "Verlet skin of the optimised backend, in h (default 0.1)")
       ->check(CLI::NonNegativeNumber);
+  std::string bench_distribution = "gaussian";
+  bench->add_option("--noise-distribution", bench_distribution, "Variates of the noise: gaussian (default) or uniform")
+      ->check(CLI::IsMember({"gaussian", "uniform"}));
 
   // `verify` and `manufactured` run a suite of cases through one driver (suite/driver.hpp)
   SuiteCommand verify_cmd(
@@ -305,6 +308,7 @@ int main(int argc, char** argv) {
     }
     if (bench->parsed()) {
       bo.backend = pfsph::parse_backend(bench_backend);
+      bo.noise_distribution = pfsph::model::parse_noise_distribution(bench_distribution);
       if (!bench_effects.empty()) bo.effects = pfsph::model::EffectSet::from_names(bench_effects);
       const auto r = pfsph::bench::run(bo);
       std::cout << pfsph::bench::result_line(r) << std::endl;

@@ -79,6 +79,7 @@ void build(const Options& o, RunConfig& cfg, ParticleSet& p) {
   p.resize_fields();
   cfg.effects = o.effects;
   cfg.params.kT = o.effects.noise() ? o.kT : 0.0;
+  cfg.params.noise_distribution = o.noise_distribution;
   cfg.params.s_sf = 0.5 * cfg.params.s_ff;
   cfg.integrator.dt = o.dt;
   cfg.integrator.force = true;  // a benchmark times steps; stability is the scenes' business
@@ -153,7 +154,10 @@ Result run(const Options& o) {
   std::ostringstream label;
   if (o.label.empty()) {
     label << (o.backend == BackendKind::optimized ? "bulk" : "bulk reference") << (o.walls ? "+plate" : "") << " "
-          << o.effects.to_string();
+          << o.effects.to_string()
+          << (o.effects.noise() && o.noise_distribution != model::NoiseDistribution::gaussian
+                  ? std::string(" (") + model::to_string(o.noise_distribution) + ")"
+                  : std::string());
     r.label = label.str();
   } else {
     r.label = o.label;
@@ -172,7 +176,8 @@ std::string result_line(const Result& r) {
     << ", \"others_cores\": " << r.others_cores << ", \"backend\": \"" << to_string(r.options.backend)
     << "\", \"effects\": \"" << r.options.effects.to_string()
     << "\", \"walls\": " << (r.options.walls ? "true" : "false") << ", \"solid\": " << r.solid
-    << ", \"kT\": " << (r.options.effects.noise() ? r.options.kT : 0.0) << ", \"skin\": " << r.options.skin
+    << ", \"kT\": " << (r.options.effects.noise() ? r.options.kT : 0.0) << ", \"noise_distribution\": \""
+    << model::to_string(r.options.noise_distribution) << "\", \"skin\": " << r.options.skin
     << ", \"steps\": " << r.steps << ", \"pairs_per_s_per_core\": " << pairs_per_s_core
     << ", \"list_builds_per_step\": " << r.list_builds_per_step << ", \"peak_rss_bytes\": " << r.peak_rss_bytes
     << ", \"rss_bytes_per_particle\": " << r.peak_rss_bytes / static_cast<double>(r.fluid + r.solid)

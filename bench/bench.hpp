@@ -8,6 +8,7 @@
 
 #include "core/backend.hpp"
 #include "model/effects.hpp"
+#include "model/pair_options.hpp"
 
 namespace pfsph::bench {
 
@@ -19,9 +20,10 @@ struct Options {
   BackendKind backend = BackendKind::optimized;
   model::EffectSet effects =
       model::EffectSet{}.with(model::Effect::pressure).with(model::Effect::viscosity).with(model::Effect::cohesion);
-  bool walls = false;    ///< a plate under the liquid (periodic x, y; open z) instead of a periodic box
-  double kT = 1e-4;      ///< thermal energy when noise is on
-  double dt = 0.04;      ///< the shipped scenes' step
+  bool walls = false;  ///< a plate under the liquid (periodic x, y; open z) instead of a periodic box
+  double kT = 1e-4;    ///< thermal energy when noise is on
+  model::NoiseDistribution noise_distribution = model::NoiseDistribution::gaussian;  ///< of the noise's variates
+  double dt = 0.04;                                                                  ///< the shipped scenes' step
   double jitter = 0.15;  ///< lattice jitter in lattice constants (0.15: nn = 164 as in the continuum)
   std::uint64_t seed = 1;
   double skin = 0.1;  ///< Verlet skin of the optimised backend, in h

@@ -31,34 +31,29 @@ struct Scratch {
 
 constexpr double kFar = 1e30;
 
-/// The consistent noise (model::pair_noise_consistent, eq. 15-16) of one block of 8 list entries, in
-/// vector lanes: the counter-based generator and the transform to variates run lane by lane. T holds
-/// the block's transposed records, idx the block's list entries; lanes at r >= h get 0. (img by value:
-/// its fields are loaded under a condition, which blocks the vectoriser when they sit behind a pointer.)
+/// The consistent noise (model::pair_noise_consistent, eq. 15-16) of one particle's whole list (n
+/// entries with the padding), in vector lanes: the counter-based generator and the transform to
+/// variates run lane by lane, the neighbours' records gathered by index. Entries at r >= h get 0.
+/// A loop of its own, apart from the deterministic terms' loop, so that nothing the compiler does
+/// with one (common subexpressions, where it fuses multiply-adds) can change the other's bits.
 template <model::NoiseDistribution D, bool JSolid>
-PFSPH_FORCE_INLINE void noise_lanes(const model::PairContext& ctx, const model::MinimumImage img, double h2, double px,
-                                    double py, double pz, double rho_i, std::uint32_t id_i, const double (&T)[8][8],
-                                    const std::uint32_t* ids, const std::uint32_t* idx, double* nx, double* ny,
-                                    double* nz) {
-  alignas(64) std::uint32_t id_j[8];
-  for (int l = 0; l < 8; ++l) id_j[l] = ids[idx[l]];
-  // The block's records through a pointer the compiler cannot see through: otherwise it merges this
-  // loop's r and W'(r) with those of the deterministic terms' loop that follows, and where it then
-  // fuses multiply-adds in that loop would depend on whether noise is on (other bits for the same pair).
-  const double(*R)[8] = T;
-  asm("" : "+r"(R));
+PFSPH_FORCE_INLINE void noise_list(const model::PairContext& ctx, const model::MinimumImage img, double h2, double px,
+                                   double py, double pz, double rho_i, std::uint32_t id_i, const double* __restrict Q,
+                                   const std::uint32_t* __restrict L, const std::uint32_t* __restrict ids,
+                                   std::size_t n, double* __restrict nx, double* __restrict ny, double* __restrict nz) {
 #pragma omp simd
-  for (int l = 0; l < 8; ++l) {
-    const double dx = img(px - R[kX][l], 0), dy = img(py - R[kY][l], 1), dz = img(pz - R[kZ][l], 2);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t j = L[k];
+    const double dx = img(px - Q[8 * j + kX], 0), dy = img(py - Q[8 * j + kY], 1), dz = img(pz - Q[8 * j + kZ], 2);
     const double r2 = dx * dx + dy * dy + dz * dz;
     // 1 inside h, 0 beyond (the terms are finite there): a multiply, since a select on the result lets
     // the compiler move the whole computation under a branch, which stops it vectorising.
     const double keep = r2 < h2 ? 1.0 : 0.0;
     double ax, ay, az;
-    model::pair_noise_consistent<D>(ctx, std::sqrt(r2), rho_i, R[kRho][l], id_i, id_j[l], JSolid, ax, ay, az);
-    nx[l] = keep * ax;
-    ny[l] = keep * ay;
-    nz[l] = keep * az;
+    model::pair_noise_consistent<D>(ctx, std::sqrt(r2), rho_i, Q[8 * j + kRho], id_i, ids[j], JSolid, ax, ay, az);
+    nx[k] = keep * ax;
+    ny[k] = keep * ay;
+    nz[k] = keep * az;
   }
 }
 
@@ -306,8 +301,9 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
             const double* Q = reinterpret_cast<const double*>(js ? S : F);
             const std::uint32_t* ids = js ? solid_id_.data() : fluid_id_.data();  // sized count + 1 (padding)
             const std::uint32_t id_i = fluid_id_[i];
-            const bool paper_noise = eff.noise() && ctx.noise == model::NoiseVariant::paper;
-            if (paper_noise) {  // the paper's variant (9 variates and a 3x3 matrix per pair): one pair at a time
+            // Noise (eq. 15-16) for the whole list first, into nx, ny, nz. The paper's variant (9 variates
+            // and a 3x3 matrix per pair) one pair at a time, the consistent one in vector lanes.
+            if (eff.noise() && ctx.noise == model::NoiseVariant::paper) {
               for (std::size_t k = 0; k < padded; ++k) {
                 nx[k] = ny[k] = nz[k] = 0.0;
                 if (k >= len) continue;
@@ -320,23 +316,18 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
                 ny[k] = f[1];
                 nz[k] = f[2];
               }
+            } else if (eff.noise() && ctx.noise_distribution == model::NoiseDistribution::gaussian) {
+              noise_list<model::NoiseDistribution::gaussian, js>(ctx, img, h2_, px, py, pz, prho, id_i, Q, L, ids,
+                                                                 padded, nx.data(), ny.data(), nz.data());
+            } else if (eff.noise()) {
+              noise_list<model::NoiseDistribution::uniform, js>(ctx, img, h2_, px, py, pz, prho, id_i, Q, L, ids,
+                                                                padded, nx.data(), ny.data(), nz.data());
             }
             constexpr double share = js ? 1.0 : 0.5;  // a fluid pair's energy is split between the two
             const double *nxp = nx.data(), *nyp = ny.data(), *nzp = nz.data();
             alignas(64) double T[8][8];
             for (std::size_t k0 = 0; k0 < padded; k0 += B) {
               opt::gather_transpose8(Q, L + k0, T);
-              if constexpr (eff.noise()) {  // the consistent variant's block of nx, ny, nz (the paper's: above)
-                if (!paper_noise && ctx.noise_distribution == model::NoiseDistribution::gaussian) {
-                  noise_lanes<model::NoiseDistribution::gaussian, js>(ctx, img, h2_, px, py, pz, prho, id_i, T, ids,
-                                                                      L + k0, nx.data() + k0, ny.data() + k0,
-                                                                      nz.data() + k0);
-                } else if (!paper_noise) {
-                  noise_lanes<model::NoiseDistribution::uniform, js>(ctx, img, h2_, px, py, pz, prho, id_i, T, ids,
-                                                                     L + k0, nx.data() + k0, ny.data() + k0,
-                                                                     nz.data() + k0);
-                }
-              }
               // The pair terms of model/pair.hpp (eq. 1-3), vectorised over a block of the list.
 #pragma omp simd
               for (std::size_t l = 0; l < B; ++l) {
