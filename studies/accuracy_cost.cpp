@@ -402,4 +402,59 @@ CaseResult run_statistics(const Context& ctx) {
   return r;
 }
 
+// ---------------------------------------------------------------------------------------------
+CaseResult run_noise_distribution(const Context& ctx) {
+  CaseResult r = verify::start_case(ctx, "noise-distribution");
+  Points pts(r);
+  verify::NoiseBoxSpec spec;  // the thermostat-dt box: 5 cells, mu = 0.5, T* = 1e-3, dt = 0.04 (it flows)
+  if (ctx.quick) {
+    spec.anneal = 500;
+    spec.transient = 1000;
+    spec.plateau = 1000;
+  }
+  constexpr double kDropT = 1e-4;  // the sessile drop's T*: 25x the paper's largest, so the noise is felt
+  const char* names[2] = {"gaussian", "uniform"};
+  verify::NoiseBoxSummary box[2];
+  verify::AnglePoint drop[2];
+  double box_s[2], drop_s[2];
+  for (int k = 0; k < 2; ++k) {
+    spec.distribution = names[k];
+    box_s[k] = timed([&] { box[k] = verify::noise_box(ctx, spec); });
+    drop_s[k] = timed([&] { drop[k] = verify::contact_angle_point(ctx, 2.0, 0.5, 1.0, kDropT, names[k]); });
+    const std::string n = names[k];
+    r.reports.push_back({n + ": T_kin / T*", box[k].T.mean, box[k].T.error, fmt(box_s[k]) + " s (noise box)"});
+    r.reports.push_back({n + ": D [h^2/t]", box[k].D, box[k].D_err, ""});
+    r.reports.push_back({n + ": sessile angle at s_sf = 0.5 s_ff, T* = 1e-4 (deg)", drop[k].theta, drop[k].theta_err,
+                         fmt(drop_s[k]) + " s (drop)"});
+    pts.add({"noise variates, |T_kin/T* - 1|", static_cast<double>(k), std::abs(box[k].T.mean - 1.0), box[k].T.error,
+             box_s[k], n});
+  }
+  // Both have zero mean and unit variance, all that fluctuation-dissipation asks (model.md §7); the
+  // velocity-Verlet bias at finite dt is a second-moment effect too. So the two must agree within
+  // their statistical errors: 3 combined standard errors each (false alarm 0.27 % per check).
+  auto agree = [&](const std::string& what, double a, double ea, double b, double eb, const std::string& why) {
+    const double e = std::hypot(ea, eb);
+    r.checks.push_back(make_check(what + ": gaussian - uniform", a - b, e, 0.0, 3.0 * e, Relation::within, why));
+  };
+  agree("T_kin / T*", box[0].T.mean, box[0].T.error, box[1].T.mean, box[1].T.error,
+        "both variates have zero mean and unit variance: the same kinetic temperature within 3 combined standard "
+        "errors");
+  if (box[0].D > 0 && box[1].D > 0)
+    agree("D", box[0].D, box[0].D_err, box[1].D, box[1].D_err,
+          "the friction and the noise's second moment set D: the same within 3 combined standard errors");
+  agree("sessile angle", drop[0].theta, drop[0].theta_err, drop[1].theta, drop[1].theta_err,
+        "the noise's distribution beyond its variance does not reach a static angle: 3 combined standard errors");
+  r.reports.push_back({"wall time, uniform / gaussian (noise box)", box_s[1] / box_s[0], 0.0,
+                       fmt(static_cast<double>(box[0].n)) +
+                           " particles: small, so the step's fixed costs weigh; "
+                           "docs/reports/performance.md times the noise term at N ~ 1e5"});
+  r.reports.push_back({"wall time, uniform / gaussian (sessile drop)", drop_s[1] / drop_s[0], 0.0, ""});
+  r.notes.push_back(
+      "the thermostat-dt box (anneal from 100 T*, transient, plateau; T_kin = 2 E_kin/(3(N-1)); D from the "
+      "origin-averaged MSD) and the contact-angle case's drop (R = 2 h, sphere-fit angle) with noise at T* = 1e-4, "
+      "run once with each physics.noise_distribution; same seeds, so the difference is the variates' only");
+  pts.write(ctx);
+  return r;
+}
+
 }  // namespace pfsph::study

@@ -20,6 +20,9 @@ const verify::Suite& suite() {
            run_kernel},
           {"backend", "model.md §12", "Reference against optimised backend at equal error", run_backend},
           {"statistics", "VI", "Statistical error bars of T_kin and D against run length", run_statistics},
+          {"noise-distribution", "VI, model.md §7",
+           "Gaussian against uniform noise variates: T_kin, D and a sessile angle, and their cost",
+           run_noise_distribution},
       },
       "cheapest setting for "};
   return s;

@@ -36,5 +36,6 @@ verify::CaseResult run_thermostat_dt(const verify::Context& ctx);
 verify::CaseResult run_kernel(const verify::Context& ctx);
 verify::CaseResult run_backend(const verify::Context& ctx);
 verify::CaseResult run_statistics(const verify::Context& ctx);
+verify::CaseResult run_noise_distribution(const verify::Context& ctx);
 
 }  // namespace pfsph::study

@@ -91,7 +91,8 @@ endforeach()
 # resolution, thermostat and statistics cases reuse the verification cases' measurements, whose quick
 # variants run under the verification label). The full report is `pfsph study` (docs/reports/accuracy-cost.md).
 if(NOT PFSPH_SANITIZE AND NOT PFSPH_COVERAGE)
-  add_test(NAME study_quick COMMAND pfsph study --quick --output ${CMAKE_BINARY_DIR}/study-quick poiseuille-dt kernel backend)
+  add_test(NAME study_quick COMMAND pfsph study --quick --output ${CMAKE_BINARY_DIR}/study-quick poiseuille-dt kernel backend
+                                   noise-distribution)
   set_tests_properties(study_quick PROPERTIES LABELS accuracy-cost TIMEOUT 900 ENVIRONMENT "${PFSPH_TEST_ENV}")
 endif()
 

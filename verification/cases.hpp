@@ -55,6 +55,7 @@ struct NoiseBoxSpec {
   int cells = 5;
   double mu = 0.5, kT = 1e-3, dt = 0.04;
   std::uint64_t anneal = 1000, transient = 3000, plateau = 2500;  ///< in steps of dt = 0.04 (scaled by 0.04/dt)
+  std::string distribution = "gaussian";                          ///< physics.noise_distribution
 };
 struct NoiseBoxSummary {
   BlockMean T;  ///< T_kin / T* over the plateau
@@ -87,7 +88,9 @@ struct AnglePoint {
 std::vector<Check> evaluate_contact_angle(const std::vector<AnglePoint>& points);
 /// One sessile drop of the contact-angle case (its scene and protocol for ctx.quick), the protocol's
 /// settling and sampling times multiplied by `time_scale` (larger drops relax more slowly).
-AnglePoint contact_angle_point(const Context& ctx, double R, double ratio, double time_scale = 1.0);
+/// With kT > 0 the drop also feels the thermal noise (variates of `distribution`, physics.noise_distribution).
+AnglePoint contact_angle_point(const Context& ctx, double R, double ratio, double time_scale = 1.0, double kT = 0.0,
+                               const std::string& distribution = "gaussian");
 
 // --- critical angle ------------------------------------------------------------------------------
 /// The ElSherbini-Jacobi fit theta_R/theta_A = 0.01 Bo'^2 - 0.155 Bo' + 0.97 (eq. 10).

@@ -35,6 +35,8 @@ constexpr double kStartRatio = 0.35;
 struct Protocol {
   std::vector<double> radii, ratios;
   std::uint64_t settle, run, every;
+  double kT = 0.0;                        ///< > 0: thermal noise on (accuracy-cost study noise-distribution)
+  std::string distribution = "gaussian";  ///< physics.noise_distribution
 };
 
 Protocol protocol(bool quick) {
@@ -68,6 +70,11 @@ std::string scene(double R, double ratio, const Protocol& p) {
   s.effects = {"pressure", "viscosity", "cohesion", "adhesion", "gravity"};
   s.set("s_ff", kSff).set("s_sf", ssf).set("viscosity", 0.1).set("gravity", g).set("alpha", 0.0);
   s.set_string("wall_pressure", kWallPressure);
+  if (p.kT > 0.0) {
+    s.effects.push_back("noise");
+    s.set("kT", p.kT);
+    s.set_string("noise_distribution", p.distribution);
+  }
   s.settle = p.settle;
   s.damping = 0.002;
   s.steps = p.run;
@@ -225,11 +232,14 @@ CaseResult run_contact_angle(const Context& ctx) {
   return r;
 }
 
-AnglePoint contact_angle_point(const Context& ctx, double R, double ratio, double time_scale) {
+AnglePoint contact_angle_point(const Context& ctx, double R, double ratio, double time_scale, double kT,
+                               const std::string& distribution) {
   Table series{{"R", "ratio", "t", "theta_fit", "theta_cap", "height", "sphere_R", "kinetic"}, {}};
   Protocol p = protocol(ctx.quick);
   p.settle = static_cast<std::uint64_t>(std::llround(static_cast<double>(p.settle) * time_scale / 100.0)) * 100;
   p.run = static_cast<std::uint64_t>(std::llround(static_cast<double>(p.run) * time_scale / 100.0)) * 100;
+  p.kT = kT;
+  p.distribution = distribution;
   return run_point(ctx, R, ratio, p, series);
 }
 

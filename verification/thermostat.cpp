@@ -53,6 +53,7 @@ struct Protocol {
   double mu;
   std::uint64_t anneal, transient, plateau, every, origin_every;
   std::vector<double> kTs;
+  std::string distribution = "gaussian";  ///< physics.noise_distribution
 };
 
 Protocol protocol(bool quick) {
@@ -87,6 +88,7 @@ std::string box_scene(const Protocol& p, double kT, bool paper, double dt) {
   s.effects = {"pressure", "viscosity", "cohesion", "noise"};
   s.set("s_ff", model::ModelParams{}.s_ff).set("viscosity", p.mu).set("kT", kT);
   s.set_string("noise", paper ? "paper" : "consistent");
+  s.set_string("noise_distribution", p.distribution);
   s.dt = dt;
   s.damping = std::nullopt;  // no settling
   s.steps = st(p.anneal + p.transient + p.plateau);
@@ -402,6 +404,7 @@ NoiseBoxSummary noise_box(const Context& ctx, const NoiseBoxSpec& spec) {
   p.transient = spec.transient;
   p.plateau = spec.plateau;
   p.kTs = {spec.kT};
+  p.distribution = spec.distribution;
   const NoiseBoxRun b = run_box(ctx, p, spec.kT, false, spec.dt);
   return {b.T, b.diffusion.D, b.diffusion.D_err, b.n};
 }
