@@ -179,13 +179,16 @@ def main():
     # ---------- cost of effects ----------
     cost = pick(rows, label="cost")
     noise_on = next((r for r in scene_sets if r["effects"] == PVC + "+noise" and r["cores"] == 1), None)
-    noise_zero = next((r for r in cost if "noise" in r["effects"]), None)
+    noise_zero = next((r for r in cost if "noise" in r["effects"] and r.get("kT", 1) == 0), None)
+    noise_uniform = next((r for r in cost if "noise" in r["effects"] and r.get("noise_distribution") == "uniform"),
+                         None)
     walls_adh = next((r for r in cost if r["walls"] and "adhesion" in r["effects"]), None)
     walls_pvc = next((r for r in cost if r["walls"] and "adhesion" not in r["effects"]), None)
     cost_rows = []
     if d1:
         cost_rows.append(["bulk, pressure+viscosity+cohesion (reference point)", ms(d1["t_step_med_s"]), "1.00"])
-        for r, what in ((noise_on, "+ noise, kT = 1e-4 (dispatched, drawn)"),
+        for r, what in ((noise_on, "+ noise, kT = 1e-4, Gaussian variates (dispatched, drawn)"),
+                        (noise_uniform, "+ noise, kT = 1e-4, uniform variates (physics.noise_distribution)"),
                         (noise_zero, "+ noise at kT = 0 (dispatched: the Philox draws still run)"),
                         (walls_pvc, "+ plate under the liquid, no adhesion (fluid-solid pairs: pressure, viscosity)"),
                         (walls_adh, "+ plate and adhesion")):
@@ -387,12 +390,18 @@ def main():
     w("- Divisions and square roots: 1 square root per entry in each pass and 2 divisions in the force")
     w("  pass (1/r and the viscous 1/(ρ_i ρ_j)); each 512-bit division or root occupies the divider for")
     w("  the time of ≈ 16–30 FMAs.")
-    w("- Thermal noise costs about 8 times a step without it (tables above): each pair draws")
-    w("  Philox4x64-10 numbers and turns them into normals by Box–Muller (2 logarithms, 2 square roots,")
-    w("  2 sine-cosine pairs), in a scalar loop, since the 64-bit multiplications of Philox4x64 have")
-    w("  no vector instruction. A vectorised generator (Philox4x32 with 32-bit multiplies, a vector")
-    w("  log/sincos) would change the random stream of model/noise.hpp for both backends; it is left")
-    w("  for a later change. Scenes without noise do not pay it: the loop is not dispatched.")
+    if d1 and noise_on:
+        w("- Thermal noise costs %.2f times a step without it with Gaussian variates%s (serial, N ≈ 1e5;"
+          % (noise_on["t_step_med_s"] / d1["t_step_med_s"],
+             (" and %.2f times with uniform ones" % (noise_uniform["t_step_med_s"] / d1["t_step_med_s"]))
+             if noise_uniform else ""))
+        w("  before issue 15: 7.6 times). Each list entry draws Philox4x32-10 words and turns them into")
+        w("  variates (Box–Muller: 2 logarithms, 2 square roots, a sine-cosine and a cosine, all the file's own")
+        w("  branch-free polynomials, model/noise.hpp) in a vectorised loop over the particle's whole list with")
+        w("  index gathers, apart from the deterministic terms' loop. Philox's 10 rounds (20 32x32-bit")
+        w("  multiplies a draw) cost about as much as the transform; the entries beyond h (the skin and the")
+        w("  padding) are drawn and masked like the deterministic terms. Scenes without noise do not pay it:")
+        w("  the loop is not dispatched.")
     w("- Parallel efficiency is limited by the serial parts of a step (the time loop's bookkeeping and")
     w("  the counting sort of a list rebuild) and by the colour phases: a pass runs in up to 15 phases")
     w("  (6 for the usual grids), each ending in a barrier, with whole columns of cells as the unit of work.")
