@@ -40,7 +40,7 @@ OptimizedBackend::OptimizedBackend(int threads, double skin)
 
 std::size_t OptimizedBackend::bytes() const {
   return finder_.bytes() + (fluid_.capacity() + solid_.capacity()) * sizeof(Neighbour) +
-         acc_.capacity() * sizeof(Accumulator) + P_.capacity() * sizeof(double) +
+         acc_.capacity() * sizeof(Accumulator) + (P_.capacity() + rho_.capacity()) * sizeof(double) +
          (fluid_id_.capacity() + solid_id_.capacity()) * sizeof(std::uint32_t);
 }
 
@@ -53,10 +53,13 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
   const model::QuinticKernel kernel = in.pair.kernel;
   const OptimizedBackend::Neighbour* F = fluid_.data();
   const OptimizedBackend::Neighbour* S = solid_.data();
-  Accumulator* acc = acc_.data();
+  // Densities are summed in a dense array: the Newton scatter touches 8 bytes per neighbour, not a
+  // 64-byte line. (Not in the neighbour records: a narrow store there stalls the next particle's
+  // whole-record loads of the same lines, measured 3x slower.)
+  double* rho = rho_.data();
 
 #pragma omp parallel for schedule(static) num_threads(threads_)
-  for (std::size_t i = 0; i < nf; ++i) acc[i] = Accumulator{0, 0, 0, 0, 0, 0, 0, self};
+  for (std::size_t i = 0; i < nf; ++i) rho[i] = self;
 
   // A pair at r = 0 (identical positions) has no direction: found here, reported after the loop.
   std::size_t bad_i = nf, bad_j = 0;
@@ -68,8 +71,7 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
     // pointers, and loads through pointers keep the compiler from vectorising the loop.
     const model::QuinticKernel kern = kernel;
     const model::MinimumImage img = im;
-    const double h2_ = h2, m_ = m;
-    const double self_ = self;
+    const double h2_ = h2, m_ = m, self_ = self;
     std::vector<double> wbuf(finder_.max_list_length() + B);
     double* w = wbuf.data();
     for (const auto& phase : finder_.phases()) {
@@ -86,7 +88,11 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
             const double* Q = reinterpret_cast<const double*>(side ? S : F);
             // Whole blocks (the padding's dummy neighbour is far away: W = 0), each lane summed on
             // its own and the lanes added in a fixed order: vectorised, and still deterministic.
-            double lane[B] = {};
+            // Each lane also counts its pairs within h (r^2 < h^2, as the reference counts them) and
+            // keeps its largest W: W(0) is the largest value, so a pair at r = 0 (or a hair above it)
+            // shows as W >= W(0), and the loop below looks closer. Written as arithmetic (a count in
+            // a double, exact; a max): a conditional add there stops GCC vectorising the loop.
+            double lane[B] = {}, hit[B] = {}, wmax[B] = {};
             alignas(64) double T[3][8];
             for (std::size_t k0 = 0; k0 < padded; k0 += B) {
               opt::gather_transpose3(Q, L + k0, T);
@@ -96,21 +102,19 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
                 const double dy = img(py - T[kY][l], 1);
                 const double dz = img(pz - T[kZ][l], 2);
                 const double r2 = dx * dx + dy * dy + dz * dz;
-                const double wk = r2 < h2_ ? m_ * kern.W(std::sqrt(r2)) : 0.0;  // eq. (4)
+                const double inside = r2 < h2_ ? 1.0 : 0.0;
+                const double wk = inside * (m_ * kern.W(std::sqrt(r2)));  // eq. (4); W(r >= h) is finite
                 w[k0 + l] = wk;
                 lane[l] += wk;
+                hit[l] += inside;
+                wmax[l] = std::max(wmax[l], wk);
               }
             }
             own += ((lane[0] + lane[1]) + (lane[2] + lane[3])) + ((lane[4] + lane[5]) + (lane[6] + lane[7]));
-            // W > 0 exactly for r < h, and W = W(0) (the largest value) at r = 0 or a hair above it:
-            // count the pairs, and look closer at any pair that weighs like one at r = 0.
-            std::uint64_t hits = 0;
-            bool suspect = false;
-            for (std::size_t k = 0; k < len; ++k) {
-              hits += w[k] > 0.0;
-              suspect |= w[k] == self_;
-            }
-            (side ? fs_pairs : ff_pairs) += hits;
+            // The padding entries point at the far-away dummy (W = 0): they count nothing.
+            (side ? fs_pairs : ff_pairs) += static_cast<std::uint64_t>(((hit[0] + hit[1]) + (hit[2] + hit[3])) +
+                                                                       ((hit[4] + hit[5]) + (hit[6] + hit[7])));
+            const bool suspect = *std::max_element(wmax, wmax + B) >= self_;
             if (suspect) {
               for (std::size_t k = 0; k < len; ++k) {
                 const double* q = Q + 8 * static_cast<std::size_t>(L[k]);
@@ -125,9 +129,9 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
               }
             }
             if (!side)
-              for (std::size_t k = 0; k < len; ++k) acc[L[k]].rho += w[k];  // Newton pair: the same W
+              for (std::size_t k = 0; k < len; ++k) rho[L[k]] += w[k];  // Newton pair: the same W
           }
-          acc[i].rho += own;
+          rho[i] += own;
         }
       }
     }
@@ -402,6 +406,7 @@ void OptimizedBackend::compute(const ForceInput& in, ForceOutput& out) {
   solid_id_.resize(ns);
   acc_.resize(nf);
   P_.resize(nf);
+  rho_.resize(nf);
   auto load = [&](Neighbour& q, std::size_t k) {
     Vec3 x = in.x[k];
     std::array<int, 3> image{0, 0, 0};
@@ -427,10 +432,11 @@ void OptimizedBackend::compute(const ForceInput& in, ForceOutput& out) {
   density_pass(in);
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::size_t s = 0; s < nf; ++s) {
-    const double rho = acc_[s].rho;
-    P_[s] = in.eos.pressure(rho);  // eq. (5)
+    const double rho = rho_[s];
     fluid_[s].rho = rho;
+    P_[s] = in.eos.pressure(rho);  // eq. (5)
     fluid_[s].pf = model::pressure_factor(P_[s], rho);
+    acc_[s] = Accumulator{};  // what the force pass sums into
   }
   const bool summed = in.pair.wall_pressure == model::WallPressure::summed;
   if (summed) solid_density(in);
@@ -469,7 +475,7 @@ void OptimizedBackend::compute(const ForceInput& in, ForceOutput& out) {
   for (std::size_t s = 0; s < nf; ++s) {
     const std::size_t k = fi[s];
     const Accumulator& a = acc_[s];
-    out.rho[k] = a.rho;
+    out.rho[k] = rho_[s];
     out.P[k] = P_[s];
     out.a[k] = Vec3(a.ax, a.ay, a.az) + g;
     out.virial[k] = Vec3(a.vxx, a.vyy, a.vzz);

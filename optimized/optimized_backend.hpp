@@ -49,9 +49,10 @@ class OptimizedBackend final : public Backend {
   struct alignas(64) Neighbour {
     double x, y, z, pf, vx, vy, vz, rho;
   };
-  /// Per-particle accumulators, one cache line: what the pair loop scatters into.
+  /// Per-particle accumulators of the force pass, one cache line: what its pair loop scatters into.
+  /// (The density pass sums into rho_.)
   struct alignas(64) Accumulator {
-    double ax, ay, az, epot, vxx, vyy, vzz, rho;
+    double ax, ay, az, epot, vxx, vyy, vzz;
   };
 
  private:
@@ -67,7 +68,7 @@ class OptimizedBackend final : public Backend {
   std::vector<Neighbour> fluid_, solid_;  // sorted slots, then one far-away dummy (list padding)
   std::vector<std::uint32_t> fluid_id_, solid_id_;
   std::vector<Accumulator> acc_;
-  std::vector<double> P_;
+  std::vector<double> P_, rho_;                   // pressure, density of each sorted fluid slot
   std::vector<double> solid_rho_, solid_static_;  // summed walls: density; its solid-solid part
   std::uint64_t static_builds_ = ~0ull;           // finder build the static part belongs to
   std::uint64_t pairs_ = 0, solid_pairs_ = 0;
