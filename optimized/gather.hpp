@@ -86,4 +86,10 @@ inline void gather_transpose3(const double* records, const std::uint32_t* idx, d
 #endif
 }
 
+/// Asks the cache for the 8 records of the next block of a list while the current one is computed:
+/// the indices are known in advance, the addresses are not predictable by the hardware prefetcher.
+inline void prefetch_records(const double* records, const std::uint32_t* idx) {
+  for (int l = 0; l < 8; ++l) __builtin_prefetch(records + 8 * static_cast<std::size_t>(idx[l]));
+}
+
 }  // namespace pfsph::opt

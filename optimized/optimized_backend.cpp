@@ -95,6 +95,7 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
             double lane[B] = {}, hit[B] = {}, wmax[B] = {};
             alignas(64) double T[3][8];
             for (std::size_t k0 = 0; k0 < padded; k0 += B) {
+              if (k0 + B < padded) opt::prefetch_records(Q, L + k0 + B);
               opt::gather_transpose3(Q, L + k0, T);
 #pragma omp simd
               for (std::size_t l = 0; l < B; ++l) {
@@ -296,6 +297,7 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
             constexpr double share = js ? 1.0 : 0.5;  // a fluid pair's energy is split between the two
             alignas(64) double T[8][8];
             for (std::size_t k0 = 0; k0 < padded; k0 += B) {
+              if (k0 + B < padded) opt::prefetch_records(Q, L + k0 + B);
               opt::gather_transpose8(Q, L + k0, T);
               // The pair terms of model/pair.hpp (eq. 1-3), vectorised over a block of the list.
 #pragma omp simd
