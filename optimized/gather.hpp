@@ -86,6 +86,45 @@ inline void gather_transpose3(const double* records, const std::uint32_t* idx, d
 #endif
 }
 
+/// The Newton scatter of a block: records[idx[l] * 8 + f] -= row_f[l] for f = 0, 1, 2 and l < n
+/// (n <= 8; the lanes past n are padding and are not touched). The indices of a block are distinct,
+/// so each record gets the very subtraction the plain loop gives it, in the same order. With
+/// AVX-512 the three rows are transposed into one (x, y, z, 0) vector a lane, and each record is
+/// updated by one 256-bit load, subtraction and store (the 4th field gets - 0, which keeps it).
+inline void scatter_subtract3(double* records, const std::uint32_t* idx, std::size_t n, const double* row_x,
+                              const double* row_y, const double* row_z) {
+#if defined(__AVX512F__)
+  const __m512d x = _mm512_loadu_pd(row_x), y = _mm512_loadu_pd(row_y), z = _mm512_loadu_pd(row_z);
+  const __m512d zero = _mm512_setzero_pd();
+  const __m512d xy_even = _mm512_maskz_unpacklo_pd(0xFF, x, y), xy_odd = _mm512_maskz_unpackhi_pd(0xFF, x, y);
+  const __m512d z_even = _mm512_maskz_unpacklo_pd(0xFF, z, zero), z_odd = _mm512_maskz_unpackhi_pd(0xFF, z, zero);
+  // (x_l y_l | z_l 0) for l = 0, 4 / 2, 6 / 1, 5 / 3, 7 in the two 256-bit halves.
+  const __m512d p04 = _mm512_maskz_shuffle_f64x2(0xFF, xy_even, z_even, 0x88);  // xy0 xy4 z0 z4
+  const __m512d p26 = _mm512_maskz_shuffle_f64x2(0xFF, xy_even, z_even, 0xDD);  // xy2 xy6 z2 z6
+  const __m512d p15 = _mm512_maskz_shuffle_f64x2(0xFF, xy_odd, z_odd, 0x88);
+  const __m512d p37 = _mm512_maskz_shuffle_f64x2(0xFF, xy_odd, z_odd, 0xDD);
+  const __m512d q04 = _mm512_maskz_shuffle_f64x2(0xFF, p04, p04, 0xD8);  // xy0 z0 xy4 z4
+  const __m512d q26 = _mm512_maskz_shuffle_f64x2(0xFF, p26, p26, 0xD8);
+  const __m512d q15 = _mm512_maskz_shuffle_f64x2(0xFF, p15, p15, 0xD8);
+  const __m512d q37 = _mm512_maskz_shuffle_f64x2(0xFF, p37, p37, 0xD8);
+  const __m256d lane[8] = {_mm512_maskz_extractf64x4_pd(0xF, q04, 0), _mm512_maskz_extractf64x4_pd(0xF, q15, 0),
+                           _mm512_maskz_extractf64x4_pd(0xF, q26, 0), _mm512_maskz_extractf64x4_pd(0xF, q37, 0),
+                           _mm512_maskz_extractf64x4_pd(0xF, q04, 1), _mm512_maskz_extractf64x4_pd(0xF, q15, 1),
+                           _mm512_maskz_extractf64x4_pd(0xF, q26, 1), _mm512_maskz_extractf64x4_pd(0xF, q37, 1)};
+  for (std::size_t l = 0; l < n; ++l) {
+    double* r = records + 8 * static_cast<std::size_t>(idx[l]);
+    _mm256_store_pd(r, _mm256_sub_pd(_mm256_load_pd(r), lane[l]));
+  }
+#else
+  for (std::size_t l = 0; l < n; ++l) {
+    double* r = records + 8 * static_cast<std::size_t>(idx[l]);
+    r[0] -= row_x[l];
+    r[1] -= row_y[l];
+    r[2] -= row_z[l];
+  }
+#endif
+}
+
 /// Asks the cache for the 8 records of the next block of a list while the current one is computed:
 /// the indices are known in advance, the addresses are not predictable by the hardware prefetcher.
 inline void prefetch_records(const double* records, const std::uint32_t* idx) {

@@ -18,6 +18,8 @@ namespace pfsph {
 namespace {
 
 static_assert(sizeof(OptimizedBackend::Neighbour) == 64, "a neighbour record is one cache line of 8 doubles");
+static_assert(sizeof(OptimizedBackend::Accumulator) == 64 && alignof(OptimizedBackend::Accumulator) == 64,
+              "an accumulator is one aligned cache line: opt::scatter_subtract3 updates it as 8 doubles");
 enum Field { kX = 0, kY, kZ, kPf, kVx, kVy, kVz, kRho };  // the record's layout, as gather_transpose8 sees it
 
 /// Thread-local scratch for one particle's list: the vectorised pair loop writes each pair's force,
@@ -341,8 +343,14 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
                   le[l] += e;
                 }
               }
+              // Without diagnostics, fluid j gets -f (see below) block by block: each j is once in
+              // the list and nothing else writes it meanwhile, so the order per j is the same.
+              if constexpr (!js && !Diagnostics)
+                if (k0 < len)
+                  opt::scatter_subtract3(reinterpret_cast<double*>(acc), L + k0, std::min(B, len - k0), fxs + k0,
+                                         fys + k0, fzs + k0);
             }
-            if constexpr (!js) {
+            if constexpr (!js && Diagnostics) {
               // Fluid j gets -f (Newton's third law, exact: every pair term is antisymmetric), the
               // same virial r_ij (x) m f_ij, and the other half of the pair energy; serial, in list
               // order (the colour phases guarantee no other thread writes these particles now).
@@ -351,12 +359,10 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
                 o.ax -= fxs[k];
                 o.ay -= fys[k];
                 o.az -= fzs[k];
-                if constexpr (Diagnostics) {
-                  o.vxx += vxs[k];
-                  o.vyy += vys[k];
-                  o.vzz += vzs[k];
-                  if constexpr (eff.cohesion()) o.epot += pots[k];
-                }
+                o.vxx += vxs[k];
+                o.vyy += vys[k];
+                o.vzz += vzs[k];
+                if constexpr (eff.cohesion()) o.epot += pots[k];
               }
             }
           };
