@@ -86,6 +86,29 @@ inline void gather_transpose3(const double* records, const std::uint32_t* idx, d
 #endif
 }
 
+/// T[f][l] = records[idx[l] * 4 + f] for f = 0, 1, 2: the positions from 32-byte records (x, y, z,
+/// unused), for the density pass. records must be 32-byte aligned. The records are loaded in pairs
+/// (l, l + 2) into one 512-bit register, interleaved and the 128-bit lanes picked: 7 shuffles.
+inline void gather_transpose3_compact(const double* records, const std::uint32_t* idx, double (&T)[3][8]) {
+#if defined(__AVX512F__)
+  auto rec = [&](int l) { return _mm256_load_pd(records + 4 * static_cast<std::size_t>(idx[l])); };
+  const __m512d zero = _mm512_setzero_pd();
+  auto pair = [&](int a, int b) {  // (r_a | r_b)
+    return _mm512_maskz_insertf64x4(0xFF, _mm512_maskz_insertf64x4(0xFF, zero, rec(a), 0), rec(b), 1);
+  };
+  const __m512d t0 = pair(0, 2), t1 = pair(1, 3), t2 = pair(4, 6), t3 = pair(5, 7);
+  const __m512d xz_lo = _mm512_maskz_unpacklo_pd(0xFF, t0, t1);  // x0 x1 z0 z1 x2 x3 z2 z3
+  const __m512d xz_hi = _mm512_maskz_unpacklo_pd(0xFF, t2, t3);  // x4 x5 z4 z5 x6 x7 z6 z7
+  const __m512d y_lo = _mm512_maskz_unpackhi_pd(0xFF, t0, t1), y_hi = _mm512_maskz_unpackhi_pd(0xFF, t2, t3);
+  _mm512_store_pd(T[0], _mm512_maskz_shuffle_f64x2(0xFF, xz_lo, xz_hi, 0x88));
+  _mm512_store_pd(T[1], _mm512_maskz_shuffle_f64x2(0xFF, y_lo, y_hi, 0x88));
+  _mm512_store_pd(T[2], _mm512_maskz_shuffle_f64x2(0xFF, xz_lo, xz_hi, 0xDD));
+#else
+  for (int l = 0; l < 8; ++l)
+    for (int f = 0; f < 3; ++f) T[f][l] = records[4 * static_cast<std::size_t>(idx[l]) + f];
+#endif
+}
+
 /// The Newton scatter of a block: records[idx[l] * 8 + f] -= row_f[l] for f = 0, 1, 2 and l < n
 /// (n <= 8; the lanes past n are padding and are not touched). The indices of a block are distinct,
 /// so each record gets the very subtraction the plain loop gives it, in the same order. With
@@ -127,8 +150,10 @@ inline void scatter_subtract3(double* records, const std::uint32_t* idx, std::si
 
 /// Asks the cache for the 8 records of the next block of a list while the current one is computed:
 /// the indices are known in advance, the addresses are not predictable by the hardware prefetcher.
+/// Record size in doubles: 8 (Neighbour) or 4 (positions).
+template <std::size_t Stride = 8>
 inline void prefetch_records(const double* records, const std::uint32_t* idx) {
-  for (int l = 0; l < 8; ++l) __builtin_prefetch(records + 8 * static_cast<std::size_t>(idx[l]));
+  for (int l = 0; l < 8; ++l) __builtin_prefetch(records + Stride * static_cast<std::size_t>(idx[l]));
 }
 
 }  // namespace pfsph::opt

@@ -42,7 +42,8 @@ OptimizedBackend::OptimizedBackend(int threads, double skin)
 
 std::size_t OptimizedBackend::bytes() const {
   return finder_.bytes() + (fluid_.capacity() + solid_.capacity()) * sizeof(Neighbour) +
-         acc_.capacity() * sizeof(Accumulator) + (P_.capacity() + rho_.capacity()) * sizeof(double) +
+         (fluid_x_.capacity() + solid_x_.capacity()) * sizeof(Position) + acc_.capacity() * sizeof(Accumulator) +
+         (P_.capacity() + rho_.capacity()) * sizeof(double) +
          (fluid_id_.capacity() + solid_id_.capacity()) * sizeof(std::uint32_t);
 }
 
@@ -53,8 +54,8 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
   const double self = m * in.pair.kernel.W(0.0);
   const model::MinimumImage im(in.box);
   const model::QuinticKernel kernel = in.pair.kernel;
-  const OptimizedBackend::Neighbour* F = fluid_.data();
-  const OptimizedBackend::Neighbour* S = solid_.data();
+  const OptimizedBackend::Position* F = fluid_x_.data();
+  const OptimizedBackend::Position* S = solid_x_.data();
   // Densities are summed in a dense array: the Newton scatter touches 8 bytes per neighbour, not a
   // 64-byte line. (Not in the neighbour records: a narrow store there stalls the next particle's
   // whole-record loads of the same lines, measured 3x slower.)
@@ -97,8 +98,8 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
             double lane[B] = {}, hit[B] = {}, wmax[B] = {};
             alignas(64) double T[3][8];
             for (std::size_t k0 = 0; k0 < padded; k0 += B) {
-              if (k0 + B < padded) opt::prefetch_records(Q, L + k0 + B);
-              opt::gather_transpose3(Q, L + k0, T);
+              if (k0 + B < padded) opt::prefetch_records<4>(Q, L + k0 + B);
+              opt::gather_transpose3_compact(Q, L + k0, T);
 #pragma omp simd
               for (std::size_t l = 0; l < B; ++l) {
                 const double dx = img(px - T[kX][l], 0);
@@ -120,7 +121,7 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
             const bool suspect = *std::max_element(wmax, wmax + B) >= self_;
             if (suspect) {
               for (std::size_t k = 0; k < len; ++k) {
-                const double* q = Q + 8 * static_cast<std::size_t>(L[k]);
+                const double* q = Q + 4 * static_cast<std::size_t>(L[k]);
                 if (px == q[kX] && py == q[kY] && pz == q[kZ]) {
 #pragma omp critical(pfsph_zero_pair)
                   if (i < bad_i) {
@@ -410,6 +411,8 @@ void OptimizedBackend::compute(const ForceInput& in, ForceOutput& out) {
   // It is far outside any box (also after a minimum-image shift), so every pair term with it is 0.
   fluid_.resize(nf + 1);
   solid_.resize(ns + 1);
+  fluid_x_.resize(nf + 1);
+  solid_x_.resize(ns + 1);
   fluid_id_.resize(nf);
   solid_id_.resize(ns);
   acc_.resize(nf);
@@ -422,16 +425,19 @@ void OptimizedBackend::compute(const ForceInput& in, ForceOutput& out) {
     q = Neighbour{x[0], x[1], x[2], 0.0, in.v[k][0], in.v[k][1], in.v[k][2], 0.0};
   };
   fluid_[nf] = solid_[ns] = Neighbour{kFar, kFar, kFar, 0.0, 0.0, 0.0, 0.0, 1.0};
+  fluid_x_[nf] = solid_x_[ns] = Position{kFar, kFar, kFar, 0.0};
 #pragma omp parallel num_threads(threads_)
   {
 #pragma omp for schedule(static) nowait
     for (std::size_t s = 0; s < nf; ++s) {
       load(fluid_[s], fi[s]);
+      fluid_x_[s] = Position{fluid_[s].x, fluid_[s].y, fluid_[s].z, 0.0};
       fluid_id_[s] = in.id[fi[s]];
     }
 #pragma omp for schedule(static)
     for (std::size_t s = 0; s < ns; ++s) {
       load(solid_[s], si[s]);
+      solid_x_[s] = Position{solid_[s].x, solid_[s].y, solid_[s].z, 0.0};
       solid_id_[s] = in.id[si[s]];
     }
   }

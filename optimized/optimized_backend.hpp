@@ -49,6 +49,10 @@ class OptimizedBackend final : public Backend {
   struct alignas(64) Neighbour {
     double x, y, z, pf, vx, vy, vz, rho;
   };
+  /// A particle's position alone, what the density pass gathers: half a cache line.
+  struct alignas(32) Position {
+    double x, y, z, unused;
+  };
   /// Per-particle accumulators of the force pass, one cache line: what its pair loop scatters into.
   /// (The density pass sums into rho_.)
   struct alignas(64) Accumulator {
@@ -65,7 +69,8 @@ class OptimizedBackend final : public Backend {
   int threads_;
   double skin_;
   opt::PairFinder finder_;
-  std::vector<Neighbour> fluid_, solid_;  // sorted slots, then one far-away dummy (list padding)
+  std::vector<Neighbour> fluid_, solid_;     // sorted slots, then one far-away dummy (list padding)
+  std::vector<Position> fluid_x_, solid_x_;  // the same positions, dummy included, for the density pass
   std::vector<std::uint32_t> fluid_id_, solid_id_;
   std::vector<Accumulator> acc_;
   std::vector<double> P_, rho_;                   // pressure, density of each sorted fluid slot
