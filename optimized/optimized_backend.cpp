@@ -57,8 +57,7 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
   const OptimizedBackend::Position* F = fluid_x_.data();
   const OptimizedBackend::Position* S = solid_x_.data();
   // Densities are summed in a dense array: the Newton scatter touches 8 bytes per neighbour, not a
-  // 64-byte line. (Not in the neighbour records: a narrow store there stalls the next particle's
-  // whole-record loads of the same lines, measured 3x slower.)
+  // 64-byte line.
   double* rho = rho_.data();
 
 #pragma omp parallel for schedule(static) num_threads(threads_)
