@@ -86,4 +86,74 @@ inline void gather_transpose3(const double* records, const std::uint32_t* idx, d
 #endif
 }
 
+/// T[f][l] = records[idx[l] * 4 + f] for f = 0, 1, 2: the positions from 32-byte records (x, y, z,
+/// unused), for the density pass. records must be 32-byte aligned. The records are loaded in pairs
+/// (l, l + 2) into one 512-bit register, interleaved and the 128-bit lanes picked: 7 shuffles.
+inline void gather_transpose3_compact(const double* records, const std::uint32_t* idx, double (&T)[3][8]) {
+#if defined(__AVX512F__)
+  auto rec = [&](int l) { return _mm256_load_pd(records + 4 * static_cast<std::size_t>(idx[l])); };
+  const __m512d zero = _mm512_setzero_pd();
+  auto pair = [&](int a, int b) {  // (r_a | r_b)
+    return _mm512_maskz_insertf64x4(0xFF, _mm512_maskz_insertf64x4(0xFF, zero, rec(a), 0), rec(b), 1);
+  };
+  const __m512d t0 = pair(0, 2), t1 = pair(1, 3), t2 = pair(4, 6), t3 = pair(5, 7);
+  const __m512d xz_lo = _mm512_maskz_unpacklo_pd(0xFF, t0, t1);  // x0 x1 z0 z1 x2 x3 z2 z3
+  const __m512d xz_hi = _mm512_maskz_unpacklo_pd(0xFF, t2, t3);  // x4 x5 z4 z5 x6 x7 z6 z7
+  const __m512d y_lo = _mm512_maskz_unpackhi_pd(0xFF, t0, t1), y_hi = _mm512_maskz_unpackhi_pd(0xFF, t2, t3);
+  _mm512_store_pd(T[0], _mm512_maskz_shuffle_f64x2(0xFF, xz_lo, xz_hi, 0x88));
+  _mm512_store_pd(T[1], _mm512_maskz_shuffle_f64x2(0xFF, y_lo, y_hi, 0x88));
+  _mm512_store_pd(T[2], _mm512_maskz_shuffle_f64x2(0xFF, xz_lo, xz_hi, 0xDD));
+#else
+  for (int l = 0; l < 8; ++l)
+    for (int f = 0; f < 3; ++f) T[f][l] = records[4 * static_cast<std::size_t>(idx[l]) + f];
+#endif
+}
+
+/// The Newton scatter of a block: records[idx[l] * 8 + f] -= row_f[l] for f = 0, 1, 2 and l < n
+/// (n <= 8; the lanes past n are padding and are not touched). The indices of a block are distinct,
+/// so each record gets the very subtraction the plain loop gives it, in the same order. With
+/// AVX-512 the three rows are transposed into one (x, y, z, 0) vector a lane, and each record is
+/// updated by one 256-bit load, subtraction and store (the 4th field gets - 0, which keeps it).
+inline void scatter_subtract3(double* records, const std::uint32_t* idx, std::size_t n, const double* row_x,
+                              const double* row_y, const double* row_z) {
+#if defined(__AVX512F__)
+  const __m512d x = _mm512_loadu_pd(row_x), y = _mm512_loadu_pd(row_y), z = _mm512_loadu_pd(row_z);
+  const __m512d zero = _mm512_setzero_pd();
+  const __m512d xy_even = _mm512_maskz_unpacklo_pd(0xFF, x, y), xy_odd = _mm512_maskz_unpackhi_pd(0xFF, x, y);
+  const __m512d z_even = _mm512_maskz_unpacklo_pd(0xFF, z, zero), z_odd = _mm512_maskz_unpackhi_pd(0xFF, z, zero);
+  // (x_l y_l | z_l 0) for l = 0, 4 / 2, 6 / 1, 5 / 3, 7 in the two 256-bit halves.
+  const __m512d p04 = _mm512_maskz_shuffle_f64x2(0xFF, xy_even, z_even, 0x88);  // xy0 xy4 z0 z4
+  const __m512d p26 = _mm512_maskz_shuffle_f64x2(0xFF, xy_even, z_even, 0xDD);  // xy2 xy6 z2 z6
+  const __m512d p15 = _mm512_maskz_shuffle_f64x2(0xFF, xy_odd, z_odd, 0x88);
+  const __m512d p37 = _mm512_maskz_shuffle_f64x2(0xFF, xy_odd, z_odd, 0xDD);
+  const __m512d q04 = _mm512_maskz_shuffle_f64x2(0xFF, p04, p04, 0xD8);  // xy0 z0 xy4 z4
+  const __m512d q26 = _mm512_maskz_shuffle_f64x2(0xFF, p26, p26, 0xD8);
+  const __m512d q15 = _mm512_maskz_shuffle_f64x2(0xFF, p15, p15, 0xD8);
+  const __m512d q37 = _mm512_maskz_shuffle_f64x2(0xFF, p37, p37, 0xD8);
+  const __m256d lane[8] = {_mm512_maskz_extractf64x4_pd(0xF, q04, 0), _mm512_maskz_extractf64x4_pd(0xF, q15, 0),
+                           _mm512_maskz_extractf64x4_pd(0xF, q26, 0), _mm512_maskz_extractf64x4_pd(0xF, q37, 0),
+                           _mm512_maskz_extractf64x4_pd(0xF, q04, 1), _mm512_maskz_extractf64x4_pd(0xF, q15, 1),
+                           _mm512_maskz_extractf64x4_pd(0xF, q26, 1), _mm512_maskz_extractf64x4_pd(0xF, q37, 1)};
+  for (std::size_t l = 0; l < n; ++l) {
+    double* r = records + 8 * static_cast<std::size_t>(idx[l]);
+    _mm256_store_pd(r, _mm256_sub_pd(_mm256_load_pd(r), lane[l]));
+  }
+#else
+  for (std::size_t l = 0; l < n; ++l) {
+    double* r = records + 8 * static_cast<std::size_t>(idx[l]);
+    r[0] -= row_x[l];
+    r[1] -= row_y[l];
+    r[2] -= row_z[l];
+  }
+#endif
+}
+
+/// Asks the cache for the 8 records of the next block of a list while the current one is computed:
+/// the indices are known in advance, the addresses are not predictable by the hardware prefetcher.
+/// Record size in doubles: 8 (Neighbour) or 4 (positions).
+template <std::size_t Stride = 8>
+inline void prefetch_records(const double* records, const std::uint32_t* idx) {
+  for (int l = 0; l < 8; ++l) __builtin_prefetch(records + Stride * static_cast<std::size_t>(idx[l]));
+}
+
 }  // namespace pfsph::opt

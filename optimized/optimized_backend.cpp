@@ -18,6 +18,8 @@ namespace pfsph {
 namespace {
 
 static_assert(sizeof(OptimizedBackend::Neighbour) == 64, "a neighbour record is one cache line of 8 doubles");
+static_assert(sizeof(OptimizedBackend::Accumulator) == 64 && alignof(OptimizedBackend::Accumulator) == 64,
+              "an accumulator is one aligned cache line: opt::scatter_subtract3 updates it as 8 doubles");
 enum Field { kX = 0, kY, kZ, kPf, kVx, kVy, kVz, kRho };  // the record's layout, as gather_transpose8 sees it
 
 /// Thread-local scratch for one particle's list: the vectorised pair loop writes each pair's force,
@@ -66,7 +68,8 @@ OptimizedBackend::OptimizedBackend(int threads, double skin)
 
 std::size_t OptimizedBackend::bytes() const {
   return finder_.bytes() + (fluid_.capacity() + solid_.capacity()) * sizeof(Neighbour) +
-         acc_.capacity() * sizeof(Accumulator) + P_.capacity() * sizeof(double) +
+         (fluid_x_.capacity() + solid_x_.capacity()) * sizeof(Position) + acc_.capacity() * sizeof(Accumulator) +
+         (P_.capacity() + rho_.capacity()) * sizeof(double) +
          (fluid_id_.capacity() + solid_id_.capacity()) * sizeof(std::uint32_t);
 }
 
@@ -77,12 +80,14 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
   const double self = m * in.pair.kernel.W(0.0);
   const model::MinimumImage im(in.box);
   const model::QuinticKernel kernel = in.pair.kernel;
-  const OptimizedBackend::Neighbour* F = fluid_.data();
-  const OptimizedBackend::Neighbour* S = solid_.data();
-  Accumulator* acc = acc_.data();
+  const OptimizedBackend::Position* F = fluid_x_.data();
+  const OptimizedBackend::Position* S = solid_x_.data();
+  // Densities are summed in a dense array: the Newton scatter touches 8 bytes per neighbour, not a
+  // 64-byte line.
+  double* rho = rho_.data();
 
 #pragma omp parallel for schedule(static) num_threads(threads_)
-  for (std::size_t i = 0; i < nf; ++i) acc[i] = Accumulator{0, 0, 0, 0, 0, 0, 0, self};
+  for (std::size_t i = 0; i < nf; ++i) rho[i] = self;
 
   // A pair at r = 0 (identical positions) has no direction: found here, reported after the loop.
   std::size_t bad_i = nf, bad_j = 0;
@@ -94,8 +99,7 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
     // pointers, and loads through pointers keep the compiler from vectorising the loop.
     const model::QuinticKernel kern = kernel;
     const model::MinimumImage img = im;
-    const double h2_ = h2, m_ = m;
-    const double self_ = self;
+    const double h2_ = h2, m_ = m, self_ = self;
     std::vector<double> wbuf(finder_.max_list_length() + B);
     double* w = wbuf.data();
     for (const auto& phase : finder_.phases()) {
@@ -112,34 +116,37 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
             const double* Q = reinterpret_cast<const double*>(side ? S : F);
             // Whole blocks (the padding's dummy neighbour is far away: W = 0), each lane summed on
             // its own and the lanes added in a fixed order: vectorised, and still deterministic.
-            double lane[B] = {};
+            // Each lane also counts its pairs within h (r^2 < h^2, as the reference counts them) and
+            // keeps its largest W: W(0) is the largest value, so a pair at r = 0 (or a hair above it)
+            // shows as W >= W(0), and the loop below looks closer. Written as arithmetic (a count in
+            // a double, exact; a max): a conditional add there stops GCC vectorising the loop.
+            double lane[B] = {}, hit[B] = {}, wmax[B] = {};
             alignas(64) double T[3][8];
             for (std::size_t k0 = 0; k0 < padded; k0 += B) {
-              opt::gather_transpose3(Q, L + k0, T);
+              if (k0 + B < padded) opt::prefetch_records<4>(Q, L + k0 + B);
+              opt::gather_transpose3_compact(Q, L + k0, T);
 #pragma omp simd
               for (std::size_t l = 0; l < B; ++l) {
                 const double dx = img(px - T[kX][l], 0);
                 const double dy = img(py - T[kY][l], 1);
                 const double dz = img(pz - T[kZ][l], 2);
                 const double r2 = dx * dx + dy * dy + dz * dz;
-                const double wk = r2 < h2_ ? m_ * kern.W(std::sqrt(r2)) : 0.0;  // eq. (4)
+                const double inside = r2 < h2_ ? 1.0 : 0.0;
+                const double wk = inside * (m_ * kern.W(std::sqrt(r2)));  // eq. (4); W(r >= h) is finite
                 w[k0 + l] = wk;
                 lane[l] += wk;
+                hit[l] += inside;
+                wmax[l] = std::max(wmax[l], wk);
               }
             }
             own += ((lane[0] + lane[1]) + (lane[2] + lane[3])) + ((lane[4] + lane[5]) + (lane[6] + lane[7]));
-            // W > 0 exactly for r < h, and W = W(0) (the largest value) at r = 0 or a hair above it:
-            // count the pairs, and look closer at any pair that weighs like one at r = 0.
-            std::uint64_t hits = 0;
-            bool suspect = false;
-            for (std::size_t k = 0; k < len; ++k) {
-              hits += w[k] > 0.0;
-              suspect |= w[k] == self_;
-            }
-            (side ? fs_pairs : ff_pairs) += hits;
+            // The padding entries point at the far-away dummy (W = 0): they count nothing.
+            (side ? fs_pairs : ff_pairs) += static_cast<std::uint64_t>(((hit[0] + hit[1]) + (hit[2] + hit[3])) +
+                                                                       ((hit[4] + hit[5]) + (hit[6] + hit[7])));
+            const bool suspect = *std::max_element(wmax, wmax + B) >= self_;
             if (suspect) {
               for (std::size_t k = 0; k < len; ++k) {
-                const double* q = Q + 8 * static_cast<std::size_t>(L[k]);
+                const double* q = Q + 4 * static_cast<std::size_t>(L[k]);
                 if (px == q[kX] && py == q[kY] && pz == q[kZ]) {
 #pragma omp critical(pfsph_zero_pair)
                   if (i < bad_i) {
@@ -151,9 +158,9 @@ void OptimizedBackend::density_pass(const ForceInput& in) {
               }
             }
             if (!side)
-              for (std::size_t k = 0; k < len; ++k) acc[L[k]].rho += w[k];  // Newton pair: the same W
+              for (std::size_t k = 0; k < len; ++k) rho[L[k]] += w[k];  // Newton pair: the same W
           }
-          acc[i].rho += own;
+          rho[i] += own;
         }
       }
     }
@@ -327,6 +334,7 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
             const double *nxp = nx.data(), *nyp = ny.data(), *nzp = nz.data();
             alignas(64) double T[8][8];
             for (std::size_t k0 = 0; k0 < padded; k0 += B) {
+              if (k0 + B < padded) opt::prefetch_records(Q, L + k0 + B);
               opt::gather_transpose8(Q, L + k0, T);
               // The pair terms of model/pair.hpp (eq. 1-3), vectorised over a block of the list.
 #pragma omp simd
@@ -370,8 +378,14 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
                   le[l] += e;
                 }
               }
+              // Without diagnostics, fluid j gets -f (see below) block by block: each j is once in
+              // the list and nothing else writes it meanwhile, so the order per j is the same.
+              if constexpr (!js && !Diagnostics)
+                if (k0 < len)
+                  opt::scatter_subtract3(reinterpret_cast<double*>(acc), L + k0, std::min(B, len - k0), fxs + k0,
+                                         fys + k0, fzs + k0);
             }
-            if constexpr (!js) {
+            if constexpr (!js && Diagnostics) {
               // Fluid j gets -f (Newton's third law, exact: every pair term is antisymmetric), the
               // same virial r_ij (x) m f_ij, and the other half of the pair energy; serial, in list
               // order (the colour phases guarantee no other thread writes these particles now).
@@ -380,12 +394,10 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
                 o.ax -= fxs[k];
                 o.ay -= fys[k];
                 o.az -= fzs[k];
-                if constexpr (Diagnostics) {
-                  o.vxx += vxs[k];
-                  o.vyy += vys[k];
-                  o.vzz += vzs[k];
-                  if constexpr (eff.cohesion()) o.epot += pots[k];
-                }
+                o.vxx += vxs[k];
+                o.vyy += vys[k];
+                o.vzz += vzs[k];
+                if constexpr (eff.cohesion()) o.epot += pots[k];
               }
             }
           };
@@ -433,10 +445,13 @@ void OptimizedBackend::compute(const ForceInput& in, ForceOutput& out) {
   // It is far outside any box (also after a minimum-image shift), so every pair term with it is 0.
   fluid_.resize(nf + 1);
   solid_.resize(ns + 1);
+  fluid_x_.resize(nf + 1);
+  solid_x_.resize(ns + 1);
   fluid_id_.resize(nf + 1);  // + the padding's dummy (its noise is masked: it is beyond h)
   solid_id_.resize(ns + 1);
   acc_.resize(nf);
   P_.resize(nf);
+  rho_.resize(nf);
   auto load = [&](Neighbour& q, std::size_t k) {
     Vec3 x = in.x[k];
     std::array<int, 3> image{0, 0, 0};
@@ -445,16 +460,19 @@ void OptimizedBackend::compute(const ForceInput& in, ForceOutput& out) {
   };
   fluid_[nf] = solid_[ns] = Neighbour{kFar, kFar, kFar, 0.0, 0.0, 0.0, 0.0, 1.0};
   fluid_id_[nf] = solid_id_[ns] = 0;
+  fluid_x_[nf] = solid_x_[ns] = Position{kFar, kFar, kFar, 0.0};
 #pragma omp parallel num_threads(threads_)
   {
 #pragma omp for schedule(static) nowait
     for (std::size_t s = 0; s < nf; ++s) {
       load(fluid_[s], fi[s]);
+      fluid_x_[s] = Position{fluid_[s].x, fluid_[s].y, fluid_[s].z, 0.0};
       fluid_id_[s] = in.id[fi[s]];
     }
 #pragma omp for schedule(static)
     for (std::size_t s = 0; s < ns; ++s) {
       load(solid_[s], si[s]);
+      solid_x_[s] = Position{solid_[s].x, solid_[s].y, solid_[s].z, 0.0};
       solid_id_[s] = in.id[si[s]];
     }
   }
@@ -463,10 +481,11 @@ void OptimizedBackend::compute(const ForceInput& in, ForceOutput& out) {
   density_pass(in);
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::size_t s = 0; s < nf; ++s) {
-    const double rho = acc_[s].rho;
-    P_[s] = in.eos.pressure(rho);  // eq. (5)
+    const double rho = rho_[s];
     fluid_[s].rho = rho;
+    P_[s] = in.eos.pressure(rho);  // eq. (5)
     fluid_[s].pf = model::pressure_factor(P_[s], rho);
+    acc_[s] = Accumulator{};  // what the force pass sums into
   }
   const bool summed = in.pair.wall_pressure == model::WallPressure::summed;
   if (summed) solid_density(in);
@@ -505,7 +524,7 @@ void OptimizedBackend::compute(const ForceInput& in, ForceOutput& out) {
   for (std::size_t s = 0; s < nf; ++s) {
     const std::size_t k = fi[s];
     const Accumulator& a = acc_[s];
-    out.rho[k] = a.rho;
+    out.rho[k] = rho_[s];
     out.P[k] = P_[s];
     out.a[k] = Vec3(a.ax, a.ay, a.az) + g;
     out.virial[k] = Vec3(a.vxx, a.vyy, a.vzz);
