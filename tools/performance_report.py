@@ -22,6 +22,18 @@ import matplotlib.pyplot as plt  # noqa: E402
 PVC = "pressure+viscosity+cohesion"
 
 
+
+def peer_rates(peers):
+    """Unique pairs/s per core of each row of the peers' table, keyed by (name, parallel mode)."""
+    rates = {}
+    for line in peers.splitlines():
+        m = re.match(r"^(\S.*?)\s+(serial|omp x2|mpi x2|omp)\s+(\d+)\s+([\d.]+)\s+([\d.]+)\s+\[.*?\]\s+\S+\s+([\d.]+)([kMG])", line)
+        if m:
+            scale = {"k": 1e3, "M": 1e6, "G": 1e9}[m.group(7)]
+            cores = 1 if m.group(2) == "serial" else 2
+            rates[(m.group(1).strip(), m.group(2))] = float(m.group(6)) * scale / cores
+    return rates
+
 def load(path):
     rows = []
     with open(path) as f:
@@ -154,7 +166,7 @@ def main():
     for series, mark, name in ((opt1, "s-", "1 thread"), (opt2, "^-", "2 threads")):
         ax.semilogx([r["N"] for r in series], [r["pairs_per_s_per_core"] / 1e6 for r in series], mark,
                     label="optimised, " + name)
-    ax.axhline(90, color="red", lw=0.8, ls="--", label="target: 90 M (LAMMPS lj/cut/opt here)")
+    ax.axhline(120, color="red", lw=0.8, ls="--", label="target: 120 M (issue 15)")
     ax.axhline(8, color="grey", lw=0.8, ls=":", label="PySPH pf, serial (peers README): ~8 M")
     ax.set_xlabel("fluid particles N")
     ax.set_ylabel("unique pairs per second per core [M]")
@@ -214,20 +226,39 @@ def main():
     agree_lines = [l.strip() for l in agreement.splitlines()
                    if "worst" in l or "step " in l or "lists built" in l or "reference vs" in l]
 
-    # ---------- summary ----------
+    # ---------- summary (the targets of issue 15) ----------
     def status(ok):
         return "reached" if ok else "not reached"
 
     summary = []
     if d1 and d2:
-        summary.append(["≥ 90 M unique pairs/s per core at N ≈ 1e5 (pressure + viscosity + cohesion)",
+        summary.append(["≥ 120 M unique pairs/s per core serial at N ≈ 1e5 (pressure + viscosity + cohesion)",
                         "%s serial, %s per core on 2 threads" % (mpairs(d1), mpairs(d2)),
-                        status(d1["pairs_per_s_per_core"] >= 90e6)])
+                        status(d1["pairs_per_s_per_core"] >= 120e6)])
+    if peers:
+        rates_ = peer_rates(peers)
+        lmp_ = rates_.get(("lammps lj/cut/opt", "serial"))
+        ours_ = [v for k, v in rates_.items() if k[0].startswith("pfsph") and k[1] == "serial"]
+        if lmp_ and ours_:
+            summary.append(["≥ 1.3 × LAMMPS lj/cut/opt per core, serial, in the same run",
+                            "%.2f × (pfsph %.1f M at N ≈ 1e5, LAMMPS %.1f M at N ≈ 1e4, whole loop)"
+                            % (ours_[0] / lmp_, ours_[0] / 1e6, lmp_ / 1e6), status(ours_[0] / lmp_ >= 1.3)])
+    if d1:
+        summary.append(["density pass ≤ 0.4 × force pass (serial, N ≈ 1e5)",
+                        "%.2f (%s against %s ms)" % (d1["t_density_s"] / d1["t_force_s"], ms(d1["t_density_s"]),
+                                                   ms(d1["t_force_s"])),
+                        status(d1["t_density_s"] <= 0.4 * d1["t_force_s"])])
+    if d1 and noise_on:
+        summary.append(["a step with noise (kT > 0, Gaussian) ≤ 1.3 × the step without (serial, N ≈ 1e5)",
+                        "%.2f × (uniform variates: %s)" % (noise_on["t_step_med_s"] / d1["t_step_med_s"],
+                                                           "%.2f ×" % (noise_uniform["t_step_med_s"] / d1["t_step_med_s"])
+                                                           if noise_uniform else "not measured"),
+                        status(noise_on["t_step_med_s"] <= 1.3 * d1["t_step_med_s"])])
     big_eff = {n: e for n, e in effs.items() if n >= 9e4}
     if big_eff:
-        summary.append(["≥ 85 % parallel efficiency on 2 threads at N ≥ 1e5",
+        summary.append(["≥ 90 % parallel efficiency on 2 threads at N ≥ 1e5",
                         ", ".join("%.0f %% at N = %d" % (100 * e, n) for n, e in sorted(big_eff.items())),
-                        status(min(big_eff.values()) >= 0.85)])
+                        status(min(big_eff.values()) >= 0.90)])
     if big:
         summary.append(["≤ 1 KiB per particle at N = 1e6", "%.0f B (peak resident set / particle, N = %d)"
                         % (big["rss_bytes_per_particle"], big["N"]), status(big["rss_bytes_per_particle"] <= 1024)])
@@ -373,16 +404,24 @@ def main():
         w("  neighbourhood afresh from L3 or memory, while at small N everything stays in L2. Grouping")
         w("  pairs of adjacent columns into blocks coloured as a whole (still independent of the thread")
         w("  count) was tried and not kept: it changed nothing beyond the run-to-run noise, which")
-        w("  weakens that explanation; prefetching the records of the next list block is the next thing")
-        w("  to try.")
+        w("  weakens that explanation. Prefetching the next block's 8 records (issue 15) gained about")
+        w("  10 % in both passes (A/B runs, docs/architecture.md).")
     w("- The gathers. Neighbours j are scattered through memory, so every block of 8 list entries loads")
     w("  8 records; element-wise gathers (what the compiler emits for a field of a struct) cost 8 loads")
     w("  and 8 inserts per field. Loading whole 64-byte records and transposing them with 24 shuffles")
-    w("  (optimized/gather.hpp) takes a third of those instructions; the density pass needs 3 of the 8")
-    w("  fields (17 shuffles) and gains less.")
-    w("- Newton's third law is applied by a serial loop over the list (the −f_ij to each j): it keeps")
-    w("  the sums in a fixed order (bit-identical results for any thread count, no atomics) but costs")
-    w("  3 loads, 3 adds and 3 stores per entry that the vector units do not share.")
+    w("  (optimized/gather.hpp) takes a third of those instructions; the density pass gathers from a")
+    w("  compact 32-byte copy of the positions (7 shuffles a block) and sums ρ into a dense array.")
+    w("- Newton's third law (the −f_ij to each j): without diagnostics, one 256-bit update a neighbour,")
+    w("  block by block (a block's indices are distinct, so each sum keeps its order); with diagnostics")
+    w("  (virial, energy: observed steps only) a serial loop over the list.")
+    if d1 and d1.get("list_builds_per_step", 0) > 0:
+        w("- List rebuilds: one costs %s ms here (lists column ÷ builds per step), %.1f steps' time; they"
+          % (ms(d1["t_lists_s"] / d1["list_builds_per_step"]),
+             d1["t_lists_s"] / d1["list_builds_per_step"] / d1["t_step_med_s"]))
+        w("  come every %.0f steps, so a repeat of about one second's steps holds 0 or 1 of them and the"
+          % (1.0 / d1["list_builds_per_step"]))
+        w("  median step of one configuration moves by up to that share between processes (compare the")
+        w("  default configuration's serial row here with the pfsph row beside the peers below).")
     w("- The skin and the padding: %.0f %% of the list entries are beyond h (or padding) and are evaluated"
       % (100 * (1 - 1 / d1.get("list_entries_per_pair", 1.37)) if d1 else 0))
     w("  only to be masked out; a")
@@ -434,13 +473,7 @@ def main():
         w(peers)
         w("```")
         w("")
-        rates = {}
-        for line in peers.splitlines():
-            m = re.match(r"^(\S.*?)\s+(serial|omp x2|mpi x2|omp)\s+(\d+)\s+([\d.]+)\s+([\d.]+)\s+\[.*?\]\s+\S+\s+([\d.]+)([kMG])", line)
-            if m:
-                scale = {"k": 1e3, "M": 1e6, "G": 1e9}[m.group(7)]
-                cores = 1 if m.group(2) == "serial" else 2
-                rates[(m.group(1).strip(), m.group(2))] = float(m.group(6)) * scale / cores
+        rates = peer_rates(peers)
         lmp = rates.get(("lammps lj/cut/opt", "serial"))
         lmp2 = rates.get(("lammps lj/cut/opt", "mpi x2"))
         pys = rates.get(("pysph pf/box nnps=cache", "serial"))
