@@ -99,13 +99,19 @@ inline PairCoefficients pair_coefficients(const E& eff, const PairContext& c, do
 ///   a_i = sign sqrt(4 kT mu m_i m_j F) xi / (m_i sqrt(dt)),  F = -W'(r) / (rho_i rho_j r) >= 0,
 /// xi the pair's first 3 variates of distribution D, sign = +1 on the smaller id's side. Plain
 /// scalars in and out, no branches but selects: the optimised backend runs it in vector lanes.
+/// The friction factor F = -W'(r) / (rho_i rho_j r) >= 0 of the noise's variance (both variants),
+/// with the wall mirror (rho_j := rho_i, §8) and the wall friction factor for a solid j.
+PFSPH_FORCE_INLINE double noise_friction(const PairContext& c, double r, double rho_i, double rho_j, bool j_solid) {
+  rho_j = j_solid ? rho_i : rho_j;
+  return -c.kernel.dW(r) / (rho_i * rho_j * r) * (j_solid ? c.wall_friction : 1.0);
+}
+
 template <NoiseDistribution D>
 PFSPH_FORCE_INLINE void pair_noise_consistent(const PairContext& c, double r, double rho_i, double rho_j,
                                               std::uint32_t id_i, std::uint32_t id_j, bool j_solid, double& ax,
                                               double& ay, double& az) {
-  rho_j = j_solid ? rho_i : rho_j;  // wall mirror, §8
   const double m = c.mass;
-  const double friction = -c.kernel.dW(r) / (rho_i * rho_j * r) * (j_solid ? c.wall_friction : 1.0);  // >= 0
+  const double friction = noise_friction(c, r, rho_i, rho_j, j_solid);
   const double sign = id_i < id_j ? 1.0 : -1.0;
   const Variates4 n = c.random.variates4<D>(id_i, id_j);
   const double amp = std::sqrt(4.0 * c.kT * c.mu * m * m * friction) * c.inv_sqrt_dt;
@@ -126,9 +132,8 @@ inline Vec3 pair_noise(const PairContext& c, const Vec3& rij, double r, double r
       pair_noise_consistent<NoiseDistribution::uniform>(c, r, rho_i, rho_j, id_i, id_j, j_solid, a[0], a[1], a[2]);
     return a;
   }
-  if (j_solid) rho_j = rho_i;  // wall mirror, §8
   const double m = c.mass;
-  const double friction = -c.kernel.dW(r) / (rho_i * rho_j * r) * (j_solid ? c.wall_friction : 1.0);  // >= 0
+  const double friction = noise_friction(c, r, rho_i, rho_j, j_solid);
   // Pair orientation is not needed: e_ji = -e_ij makes the term antisymmetric (below).
   const auto n0 = c.random.variates4(id_i, id_j, 0, c.noise_distribution);
   const auto n1 = c.random.variates4(id_i, id_j, 1, c.noise_distribution);

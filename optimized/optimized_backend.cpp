@@ -306,29 +306,31 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
             if (len == 0) return;
             const std::uint32_t* L = list.entries;
             const double* Q = reinterpret_cast<const double*>(js ? S : F);
-            const std::uint32_t* ids = js ? solid_id_.data() : fluid_id_.data();  // sized count + 1 (padding)
-            const std::uint32_t id_i = fluid_id_[i];
             // Noise (eq. 15-16) for the whole list first, into nx, ny, nz. The paper's variant (9 variates
             // and a 3x3 matrix per pair) one pair at a time, the consistent one in vector lanes.
-            if (eff.noise() && ctx.noise == model::NoiseVariant::paper) {
-              for (std::size_t k = 0; k < padded; ++k) {
-                nx[k] = ny[k] = nz[k] = 0.0;
-                if (k >= len) continue;
-                const double* q = Q + 8 * static_cast<std::size_t>(L[k]);
-                const Vec3 rij(img(px - q[kX], 0), img(py - q[kY], 1), img(pz - q[kZ], 2));
-                const double r2 = rij.squaredNorm();
-                if (!(r2 < h2_)) continue;
-                const Vec3 f = model::pair_noise(ctx, rij, std::sqrt(r2), prho, q[kRho], id_i, ids[L[k]], js);
-                nx[k] = f[0];
-                ny[k] = f[1];
-                nz[k] = f[2];
+            if constexpr (eff.noise()) {
+              const std::uint32_t* ids = js ? solid_id_.data() : fluid_id_.data();  // sized count + 1 (padding)
+              const std::uint32_t id_i = fluid_id_[i];
+              if (ctx.noise == model::NoiseVariant::paper) {
+                for (std::size_t k = 0; k < padded; ++k) {
+                  nx[k] = ny[k] = nz[k] = 0.0;
+                  if (k >= len) continue;
+                  const double* q = Q + 8 * static_cast<std::size_t>(L[k]);
+                  const Vec3 rij(img(px - q[kX], 0), img(py - q[kY], 1), img(pz - q[kZ], 2));
+                  const double r2 = rij.squaredNorm();
+                  if (!(r2 < h2_)) continue;
+                  const Vec3 f = model::pair_noise(ctx, rij, std::sqrt(r2), prho, q[kRho], id_i, ids[L[k]], js);
+                  nx[k] = f[0];
+                  ny[k] = f[1];
+                  nz[k] = f[2];
+                }
+              } else if (ctx.noise_distribution == model::NoiseDistribution::gaussian) {
+                noise_list<model::NoiseDistribution::gaussian, js>(ctx, img, h2_, px, py, pz, prho, id_i, Q, L, ids,
+                                                                   padded, nx.data(), ny.data(), nz.data());
+              } else {
+                noise_list<model::NoiseDistribution::uniform, js>(ctx, img, h2_, px, py, pz, prho, id_i, Q, L, ids,
+                                                                  padded, nx.data(), ny.data(), nz.data());
               }
-            } else if (eff.noise() && ctx.noise_distribution == model::NoiseDistribution::gaussian) {
-              noise_list<model::NoiseDistribution::gaussian, js>(ctx, img, h2_, px, py, pz, prho, id_i, Q, L, ids,
-                                                                 padded, nx.data(), ny.data(), nz.data());
-            } else if (eff.noise()) {
-              noise_list<model::NoiseDistribution::uniform, js>(ctx, img, h2_, px, py, pz, prho, id_i, Q, L, ids,
-                                                                padded, nx.data(), ny.data(), nz.data());
             }
             constexpr double share = js ? 1.0 : 0.5;  // a fluid pair's energy is split between the two
             const double *nxp = nx.data(), *nyp = ny.data(), *nzp = nz.data();
