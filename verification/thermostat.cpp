@@ -18,8 +18,10 @@
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "core/drop_shape.hpp"
+#include "core/structure.hpp"
 #include "model/params.hpp"
 #include "suite/runner.hpp"
 #include "suite/scene_text.hpp"
@@ -97,53 +99,6 @@ std::string box_scene(const Protocol& p, double kT, bool paper, double dt) {
   return s.str();
 }
 
-/// MSD(lag) averaged over all origins of `frames` (unwrapped positions every `step_dt` time).
-void origin_msd(const std::vector<std::vector<Vec3>>& frames, double frame_dt, std::size_t max_lag,
-                std::vector<double>& lag, std::vector<double>& msd) {
-  lag.clear();
-  msd.clear();
-  for (std::size_t k = 1; k <= max_lag && k < frames.size(); ++k) {
-    double s = 0.0;
-    std::size_t c = 0;
-    for (std::size_t o = 0; o + k < frames.size(); ++o) {
-      const auto& a = frames[o];
-      const auto& b = frames[o + k];
-      Vec3 drift = Vec3::Zero();
-      for (std::size_t i = 0; i < a.size(); ++i) drift += b[i] - a[i];
-      drift /= static_cast<double>(a.size());
-      double q = 0.0;
-      for (std::size_t i = 0; i < a.size(); ++i) q += (b[i] - a[i] - drift).squaredNorm();
-      s += q / static_cast<double>(a.size());
-      ++c;
-    }
-    lag.push_back(static_cast<double>(k) * frame_dt);
-    msd.push_back(s / static_cast<double>(c));
-  }
-}
-
-/// D from 6 D t fitted over lags in [t_min, end].
-double fit_d(const std::vector<double>& lag, const std::vector<double>& msd, double t_min, double* r2 = nullptr) {
-  std::vector<double> x, y;
-  for (std::size_t k = 0; k < lag.size(); ++k)
-    if (lag[k] >= t_min) {
-      x.push_back(lag[k]);
-      y.push_back(msd[k]);
-    }
-  const LineFit f = fit_line(x, y);
-  if (r2) *r2 = f.r2;
-  return f.slope / 6.0;
-}
-
-double fit_exponent(const std::vector<double>& lag, const std::vector<double>& msd, double t_min) {
-  std::vector<double> x, y;
-  for (std::size_t k = 0; k < lag.size(); ++k)
-    if (lag[k] >= t_min && msd[k] > 0) {
-      x.push_back(std::log(lag[k]));
-      y.push_back(std::log(msd[k]));
-    }
-  return fit_line(x, y).slope;
-}
-
 NoiseBoxRun run_box(const Context& ctx, const Protocol& p, double kT, bool paper, double dt) {
   Run run = start_run(box_scene(p, kT, paper, dt), "noise box", ctx);
   Simulation& sim = *run.sim;
@@ -186,26 +141,28 @@ NoiseBoxRun run_box(const Context& ctx, const Protocol& p, double kT, bool paper
     std::vector<std::vector<Vec3>> sub(frames.size());
     for (std::size_t f2 = 0; f2 < frames.size(); ++f2)
       for (std::size_t i = g; i < frames[f2].size(); i += 4) sub[f2].push_back(frames[f2][i]);
-    std::vector<double> lag, msd;
-    origin_msd(sub, frame_dt, max_lag, lag, msd);
-    Ds.push_back(fit_d(lag, msd, 2.0 * tau));
-    ex.push_back(fit_exponent(lag, msd, 2.0 * tau));
+    const MsdFit fit = fit_msd(origin_msd(sub, frame_dt, max_lag), 2.0 * tau);
+    Ds.push_back(fit.D);
+    ex.push_back(fit.exponent);
   }
   std::vector<double> Dh, eh;
   for (int k = 0; k < 2; ++k) {
     const std::size_t n2 = frames.size() / 2;
     std::vector<std::vector<Vec3>> seg(frames.begin() + k * n2, frames.begin() + (k + 1) * n2);
-    std::vector<double> lag, msd;
-    origin_msd(seg, frame_dt, n2 / 2, lag, msd);
-    Dh.push_back(fit_d(lag, msd, 2.0 * tau));
-    eh.push_back(fit_exponent(lag, msd, 2.0 * tau));
+    const MsdFit fit = fit_msd(origin_msd(seg, frame_dt, n2 / 2), 2.0 * tau);
+    Dh.push_back(fit.D);
+    eh.push_back(fit.exponent);
   }
-  origin_msd(frames, frame_dt, max_lag, b.lag, b.msd);
+  MsdSeries series = origin_msd(frames, frame_dt, max_lag);
+  const MsdFit fit = fit_msd(series, 2.0 * tau);
+  b.lag = std::move(series.lag);
+  b.msd = std::move(series.msd);
   auto& d = b.diffusion;
   d.kT = kT;
-  d.D = fit_d(b.lag, b.msd, 2.0 * tau, &d.r2);
+  d.D = fit.D;
+  d.r2 = fit.r2;
   d.D_err = std::hypot(block_mean(Ds, 4).error, 0.5 * std::abs(Dh[0] - Dh[1]));
-  d.exponent = fit_exponent(b.lag, b.msd, 2.0 * tau);
+  d.exponent = fit.exponent;
   d.exponent_err = std::hypot(block_mean(ex, 4).error, 0.5 * std::abs(eh[0] - eh[1]));
   b.tau_int = autocorrelation_time(b.ratio) * static_cast<double>(every) * dt;
   ctx.say("  noise box kT* = " + fmt(kT) + (paper ? " (paper)" : " (consistent)") + " dt = " + fmt(dt) +
