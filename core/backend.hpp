@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/particles.hpp"
+#include "model/body_force.hpp"
 #include "model/box.hpp"
 #include "model/effects.hpp"
 #include "model/eos.hpp"
@@ -29,7 +30,7 @@ struct ForceInput {
   const model::Eos& eos;
   const model::PairContext& pair;
   model::EffectSet effects;
-  Vec3 gravity = Vec3::Zero();  ///< added to fluid accelerations when effects has gravity
+  model::BodyForce body = {};  ///< body forces (gravity, kolmogorov) added to fluid accelerations, model/body_force.hpp
   /// Whether virial and epot are wanted. They are diagnostics (observables), not dynamics: a
   /// backend may skip them when false (the time loop asks for them only when it is observed).
   bool diagnostics = true;

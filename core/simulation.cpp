@@ -28,6 +28,8 @@ Simulation::Simulation(RunConfig cfg, ParticleSet particles, std::unique_ptr<Bac
   cfg_.box.validate(cfg_.params.h);
   if (const auto need = model::effect_needs_problem(cfg_.effects, cfg_.params.mu); !need.why.empty())
     throw std::invalid_argument("effects: " + need.why);
+  if (const std::string why = model::kolmogorov_box_problem(cfg_.effects, cfg_.box); !why.empty())
+    throw std::invalid_argument("effects: " + why);
   state_.particles = std::move(particles);
   state_.particles.resize_fields();
   state_.dt = cfg_.integrator.dt;
@@ -49,6 +51,10 @@ double Simulation::kT() const {
   return scheduled_value(cfg_.schedules, ScheduledParam::kT, cfg_.params.kT, state_.step, state_.time);
 }
 Vec3 Simulation::gravity() const { return model::gravity_vector(g(), alpha_deg()); }
+model::BodyForce Simulation::body_force() const {
+  const auto& b = cfg_.box;
+  return model::BodyForce(gravity(), cfg_.params.kolmogorov_amplitude, b.lo.z(), b.hi.z() - b.lo.z());
+}
 
 model::PairContext Simulation::pair_context(std::uint64_t step, double dt) const {
   model::PairContext c(cfg_.params, kernel_);
@@ -62,7 +68,7 @@ model::PairContext Simulation::pair_context(std::uint64_t step, double dt) const
 void Simulation::compute_forces(std::uint64_t step, double dt, const std::vector<Vec3>& v) {
   auto& p = state_.particles;
   const model::PairContext ctx = pair_context(step, dt);
-  ForceInput in{p.id, p.kind, p.x, v, cfg_.box, eos_, ctx, cfg_.effects, gravity()};
+  ForceInput in{p.id, p.kind, p.x, v, cfg_.box, eos_, ctx, cfg_.effects, body_force()};
   in.diagnostics = false;
   try {
     backend_->compute(in, forces_);
@@ -84,7 +90,7 @@ void Simulation::ensure_diagnostics() const {
   // After a restart the predicted velocities of the last pass are not stored: the velocities stand
   // in for them (this changes only the viscous part of the virial, and only until the next step).
   const std::vector<Vec3>& v = v_pred_.size() == p.size() ? v_pred_ : p.v;
-  const ForceInput in{p.id, p.kind, p.x, v, cfg_.box, eos_, ctx, cfg_.effects, gravity()};
+  const ForceInput in{p.id, p.kind, p.x, v, cfg_.box, eos_, ctx, cfg_.effects, body_force()};
   ForceOutput full;
   backend_->compute(in, full);
   forces_.virial = std::move(full.virial);

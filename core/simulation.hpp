@@ -108,6 +108,7 @@ class Simulation {
   double s_sf() const;
   double kT() const;
   Vec3 gravity() const;
+  model::BodyForce body_force() const;  ///< gravity() and the Kolmogorov forcing (model/body_force.hpp)
   double sound_speed() const { return sound_speed_; }
   DtBounds dt_bounds() const;
   Observables observe() const;

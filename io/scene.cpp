@@ -1,6 +1,7 @@
 #include "io/scene.hpp"
 
 #include "io/scene_table.hpp"
+#include "model/body_force.hpp"
 
 #include <toml.hpp>
 
@@ -245,6 +246,10 @@ void finish_section(const std::string& name, const Table& t, Scene& s, const Val
     if (const auto need = pfsph::model::effect_needs_problem(rc.effects, P.mu); !need.why.empty())
       t.error(need.missing_effect ? "effects" : "viscosity", need.why);
     if (rc.effects.viscosity() && P.mu == 0.0) s.warnings.push_back("viscosity is enabled with viscosity = 0");
+    if (const std::string why = pfsph::model::kolmogorov_box_problem(rc.effects, rc.box); !why.empty())
+      t.error("effects", why);
+    if (t.has("kolmogorov_amplitude") && !rc.effects.kolmogorov())
+      s.warnings.push_back("kolmogorov_amplitude is set but the effect 'kolmogorov' is not enabled: it has no effect");
   } else if (name == "eos") {
     if (P.eos.kind == pfsph::model::EosKind::linear)
       for (const char* k : {"kT", "a", "b", "rho_s"})

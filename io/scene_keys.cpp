@@ -493,6 +493,10 @@ const std::vector<KeyRow>& key_rows() {
           [](const double& a, const Scene&) {
             return a < -180.0 || a > 180.0 ? "must lie in [-180, 180] degrees" : "";
           }),
+      bound<double>({"physics", "kolmogorov_amplitude", "h/t^2", "model.md §10a",
+                     "Amplitude A of the Kolmogorov forcing a_x = A sin(2 pi (z - lo_z)/L_z) (effect kolmogorov)."},
+                    ModelParams{}.kolmogorov_amplitude, PFSPH_AT(run.params.kolmogorov_amplitude),
+                    [](const double&, const Scene&) { return std::string(); }),
       bound<double>({"physics", "kT", "m h^2/t^2", "model.md §7", "Thermal energy kT* of the noise (eq. 16)."},
                     model::PairParams{}.kT, PFSPH_AT(run.params.kT), at_least(0.0)),
       choice<model::NoiseVariant>({"physics", "noise", "-", "model.md §7",

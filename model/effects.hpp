@@ -5,7 +5,7 @@
 //
 // PFSPH_EFFECTS is the one declaration of every effect. Each row gives
 //   name        the enum value and the name scenes use (physics.effects),
-//   pair_term   computed per pair (true) or per particle (gravity),
+//   pair_term   computed per pair (true) or per particle (gravity, kolmogorov: model/body_force.hpp),
 //   on_ff/on_fs whether the term acts on fluid-fluid / fluid-solid pairs,
 //   needs       the effects it needs enabled beside it (a mask of Effect values, or 0),
 //   needs_mu    whether it needs a viscosity mu > 0,
@@ -28,6 +28,8 @@
   X(cohesion,  true,  true,  false, 0u, false, "", "fluid-fluid interaction force, eq. (3) with s_ff") \
   X(adhesion,  true,  false, true,  0u, false, "", "fluid-solid interaction force, eq. (3) with s_sf") \
   X(gravity,   false, false, false, 0u, false, "", "body force g") \
+  X(kolmogorov, false, false, false, 0u, false, "", \
+    "Kolmogorov body force a_x = A sin(2 pi z / L_z), a wall-free viscometer (model.md §10a)") \
   X(noise,     true,  true,  true,  bit(Effect::viscosity), true, \
     "the random force balances the viscous friction, model.md §7", "thermal fluctuations, eq. (15)-(16)") \
   /* end of the table */

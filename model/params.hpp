@@ -23,8 +23,9 @@ struct ModelParams : PairParams {
   KernelConstant kernel_constant = KernelConstant::exact;
   EosParams eos;  ///< eos.rho0 is resolved by resolve_rho0() unless rho0_explicit
   bool rho0_explicit = false;
-  double g = 0.0;          ///< gravity magnitude, h/time^2
-  double alpha_deg = 0.0;  ///< plate inclination against the horizontal, degrees (§8)
+  double g = 0.0;                     ///< gravity magnitude, h/time^2
+  double alpha_deg = 0.0;             ///< plate inclination against the horizontal, degrees (§8)
+  double kolmogorov_amplitude = 0.0;  ///< A of the Kolmogorov forcing, h/time^2 (model/body_force.hpp)
 };
 
 /// g = |g| (sin a, 0, -cos a): the plate stays in the x-y plane and gravity turns (+x is downhill).

@@ -521,14 +521,13 @@ void OptimizedBackend::compute(const ForceInput& in, ForceOutput& out) {
   out.pairs = pairs_;
   out.solid_pairs = solid_pairs_;
   out.has_diagnostics = in.diagnostics;
-  const Vec3 g = in.effects.gravity() ? in.gravity : Vec3::Zero();
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (std::size_t s = 0; s < nf; ++s) {
     const std::size_t k = fi[s];
     const Accumulator& a = acc_[s];
     out.rho[k] = rho_[s];
     out.P[k] = P_[s];
-    out.a[k] = Vec3(a.ax, a.ay, a.az) + g;
+    out.a[k] = Vec3(a.ax, a.ay, a.az) + model::body_acceleration(in.effects, in.body, in.x[k]);
     out.virial[k] = Vec3(a.vxx, a.vyy, a.vzz);
     out.epot[k] = a.epot;
   }

@@ -60,7 +60,7 @@ void ReferenceBackend::compute(const ForceInput& in, ForceOutput& out) {
       ++out.pairs;
       out.solid_pairs += j_solid;
     }
-    if (in.effects.gravity()) acc += in.gravity;
+    acc += model::body_acceleration(in.effects, in.body, in.x[i]);
     out.a[i] = acc;
     out.virial[i] = vir;
     out.epot[i] = epot;

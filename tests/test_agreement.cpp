@@ -175,7 +175,9 @@ struct SmallState {
     p.resize_fields();
     ctx = Simulation(cfg, p, std::make_unique<ReferenceBackend>()).pair_context(0, 0.01);
   }
-  ForceInput input() const { return ForceInput{p.id, p.kind, p.x, p.v, cfg.box, eos, ctx, cfg.effects, Vec3::Zero()}; }
+  ForceInput input() const {
+    return ForceInput{p.id, p.kind, p.x, p.v, cfg.box, eos, ctx, cfg.effects, model::BodyForce{}};
+  }
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -269,6 +271,9 @@ Magnitude magnitudes(const ForceInput& in, const ForceOutput& ref) {
       g.vir[i] += r * m * t;
       g.epot[i] += std::abs(model::pair_potential(in.effects, c, r, js));
     }
+    // the body forces are terms of a too (the backends may round g_x + A sin(k z) differently: FMA)
+    if (in.effects.gravity()) g.a[i] += in.body.gravity.norm();
+    if (in.effects.kolmogorov()) g.a[i] += std::abs(in.body.kolmogorov);
   }
   return g;
 }
@@ -285,7 +290,9 @@ Compared compare_state(const Case& cs, model::EffectSet eff, OptimizedBackend& o
   model::EosParams ep = cs.cfg.params.eos;
   if (!cs.cfg.params.rho0_explicit) ep.rho0 = model::default_rho0(cs.cfg.params, eff);
   const model::Eos eos(ep);
-  const Vec3 g(1e-3, -2e-3, -3e-3);
+  // both body forces non-zero (gravity, and a Kolmogorov forcing of wavelength L_z: z varies over the state)
+  const auto& box = cs.cfg.box;
+  const model::BodyForce g(Vec3(1e-3, -2e-3, -3e-3), 2e-3, box.lo.z(), box.hi.z() - box.lo.z());
   const ForceInput in{cs.p.id, cs.p.kind, cs.p.x, cs.p.v, cs.cfg.box, eos, ctx, eff, g};
   ReferenceBackend ref;
   ForceOutput ro, oo;
@@ -464,9 +471,10 @@ BOOST_AUTO_TEST_CASE(every_effect_combination_matches_the_reference) {
       const Compared c = compare_state(cs, eff, opt);
       BOOST_TEST(c.pairs_equal, cs.name << ", " << eff.to_string() << ": pair counts differ");
       // stated independently of the effect table's pair-term column: every effect is a pair term but
-      // gravity, the body force added per particle (a new per-particle effect is named here too)
-      BOOST_TEST(opt.last_dispatched_mask() == eff.without(model::Effect::gravity).mask,
-                 "dispatched loop for " << eff.to_string());
+      // gravity and kolmogorov, the body forces added per particle (a new per-particle effect is named here too)
+      BOOST_TEST(
+          opt.last_dispatched_mask() == eff.without(model::Effect::gravity).without(model::Effect::kolmogorov).mask,
+          "dispatched loop for " << eff.to_string());
       worst.worst_a = std::max(worst.worst_a, c.worst_a);
       worst.worst_rho = std::max(worst.worst_rho, c.worst_rho);
     }
@@ -484,18 +492,20 @@ BOOST_AUTO_TEST_CASE(a_disabled_effect_contributes_exactly_nothing) {
   const model::EffectSet all(model::all_effects_mask);
   struct Zero {
     model::Effect e;
-    std::function<void(model::PairContext&, Vec3&)> zero;
+    std::function<void(model::PairContext&, model::BodyForce&)> zero;
   };
-  const std::vector<Zero> zs = {{model::Effect::gravity, [](model::PairContext&, Vec3& g) { g.setZero(); }},
-                                {model::Effect::cohesion, [](model::PairContext& c, Vec3&) { c.s_ff = 0.0; }},
-                                {model::Effect::adhesion, [](model::PairContext& c, Vec3&) { c.s_sf = 0.0; }},
-                                {model::Effect::noise, [](model::PairContext& c, Vec3&) { c.kT = 0.0; }}};
+  using BF = model::BodyForce;
+  const std::vector<Zero> zs = {{model::Effect::gravity, [](model::PairContext&, BF& b) { b.gravity.setZero(); }},
+                                {model::Effect::kolmogorov, [](model::PairContext&, BF& b) { b.kolmogorov = 0.0; }},
+                                {model::Effect::cohesion, [](model::PairContext& c, BF&) { c.s_ff = 0.0; }},
+                                {model::Effect::adhesion, [](model::PairContext& c, BF&) { c.s_sf = 0.0; }},
+                                {model::Effect::noise, [](model::PairContext& c, BF&) { c.kT = 0.0; }}};
   Simulation sim(cs.cfg, cs.p, std::make_unique<ReferenceBackend>());
   const model::Eos eos(cs.cfg.params.eos);
   for (const auto& z : zs) {
     model::PairContext ctx = sim.pair_context(3, 0.01);
     ctx.kT = 1e-4;
-    Vec3 g(0.0, 0.0, -1e-3);
+    BF g(Vec3(0.0, 0.0, -1e-3), 2e-3, cs.cfg.box.lo.z(), cs.cfg.box.hi.z() - cs.cfg.box.lo.z());
     z.zero(ctx, g);
     const model::EffectSet off = all.without(z.e);
     OptimizedBackend b(2);

@@ -4,6 +4,7 @@
 #define BOOST_TEST_MODULE pair
 #include <boost/test/unit_test.hpp>
 
+#include "model/body_force.hpp"
 #include "model/pair.hpp"
 #include "reference/reference_backend.hpp"
 #include "tests/helpers.hpp"
@@ -69,6 +70,38 @@ BOOST_AUTO_TEST_CASE(disabled_effects_contribute_exactly_zero) {
   // adhesion acts on fluid-solid pairs only, cohesion on fluid-fluid only
   BOOST_TEST(pair_acceleration(EffectSet{}.with(Effect::adhesion), c, rij, rij.norm(), si, sj, false).isZero(0.0));
   BOOST_TEST(pair_acceleration(EffectSet{}.with(Effect::cohesion), c, rij, rij.norm(), si, sj, true).isZero(0.0));
+}
+
+BOOST_AUTO_TEST_CASE(body_forces_match_their_equations) {
+  // model/body_force.hpp: a = g (gravity) + A sin(2 pi (z - lo_z)/L_z) e_x (kolmogorov), per particle
+  const double A = 3e-3, lo = -1.5, L = 8.0;
+  const BodyForce b(Vec3(1e-3, 0.0, -2e-3), A, lo, L);
+  const EffectSet g = EffectSet{}.with(Effect::gravity), k = EffectSet{}.with(Effect::kolmogorov);
+  const Vec3 x(0.7, 0.2, lo + 0.25 * L);  // a quarter wavelength: the crest
+  BOOST_TEST(body_acceleration(EffectSet{}, b, x).isZero(0.0));
+  BOOST_TEST((body_acceleration(g, b, x) == b.gravity));
+  BOOST_TEST(body_acceleration(k, b, x).x() == A, boost::test_tools::tolerance(1e-15));
+  BOOST_TEST(body_acceleration(k, b, x).tail<2>().isZero(0.0));  // drives x only
+  BOOST_TEST(std::abs(body_acceleration(k, b, Vec3(0.7, 0.2, lo)).x()) < 1e-18);
+  BOOST_TEST(body_acceleration(k, b, Vec3(0, 0, lo + 0.75 * L)).x() == -A, boost::test_tools::tolerance(1e-15));
+  // periodic in z with the box length, independent of x and y
+  for (double z : {-1.2, 0.3, 2.9, 5.1})
+    BOOST_TEST(body_acceleration(k, b, Vec3(0, 0, z)).x() == body_acceleration(k, b, Vec3(3, -2, z + L)).x(),
+               boost::test_tools::tolerance(1e-14));
+  BOOST_TEST((body_acceleration(g.with(Effect::kolmogorov), b, x) - b.gravity - Vec3(A, 0, 0)).norm() < 1e-18);
+  // Stokes: mu u'' + rho A sin(kz) = 0  =>  U = rho A / (mu k^2)
+  const double k2 = std::pow(2.0 * std::numbers::pi / L, 2);
+  BOOST_TEST(kolmogorov_amplitude_newtonian(A, 39.2, L, 0.1) == 39.2 * A / (0.1 * k2),
+             boost::test_tools::tolerance(1e-14));
+  // neither body force is a pair term
+  const PairContext c = context();
+  const Vec3 rij(0.3, -0.2, 0.1);
+  const PairSide si{Vec3(0.1, 0, 0), 38.0, 0.5, 1}, sj{Vec3(0, 0.2, 0), 39.0, 0.7, 2};
+  BOOST_TEST(pair_acceleration(k, c, rij, rij.norm(), si, sj, false).isZero(0.0));
+  BOOST_TEST(kolmogorov_box_problem(k, Box{Vec3::Zero(), Vec3::Constant(4.0), {true, true, false}})
+                 .find("needs periodic x and z") != std::string::npos);
+  BOOST_TEST(kolmogorov_box_problem(k, Box{Vec3::Zero(), Vec3::Constant(4.0), {true, false, true}}).empty());
+  BOOST_TEST(kolmogorov_box_problem(g, Box{Vec3::Zero(), Vec3::Constant(4.0), {false, false, false}}).empty());
 }
 
 BOOST_AUTO_TEST_CASE(terms_match_their_equations) {

@@ -137,6 +137,9 @@ BOOST_AUTO_TEST_CASE(every_class_of_scene_error_is_named) {
       {"unknown schedule parameter",
        kBase + "\n[[schedule]]\nparameter = \"mu\"\nend = 10\nto = 1\n",
        {"schedule.0.parameter", "unknown scheduled parameter 'mu'"}},
+      {"kolmogorov on a box open in z (its wavelength is L_z)",
+       edit("\"adhesion\"]", "\"adhesion\", \"kolmogorov\"]\nkolmogorov_amplitude = 1e-4"),
+       {"physics.effects", "'kolmogorov' needs periodic x and z"}},
       {"csv missing",
        kBase + "\n[[particles]]\ntype = \"csv\"\nfile = \"/nonexistent/p.csv\"\n",
        {"/nonexistent/p.csv", "cannot open"}},
@@ -195,6 +198,13 @@ BOOST_AUTO_TEST_CASE(generators_follow_model_md) {
   BOOST_TEST(std::abs(s.run.walls[0].z_hi - ztop) < 1e-9);
   // the plate tiles the periodic x-y box: 10 x 10 cells x 2 sites per layer x 5 layers
   BOOST_TEST(p.count(Kind::solid) == 10u * 10u * 2u * 5u);
+}
+
+BOOST_AUTO_TEST_CASE(kolmogorov_amplitude_without_its_effect_is_a_warning) {
+  Scene s = parse_scene(edit("s_sf = 0.05", "s_sf = 0.05\nkolmogorov_amplitude = 1e-4"), "k.toml");
+  BOOST_TEST(s.warnings.size() == 1u);
+  BOOST_TEST(s.warnings[0].find("kolmogorov_amplitude is set but the effect 'kolmogorov' is not enabled") !=
+             std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(seam_warning_on_incommensurate_periodic_lattice) {
