@@ -124,7 +124,8 @@ target_link_libraries(pfsph_suite PUBLIC pfsph_runs nlohmann_json::nlohmann_json
 
 # verification/: `pfsph verify`, the calibration and analytic targets of the paper (docs/reports/verification.md).
 add_library(pfsph_verification STATIC verification/suite.cpp verification/young_laplace.cpp verification/contact_angle.cpp
-            verification/thermostat.cpp verification/critical_angle.cpp verification/backend_agreement.cpp)
+            verification/thermostat.cpp verification/critical_angle.cpp verification/backend_agreement.cpp
+            verification/fluid_state.cpp)
 target_link_libraries(pfsph_verification PUBLIC pfsph_suite PRIVATE pfsph_warnings)
 
 # manufactured/: `pfsph manufactured`, exact answers by construction (docs/reports/manufactured.md); it runs

@@ -493,7 +493,7 @@ const std::vector<KeyRow>& key_rows() {
           [](const double& a, const Scene&) {
             return a < -180.0 || a > 180.0 ? "must lie in [-180, 180] degrees" : "";
           }),
-      bound<double>({"physics", "kolmogorov_amplitude", "h/t^2", "model.md §10a",
+      bound<double>({"physics", "kolmogorov_amplitude", "h/t^2", "docs/model.md §5a",
                      "Amplitude A of the Kolmogorov forcing a_x = A sin(2 pi (z - lo_z)/L_z) (effect kolmogorov)."},
                     ModelParams{}.kolmogorov_amplitude, PFSPH_AT(run.params.kolmogorov_amplitude),
                     [](const double&, const Scene&) { return std::string(); }),

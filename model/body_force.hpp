@@ -2,7 +2,7 @@
 // the pair sums. Both backends call body_acceleration(); it is the one definition.
 //
 //   gravity     a = g = |g| (sin alpha, 0, -cos alpha)                     [h/t^2], model.md §8
-//   kolmogorov  a_x = A sin(2 pi (z - lo_z) / L_z)                         [h/t^2], model.md §10a
+//   kolmogorov  a_x = A sin(2 pi (z - lo_z) / L_z)                         [h/t^2], docs/model.md §5a
 //
 // The Kolmogorov forcing drives a fully periodic box into the steady shear flow
 // u_x(z) = U sin(2 pi (z - lo_z)/L_z), U = A rho L_z^2 / (4 pi^2 mu) for a Newtonian liquid of

@@ -29,7 +29,7 @@
   X(adhesion,  true,  false, true,  0u, false, "", "fluid-solid interaction force, eq. (3) with s_sf") \
   X(gravity,   false, false, false, 0u, false, "", "body force g") \
   X(kolmogorov, false, false, false, 0u, false, "", \
-    "Kolmogorov body force a_x = A sin(2 pi z / L_z), a wall-free viscometer (model.md §10a)") \
+    "Kolmogorov body force a_x = A sin(2 pi z / L_z), a wall-free viscometer (docs/model.md §5a)") \
   X(noise,     true,  true,  true,  bit(Effect::viscosity), true, \
     "the random force balances the viscous friction, model.md §7", "thermal fluctuations, eq. (15)-(16)") \
   /* end of the table */

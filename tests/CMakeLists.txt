@@ -55,7 +55,7 @@ endforeach()
 pfsph_test(test_verification LABEL unit SOURCES test_verification.cpp)
 target_link_libraries(test_verification PRIVATE pfsph_verification)
 # thermostat and diffusion share their runs, so they run in one process
-foreach(c young-laplace contact-angle "thermostat diffusion" critical-angle backend-agreement)
+foreach(c young-laplace contact-angle "thermostat diffusion" critical-angle backend-agreement fluid-state)
   separate_arguments(names UNIX_COMMAND "${c}")
   string(REPLACE " " "_" tname "${c}")
   add_test(NAME verify_${tname} COMMAND pfsph verify --quick --output ${CMAKE_BINARY_DIR}/verification-quick ${names})

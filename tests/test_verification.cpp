@@ -291,6 +291,24 @@ BOOST_AUTO_TEST_CASE(diffusion_checker) {
   BOOST_TEST(!all_pass(evaluate_diffusion(caged)));  // sub-diffusive and not through the origin
 }
 
+BOOST_AUTO_TEST_CASE(phase_classifier_and_cage_checker) {
+  // the two signs: Q6 (order) and the MSD exponent (flow), the exponent counted with 2 errors
+  BOOST_TEST(std::string(to_string(classify_phase(0.02, 1.0, 0.02))) == "liquid");
+  BOOST_TEST(std::string(to_string(classify_phase(0.50, 0.02, 0.01))) == "crystal");
+  BOOST_TEST(std::string(to_string(classify_phase(0.05, 0.10, 0.01))) == "glass");
+  BOOST_TEST(std::string(to_string(classify_phase(0.50, 1.00, 0.01))) ==
+             "mixed");  // ordered yet flowing: the signs disagree
+  BOOST_TEST(std::string(to_string(classify_phase(0.02, 0.65, 0.01))) == "mixed");  // between caged and flowing
+  BOOST_TEST(std::string(to_string(classify_phase(0.02, 0.85, 0.05))) == "mixed");  // flows only within its error
+  BOOST_TEST(std::string(to_string(classify_phase(0.02, 0.45, 0.05))) == "mixed");  // caged only within its error
+  BOOST_TEST(std::string(to_string(Phase::glass)) == "glass");
+  // plateau proportional to T* passes; a plateau that does not scale (a fixed cage, or growth) fails
+  const std::vector<double> T = {1e-6, 2e-6, 3e-6, 4e-6};
+  BOOST_TEST(all_pass(evaluate_cage_plateau(T, {1e-4, 2.01e-4, 2.98e-4, 4e-4}, {2e-6, 2e-6, 3e-6, 4e-6})));
+  BOOST_TEST(!all_pass(evaluate_cage_plateau(T, {1e-4, 1.5e-4, 1.8e-4, 2e-4}, {2e-6, 2e-6, 3e-6, 4e-6})));
+  BOOST_TEST(evaluate_cage_plateau({1e-6}, {1e-4}, {1e-6}).empty());
+}
+
 BOOST_AUTO_TEST_CASE(contact_angle_checker) {
   std::vector<AnglePoint> good{{0.3, 2, 120, 0.5, 119, 2, 0.1, 0.3},
                                {0.6, 2, 90, 0.5, 91, 2, 0.1, 0.3},

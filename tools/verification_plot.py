@@ -142,8 +142,43 @@ def backend_agreement(folder, ax):
     ax[1].set_title("free drop R = 2 h")
 
 
+def fluid_state(folder, ax):
+    m = table(folder, "fluid-state-map.csv")
+    colours = {0: "tab:blue", 1: "tab:orange", 2: "tab:red", 3: "tab:gray"}
+    names = {0: "liquid", 1: "glass", 2: "crystal", 3: "mixed"}
+    rows = sorted({(m["s_ff"][i], m["mu"][i], m["quenched"][i]) for i in range(len(m["kT"]))},
+                  key=lambda r: (-r[0], r[1], r[2]))
+    tiny = 3e-7  # where T* = 0 is drawn on the log axis
+    seen = set()
+    for y, row in enumerate(rows):
+        for i in range(len(m["kT"])):
+            if (m["s_ff"][i], m["mu"][i], m["quenched"][i]) != row:
+                continue
+            ph = int(m["phase"][i])
+            ax[0].scatter([m["kT"][i] or tiny], [y], c=colours[ph], s=60, marker="s",
+                          label=names[ph] if ph not in seen else None)
+            seen.add(ph)
+    ax[0].set_yticks(range(len(rows)))
+    ax[0].set_yticklabels(["s_ff %.2g, μ %.2g, %s" % (r[0], r[1], "quench" if r[2] else "lattice") for r in rows],
+                          fontsize=7)
+    ax[0].set_xscale("log")
+    ax[0].set_xlabel("T* (leftmost column: T* = 0)")
+    ax[0].legend(fontsize=7, loc="upper left")
+    ax[0].set_title("phase of the periodic box (Q6 and MSD exponent)")
+    d = table(folder, "fluid-state-msd.csv")
+    for key, idx in groups(d, "kT").items():
+        sel = [i for i in idx if d["s_ff"][i] == 0.18 and d["mu"][i] == 0.1 and d["quenched"][i] == 0 and d["msd"][i] > 0]
+        if sel:
+            ax[1].loglog([d["lag"][i] for i in sel], [d["msd"][i] for i in sel], label="T* = %.0e" % key)
+    ax[1].set_xlabel("lag t")
+    ax[1].set_ylabel("MSD [h²]")
+    ax[1].legend(fontsize=6)
+    ax[1].set_title("MSD, s_ff = 0.18, μ = 0.1, lattice start")
+
+
 PLOTS = {"young-laplace": young_laplace, "contact-angle": contact_angle, "thermostat": thermostat,
-         "diffusion": diffusion, "critical-angle": critical_angle, "backend-agreement": backend_agreement}
+         "diffusion": diffusion, "critical-angle": critical_angle, "backend-agreement": backend_agreement,
+         "fluid-state": fluid_state}
 
 
 if __name__ == "__main__":

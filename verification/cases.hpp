@@ -15,6 +15,7 @@ CaseResult run_thermostat(const Context& ctx);
 CaseResult run_diffusion(const Context& ctx);
 CaseResult run_critical_angle(const Context& ctx);
 CaseResult run_backend_agreement(const Context& ctx);
+CaseResult run_fluid_state(const Context& ctx);
 
 // --- measurements shared with the accuracy-cost study (studies/) ----------------------------------
 /// sigma of the zero-temperature slab (young-laplace's protocol for ctx.quick), kernel "exact" or "literature".
@@ -72,6 +73,7 @@ struct DiffusionRun {
   double kT = 0, D = 0, D_err = 0;
   double exponent = 0, exponent_err = 0;  ///< d log MSD / d log t over the fitted window
   double r2 = 0;                          ///< R^2 of the linear MSD fit
+  double q6 = 0;                          ///< global Steinhardt Q6 (12 nearest) of the last frame: order
 };
 std::vector<Check> evaluate_diffusion(const std::vector<DiffusionRun>& runs);
 
@@ -92,7 +94,28 @@ std::vector<Check> evaluate_contact_angle(const std::vector<AnglePoint>& points)
 AnglePoint contact_angle_point(const Context& ctx, double R, double ratio, double time_scale = 1.0, double kT = 0.0,
                                const std::string& distribution = "gaussian");
 
+// --- fluid state -------------------------------------------------------------------------------
+/// The state of a periodic box from two independent signs: bond order and flow.
+enum class Phase { liquid = 0, glass = 1, crystal = 2, mixed = 3 };
+const char* to_string(Phase p);
+/// Ordered: global Q6 (12 nearest neighbours) at least this. fcc gives 0.575, hcp 0.485, a thermal
+/// crystal less; an isotropic set of 6N bonds gives Q6 ~ 1/sqrt(6N) = 0.018 at N = 500, so 0.2 is
+/// ten of its standard deviations above a liquid's and well below a crystal's.
+inline constexpr double kOrderedQ6 = 0.2;
+/// Flows: the MSD exponent at long lags (past 2 friction times) at least this (1 diffusive, minus the
+/// window's residual curvature); caged: below kCagedExponent (a plateau gives 0).
+inline constexpr double kFlowExponent = 0.8;
+inline constexpr double kCagedExponent = 0.5;
+/// liquid: flows and not ordered; crystal / glass: caged, ordered / not; otherwise mixed (the signs
+/// disagree or the exponent lies between). The exponent counts with 2 standard errors.
+Phase classify_phase(double q6_global, double exponent, double exponent_err);
+/// Item 5's gate: in a cage plateau / T* is the same at every T* (each against the weighted mean).
+std::vector<Check> evaluate_cage_plateau(const std::vector<double>& kT, const std::vector<double>& plateau,
+                                         const std::vector<double>& err);
+
 // --- critical angle ------------------------------------------------------------------------------
+/// The critical-angle case's gravity (4.9x the paper's 1.64e-4; critical_angle.cpp says why).
+inline constexpr double kCriticalAngleGravity = 8e-4;
 /// The ElSherbini-Jacobi fit theta_R/theta_A = 0.01 Bo'^2 - 0.155 Bo' + 0.97 (eq. 10).
 double elsherbini_jacobi(double bo_prime);
 struct OnsetPoint {

@@ -42,8 +42,8 @@ Protocol protocol(bool quick) {
   // Bo' = rho g (2R)^2 sin(alpha) / sigma is the similarity parameter of eq. 10, so the case runs
   // g = 8e-4 (4.9x): Bo' up to 1.4-4.3 at 45 degrees over R = 2-3.5 h, the fit's range, at a cost
   // this machine allows (the paper's radii up to 5.85 h would be ~10x the particles).
-  if (quick) return {{3.0}, {0.5}, {}, 0.5, 3e-6, 45.0, 2500, 8e-4};
-  return {{2.0, 2.5, 3.0, 3.5}, {0.5, 0.7}, {2.5}, 0.5, 3e-6, 60.0, 2500, 8e-4};
+  if (quick) return {{3.0}, {0.5}, {}, 0.5, 3e-6, 45.0, 2500, kCriticalAngleGravity};
+  return {{2.0, 2.5, 3.0, 3.5}, {0.5, 0.7}, {2.5}, 0.5, 3e-6, 60.0, 2500, kCriticalAngleGravity};
 }
 
 std::string scene(double R, double ratio, double kT, const Protocol& p) {

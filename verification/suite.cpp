@@ -20,6 +20,8 @@ const Suite& verification_suite() {
           {"thermostat", "VI", "Equipartition under the SDPD thermostat", run_thermostat},
           {"diffusion", "VI", "Self-diffusion against temperature", run_diffusion},
           {"critical-angle", "IV, VI", "Critical contact angles against the ElSherbini-Jacobi fit", run_critical_angle},
+          {"fluid-state", "VI",
+           "Is the model fluid a liquid? Phase map, Kolmogorov viscometer, diffusion where it flows", run_fluid_state},
           {"backend-agreement", "-", "Reference against optimised backend on physics", run_backend_agreement},
       },
       ""};

@@ -163,6 +163,7 @@ NoiseBoxRun run_box(const Context& ctx, const Protocol& p, double kT, bool paper
   d.r2 = fit.r2;
   d.D_err = std::hypot(block_mean(Ds, 4).error, 0.5 * std::abs(Dh[0] - Dh[1]));
   d.exponent = fit.exponent;
+  d.q6 = steinhardt(sim.particles().x, sim.config().box, 6, NeighbourRule{}).global;
   d.exponent_err = std::hypot(block_mean(ex, 4).error, 0.5 * std::abs(eh[0] - eh[1]));
   b.tau_int = autocorrelation_time(b.ratio) * static_cast<double>(every) * dt;
   ctx.say("  noise box kT* = " + fmt(kT) + (paper ? " (paper)" : " (consistent)") + " dt = " + fmt(dt) +
@@ -309,8 +310,9 @@ CaseResult run_diffusion(const Context& ctx) {
   const auto& all = noise_runs(ctx);
   std::vector<DiffusionRun> dr;
   Table msd{{"kT", "lag", "msd"}, {}};
-  Table summary{{"kT", "D", "D_err", "exponent", "exponent_err", "r2", "D_meanfield", "D_yeh_hummer", "Sc", "Sc_paper"},
-                {}};
+  Table summary{
+      {"kT", "D", "D_err", "exponent", "exponent_err", "r2", "D_meanfield", "D_yeh_hummer", "Sc", "Sc_paper", "Q6"},
+      {}};
   for (const auto& b : all.runs) {
     if (b.paper || b.dt != 0.04) continue;
     dr.push_back(b.diffusion);
@@ -321,7 +323,11 @@ CaseResult run_diffusion(const Context& ctx) {
     const double dyh = 2.837297 * b.kT / (6.0 * std::numbers::pi * b.mu * b.box);
     const double Sc = b.mu / (39.2 * d.D);
     const double Sc_paper = b.mu / (39.2 * 6.0 * d.D * b.dt);  // eq. 17: MSD per step, without the 6
-    summary.add({b.kT, d.D, d.D_err, d.exponent, d.exponent_err, d.r2, Dmf, dyh, Sc, Sc_paper});
+    summary.add({b.kT, d.D, d.D_err, d.exponent, d.exponent_err, d.r2, Dmf, dyh, Sc, Sc_paper, d.q6});
+    r.reports.push_back({"Q6 (global, 12 nearest) at T* = " + fmt(b.kT), d.q6, 0.0,
+                         std::string("the box's order at the plateau's end: ") +
+                             to_string(classify_phase(d.q6, d.exponent, d.exponent_err)) +
+                             " by classify_phase (fluid-state case; fcc 0.575, isotropic ~0.02)"});
     r.reports.push_back({"D at T* = " + fmt(b.kT) + " [h^2/t]", d.D, d.D_err, "MSD linear fit R^2 = " + fmt(d.r2)});
     r.reports.push_back({"D / mean-field kT* n/(2 mu 18.0) at T* = " + fmt(b.kT), d.D / Dmf, d.D_err / Dmf, ""});
     r.reports.push_back({"Yeh-Hummer finite-box correction / D at T* = " + fmt(b.kT), dyh / d.D, 0.0,
