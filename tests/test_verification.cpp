@@ -302,6 +302,14 @@ BOOST_AUTO_TEST_CASE(phase_classifier_and_cage_checker) {
   BOOST_TEST(std::string(to_string(classify_phase(0.02, 0.85, 0.05))) == "mixed");  // flows only within its error
   BOOST_TEST(std::string(to_string(classify_phase(0.02, 0.45, 0.05))) == "mixed");  // caged only within its error
   BOOST_TEST(std::string(to_string(Phase::glass)) == "glass");
+  BOOST_TEST(std::string(to_string(Phase::relaxing)) == "relaxing");
+  // stationary: T_kin at T*, nothing moving at T* = 0, D not falling between the plateau's halves
+  BOOST_TEST(stationary_state(1e-3, 1.01, 0.005, 1.5e-3, 1e-3, 1e-3, 1e-4));
+  BOOST_TEST(!stationary_state(1e-3, 1.20, 0.005, 1.8e-3, 1e-3, 1e-3, 1e-4));  // hot: still releasing energy
+  BOOST_TEST(stationary_state(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0));             // the frozen lattice
+  BOOST_TEST(!stationary_state(0.0, 0.0, 0.0, 1e-8, 5e-6, 5e-6, 1e-7));        // moving at T* = 0
+  BOOST_TEST(!stationary_state(1e-3, 1.0, 0.005, 1.5e-3, 2e-3, 1e-3, 1e-4));   // ageing: D halves
+  BOOST_TEST(stationary_state(1e-3, 1.0, 0.005, 1.5e-3, 1.1e-3, 1e-3, 1e-4));  // within 3 errors
   // plateau proportional to T* passes; a plateau that does not scale (a fixed cage, or growth) fails
   const std::vector<double> T = {1e-6, 2e-6, 3e-6, 4e-6};
   BOOST_TEST(all_pass(evaluate_cage_plateau(T, {1e-4, 2.01e-4, 2.98e-4, 4e-4}, {2e-6, 2e-6, 3e-6, 4e-6})));

@@ -144,8 +144,8 @@ def backend_agreement(folder, ax):
 
 def fluid_state(folder, ax):
     m = table(folder, "fluid-state-map.csv")
-    colours = {0: "tab:blue", 1: "tab:orange", 2: "tab:red", 3: "tab:gray"}
-    names = {0: "liquid", 1: "glass", 2: "crystal", 3: "mixed"}
+    colours = {0: "tab:blue", 1: "tab:orange", 2: "tab:red", 3: "tab:gray", 4: "tab:green"}
+    names = {0: "liquid", 1: "glass", 2: "crystal", 3: "mixed", 4: "relaxing"}
     rows = sorted({(m["s_ff"][i], m["mu"][i], m["quenched"][i]) for i in range(len(m["kT"]))},
                   key=lambda r: (-r[0], r[1], r[2]))
     tiny = 3e-7  # where T* = 0 is drawn on the log axis

@@ -46,6 +46,8 @@ const char* to_string(Phase p) {
       return "glass";
     case Phase::crystal:
       return "crystal";
+    case Phase::relaxing:
+      return "relaxing";
     case Phase::mixed:
       break;
   }
@@ -59,6 +61,16 @@ Phase classify_phase(double q6_global, double exponent, double exponent_err) {
   if (flows && !ordered) return Phase::liquid;
   if (caged) return ordered ? Phase::crystal : Phase::glass;
   return Phase::mixed;
+}
+
+bool stationary_state(double kT, double T_ratio, double T_err, double kinetic_per_particle, double D_first,
+                      double D_second, double D_halves_err) {
+  if (kT > 0) {
+    if (std::abs(T_ratio - 1.0) > kTemperatureMargin + 3.0 * T_err) return false;
+  } else if (kinetic_per_particle > kFrozenKinetic) {
+    return false;
+  }
+  return !(D_first - D_second > 3.0 * D_halves_err);
 }
 
 std::vector<Check> evaluate_cage_plateau(const std::vector<double>& kT, const std::vector<double>& plateau,
@@ -184,6 +196,9 @@ struct PointResult {
   Phase phase = Phase::mixed;
   bool frozen = false;  ///< nothing moved (T* = 0 on the lattice)
   MsdSeries msd_series;
+  double kinetic = 0;                  ///< mean kinetic energy per particle over the plateau
+  double D1 = 0, D2 = 0, D12_err = 0;  ///< D of the plateau's two halves, the error of their difference
+  bool stationary = true;
 };
 
 /// The MSD fit's start: past the friction time and the ballistic/caged short-time part.
@@ -243,13 +258,15 @@ PointResult run_point(const Context& ctx, const Protocol& p, const PointSpec& s)
   r.Lz = box.hi.z() - box.lo.z();
   const std::uint64_t start = (s.quench ? p.melt + p.quench : 0) + s.transient;
   const double dof = 3.0 * (static_cast<double>(r.n) - 1.0);
-  std::vector<double> T, U;
+  std::vector<double> T, U, K;
   std::vector<std::vector<Vec3>> frames, vel;
   std::vector<std::vector<Vec3>> q6_frames;
   const std::uint64_t q6_every = std::max<std::uint64_t>(1, s.plateau / 4);
   run_sampling(sim, p.every, [&](const Simulation& q) {
     if (q.step_index() <= start) return;
-    if (s.kT > 0) T.push_back(2.0 * q.observe().kinetic / dof / s.kT);
+    const double kin = q.observe().kinetic;
+    K.push_back(kin / static_cast<double>(r.n));
+    if (s.kT > 0) T.push_back(2.0 * kin / dof / s.kT);
     if (s.A != 0) U.push_back(sin_mode(q.particles(), box));
     if (!s.structure) return;
     std::vector<Vec3> v(q.particles().v.begin(), q.particles().v.end());
@@ -259,6 +276,7 @@ PointResult run_point(const Context& ctx, const Protocol& p, const PointSpec& s)
   });
   if (!T.empty()) r.T = block_mean(T, 10);
   if (!U.empty()) r.U = block_mean(U, 10);
+  for (double k : K) r.kinetic += k / static_cast<double>(K.size());
   if (!s.structure) return r;
   std::vector<double> q6s;
   for (const auto& x : q6_frames) {
@@ -298,14 +316,34 @@ PointResult run_point(const Context& ctx, const Protocol& p, const PointSpec& s)
     r.exponent_err = block_mean(ex, 4).error;
     r.D_gk = green_kubo_d(velocity_autocorrelation(vel, vdt, vlag), t_gk);
     r.D_gk_err = block_mean(gk, 4).error;
+    // the two halves of the plateau, each with its own lags up to a quarter of the plateau (ageing)
+    const std::size_t h = frames.size() / 2;
+    double D[2], E[2];
+    for (int k = 0; k < 2; ++k) {
+      std::vector<std::vector<Vec3>> seg(frames.begin() + k * h, frames.begin() + (k + 1) * h);
+      D[k] = fit_msd(origin_msd(seg, frame_dt, h / 2), t0).D;
+      std::vector<double> Dg;
+      for (std::size_t g = 0; g < 4; ++g) {
+        std::vector<std::vector<Vec3>> sub(seg.size());
+        for (std::size_t f = 0; f < seg.size(); ++f)
+          for (std::size_t i = g; i < seg[f].size(); i += 4) sub[f].push_back(seg[f][i]);
+        Dg.push_back(fit_msd(origin_msd(sub, frame_dt, h / 2), t0).D);
+      }
+      E[k] = block_mean(Dg, 4).error;
+    }
+    r.D1 = D[0];
+    r.D2 = D[1];
+    r.D12_err = std::hypot(E[0], E[1]);
   }
-  r.phase = r.frozen ? (r.q6 >= kOrderedQ6 ? Phase::crystal : Phase::glass)
-                     : classify_phase(r.q6, r.msd.exponent, r.exponent_err);
+  r.stationary = stationary_state(s.kT, r.T.mean, r.T.error, r.kinetic, r.D1, r.D2, r.D12_err);
+  r.phase = !r.stationary ? Phase::relaxing
+            : r.frozen    ? (r.q6 >= kOrderedQ6 ? Phase::crystal : Phase::glass)
+                          : classify_phase(r.q6, r.msd.exponent, r.exponent_err);
   ctx.say("  fluid-state T* = " + fmt(s.kT) + " s_ff = " + fmt(s.s_ff) + " mu = " + fmt(s.mu) +
           (s.quench ? " quenched" : " lattice") + (s.A != 0 ? " A = " + fmt(s.A) : std::string()) +
-          ": Q6 = " + fmt(r.q6) + ", MSD exponent = " + fmt(r.msd.exponent) + " +- " + fmt(r.exponent_err) +
-          ", D = " + fmt(r.msd.D) + ", D_GK = " + fmt(r.D_gk) + (s.A != 0 ? ", U = " + fmt(r.U.mean) : "") + " -> " +
-          to_string(r.phase));
+          ": T_kin/T* = " + fmt(r.T.mean) + ", Q6 = " + fmt(r.q6) + ", MSD exponent = " + fmt(r.msd.exponent) + " +- " +
+          fmt(r.exponent_err) + ", D = " + fmt(r.msd.D) + ", D_GK = " + fmt(r.D_gk) +
+          (s.A != 0 ? ", U = " + fmt(r.U.mean) : "") + " -> " + to_string(r.phase));
   return r;
 }
 
@@ -450,8 +488,27 @@ CaseResult run_fluid_state(const Context& ctx) {
   const double sff0 = model::ModelParams{}.s_ff;
 
   // --- 1. the phase map -------------------------------------------------------------------------
-  Table map{{"kT", "s_ff", "mu", "quenched", "N", "T_over_Tstar", "Q6", "Q6_err", "q6_local", "msd_exponent",
-             "msd_exponent_err", "msd_plateau", "D_msd", "D_msd_err", "D_gk", "D_gk_err", "phase"},
+  Table map{{"kT",
+             "s_ff",
+             "mu",
+             "quenched",
+             "N",
+             "T_over_Tstar",
+             "Q6",
+             "Q6_err",
+             "q6_local",
+             "msd_exponent",
+             "msd_exponent_err",
+             "msd_plateau",
+             "D_msd",
+             "D_msd_err",
+             "D_gk",
+             "D_gk_err",
+             "D_first_half",
+             "D_second_half",
+             "D_halves_err",
+             "kinetic_per_particle",
+             "phase"},
             {}};
   Table msd{{"kT", "s_ff", "mu", "quenched", "lag", "msd"}, {}};
   std::vector<PointResult> points;
@@ -468,15 +525,34 @@ CaseResult run_fluid_state(const Context& ctx) {
           s.transient = p.transient;
           s.plateau = p.plateau;
           PointResult pr = run_point(ctx, p, s);
-          map.add({kT, sff, mu, static_cast<double>(q), static_cast<double>(pr.n), pr.T.mean, pr.q6, pr.q6_err,
-                   pr.q6_local, pr.msd.exponent, pr.exponent_err, pr.msd.plateau, pr.msd.D, pr.D_err, pr.D_gk,
-                   pr.D_gk_err, static_cast<double>(pr.phase)});
+          map.add({kT,
+                   sff,
+                   mu,
+                   static_cast<double>(q),
+                   static_cast<double>(pr.n),
+                   pr.T.mean,
+                   pr.q6,
+                   pr.q6_err,
+                   pr.q6_local,
+                   pr.msd.exponent,
+                   pr.exponent_err,
+                   pr.msd.plateau,
+                   pr.msd.D,
+                   pr.D_err,
+                   pr.D_gk,
+                   pr.D_gk_err,
+                   pr.D1,
+                   pr.D2,
+                   pr.D12_err,
+                   pr.kinetic,
+                   static_cast<double>(pr.phase)});
           for (std::size_t k = 0; k < pr.msd_series.lag.size(); ++k)
             msd.add({kT, sff, mu, static_cast<double>(q), pr.msd_series.lag[k], pr.msd_series.msd[k]});
           points.push_back(std::move(pr));
         }
   map.write(ctx, r, "fluid-state-map.csv",
-            "phase: 0 liquid, 1 glass, 2 crystal, 3 mixed (classify_phase: Q6 >= 0.2 ordered; MSD exponent - 2 err >= "
+            "phase: 0 liquid, 1 glass, 2 crystal, 3 mixed, 4 relaxing (not stationary: stationary_state; else "
+            "classify_phase: Q6 >= 0.2 ordered; MSD exponent - 2 err >= "
             "0.8 flows, + 2 err < 0.5 caged)");
   msd.write(ctx, r, "fluid-state-msd.csv", "origin-averaged MSD of each map point (centre-of-mass drift removed)");
 
@@ -757,7 +833,9 @@ CaseResult run_fluid_state(const Context& ctx) {
          << p.quench << " steps (rate (1e-2 - T*) / " << fmt(p.quench * kDt) << " t)";
   note << ". Phases (classify_phase): ordered if Q6 >= 0.2; flows if the MSD exponent minus 2 errors is >= 0.8; caged "
           "if plus 2 errors it is < 0.5; liquid = flows and not ordered, crystal/glass = caged and ordered/not; else "
-          "mixed. T* = 0 on the lattice is frozen (nothing moves).";
+          "mixed. Before that, a state that is not stationary is relaxing (stationary_state: T_kin/T* within 0.05 + "
+          "3 errors of 1, at T* = 0 nothing moving, D not falling between the plateau's halves by more than 3 "
+          "errors). T* = 0 on the lattice is frozen (nothing moves).";
   r.notes.push_back(note.str());
   return r;
 }
