@@ -302,7 +302,6 @@ BOOST_AUTO_TEST_CASE(phase_classifier_and_cage_checker) {
   BOOST_TEST(std::string(to_string(classify_phase(0.02, 0.85, 0.05))) == "mixed");  // flows only within its error
   BOOST_TEST(std::string(to_string(classify_phase(0.02, 0.45, 0.05))) == "mixed");  // caged only within its error
   BOOST_TEST(std::string(to_string(Phase::glass)) == "glass");
-  BOOST_TEST(std::string(to_string(Phase::relaxing)) == "relaxing");
   // stationary: T_kin at T*, nothing moving at T* = 0, D not falling between the plateau's halves
   BOOST_TEST(stationary_state(1e-3, 1.01, 0.005, 1.5e-3, 1e-3, 1e-3, 1e-4));
   BOOST_TEST(!stationary_state(1e-3, 1.20, 0.005, 1.8e-3, 1e-3, 1e-3, 1e-4));  // hot: still releasing energy

@@ -144,8 +144,8 @@ def backend_agreement(folder, ax):
 
 def fluid_state(folder, ax):
     m = table(folder, "fluid-state-map.csv")
-    colours = {0: "tab:blue", 1: "tab:orange", 2: "tab:red", 3: "tab:gray", 4: "tab:green"}
-    names = {0: "liquid", 1: "glass", 2: "crystal", 3: "mixed", 4: "relaxing"}
+    colours = {0: "tab:blue", 1: "tab:orange", 2: "tab:red", 3: "tab:gray"}
+    names = {0: "liquid", 1: "glass", 2: "crystal", 3: "mixed"}
     rows = sorted({(m["s_ff"][i], m["mu"][i], m["quenched"][i]) for i in range(len(m["kT"]))},
                   key=lambda r: (-r[0], r[1], r[2]))
     tiny = 3e-7  # where T* = 0 is drawn on the log axis
@@ -155,7 +155,9 @@ def fluid_state(folder, ax):
             if (m["s_ff"][i], m["mu"][i], m["quenched"][i]) != row:
                 continue
             ph = int(m["phase"][i])
-            ax[0].scatter([m["kT"][i] or tiny], [y], c=colours[ph], s=60, marker="s",
+            still = m["stationary"][i] > 0.5
+            ax[0].scatter([m["kT"][i] or tiny], [y], s=60, marker="s",
+                          facecolors=colours[ph] if still else "none", edgecolors=colours[ph],
                           label=names[ph] if ph not in seen else None)
             seen.add(ph)
     ax[0].set_yticks(range(len(rows)))
@@ -164,7 +166,7 @@ def fluid_state(folder, ax):
     ax[0].set_xscale("log")
     ax[0].set_xlabel("T* (leftmost column: T* = 0)")
     ax[0].legend(fontsize=7, loc="upper left")
-    ax[0].set_title("phase of the periodic box (Q6 and MSD exponent)")
+    ax[0].set_title("phase (Q6, MSD exponent); hollow: not stationary")
     d = table(folder, "fluid-state-msd.csv")
     for key, idx in groups(d, "kT").items():
         sel = [i for i in idx if d["s_ff"][i] == 0.18 and d["mu"][i] == 0.1 and d["quenched"][i] == 0 and d["msd"][i] > 0]

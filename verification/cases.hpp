@@ -96,7 +96,7 @@ AnglePoint contact_angle_point(const Context& ctx, double R, double ratio, doubl
 
 // --- fluid state -------------------------------------------------------------------------------
 /// The state of a periodic box from two independent signs: bond order and flow.
-enum class Phase { liquid = 0, glass = 1, crystal = 2, mixed = 3, relaxing = 4 };
+enum class Phase { liquid = 0, glass = 1, crystal = 2, mixed = 3 };
 const char* to_string(Phase p);
 /// Ordered: global Q6 (12 nearest neighbours) at least this. fcc gives 0.575, hcp 0.485, a thermal
 /// crystal less; an isotropic set of 6N bonds gives Q6 ~ 1/sqrt(6N) = 0.018 at N = 500, so 0.2 is
@@ -113,7 +113,7 @@ Phase classify_phase(double q6_global, double exponent, double exponent_err);
 /// kTemperatureMargin + 3 errors of 1 (the thermostat case measures the integrator bias at dt = 0.04 as
 /// <= 0.016; the margin is three times it); at T* = 0, nothing moves (a kinetic energy per particle above
 /// kFrozenKinetic is stored energy being released, not thermal motion); and D does not fall between the
-/// plateau's halves by more than 3 combined errors (ageing). A state that is not stationary is `relaxing`.
+/// plateau's halves by more than 3 combined errors (ageing). The phase of a state that is not stationary is a snapshot.
 inline constexpr double kTemperatureMargin = 0.05;
 inline constexpr double kFrozenKinetic = 1e-12;
 bool stationary_state(double kT, double T_ratio, double T_err, double kinetic_per_particle, double D_first,

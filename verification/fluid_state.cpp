@@ -46,8 +46,6 @@ const char* to_string(Phase p) {
       return "glass";
     case Phase::crystal:
       return "crystal";
-    case Phase::relaxing:
-      return "relaxing";
     case Phase::mixed:
       break;
   }
@@ -336,14 +334,14 @@ PointResult run_point(const Context& ctx, const Protocol& p, const PointSpec& s)
     r.D12_err = std::hypot(E[0], E[1]);
   }
   r.stationary = stationary_state(s.kT, r.T.mean, r.T.error, r.kinetic, r.D1, r.D2, r.D12_err);
-  r.phase = !r.stationary ? Phase::relaxing
-            : r.frozen    ? (r.q6 >= kOrderedQ6 ? Phase::crystal : Phase::glass)
-                          : classify_phase(r.q6, r.msd.exponent, r.exponent_err);
+  r.phase = r.frozen ? (r.q6 >= kOrderedQ6 ? Phase::crystal : Phase::glass)
+                     : classify_phase(r.q6, r.msd.exponent, r.exponent_err);
   ctx.say("  fluid-state T* = " + fmt(s.kT) + " s_ff = " + fmt(s.s_ff) + " mu = " + fmt(s.mu) +
           (s.quench ? " quenched" : " lattice") + (s.A != 0 ? " A = " + fmt(s.A) : std::string()) +
           ": T_kin/T* = " + fmt(r.T.mean) + ", Q6 = " + fmt(r.q6) + ", MSD exponent = " + fmt(r.msd.exponent) + " +- " +
           fmt(r.exponent_err) + ", D = " + fmt(r.msd.D) + ", D_GK = " + fmt(r.D_gk) +
-          (s.A != 0 ? ", U = " + fmt(r.U.mean) : "") + " -> " + to_string(r.phase));
+          (s.A != 0 ? ", U = " + fmt(r.U.mean) : "") + " -> " + to_string(r.phase) +
+          (r.stationary ? "" : " (not stationary)"));
   return r;
 }
 
@@ -508,6 +506,7 @@ CaseResult run_fluid_state(const Context& ctx) {
              "D_second_half",
              "D_halves_err",
              "kinetic_per_particle",
+             "stationary",
              "phase"},
             {}};
   Table msd{{"kT", "s_ff", "mu", "quenched", "lag", "msd"}, {}};
@@ -545,14 +544,14 @@ CaseResult run_fluid_state(const Context& ctx) {
                    pr.D2,
                    pr.D12_err,
                    pr.kinetic,
+                   pr.stationary ? 1.0 : 0.0,
                    static_cast<double>(pr.phase)});
           for (std::size_t k = 0; k < pr.msd_series.lag.size(); ++k)
             msd.add({kT, sff, mu, static_cast<double>(q), pr.msd_series.lag[k], pr.msd_series.msd[k]});
           points.push_back(std::move(pr));
         }
   map.write(ctx, r, "fluid-state-map.csv",
-            "phase: 0 liquid, 1 glass, 2 crystal, 3 mixed, 4 relaxing (not stationary: stationary_state; else "
-            "classify_phase: Q6 >= 0.2 ordered; MSD exponent - 2 err >= "
+            "phase: 0 liquid, 1 glass, 2 crystal, 3 mixed (classify_phase: Q6 >= 0.2 ordered; MSD exponent - 2 err >= "
             "0.8 flows, + 2 err < 0.5 caged)");
   msd.write(ctx, r, "fluid-state-msd.csv", "origin-averaged MSD of each map point (centre-of-mass drift removed)");
 
@@ -562,13 +561,14 @@ CaseResult run_fluid_state(const Context& ctx) {
       for (int q = 0; q < (p.quenched_start ? 2 : 1); ++q) {
         double lo = -1, hi = -1;
         for (const auto& pt : points) {
-          if (pt.spec.s_ff != sff || pt.spec.mu != mu || pt.spec.quench != (q == 1)) continue;
+          if (pt.spec.s_ff != sff || pt.spec.mu != mu || pt.spec.quench != (q == 1) || !pt.stationary) continue;
           if (pt.phase == Phase::liquid && hi < 0) hi = pt.spec.kT;
           if ((pt.phase == Phase::crystal || pt.phase == Phase::glass) && (hi < 0)) lo = pt.spec.kT;
         }
         const std::string series = "s_ff = " + fmt(sff) + ", mu = " + fmt(mu) + (q ? ", quenched" : ", lattice");
-        r.reports.push_back({"highest solid T* below the first liquid, " + series, lo, 0.0,
-                             "-1: none; the melting temperature lies between this and the next"});
+        r.reports.push_back(
+            {"highest solid T* below the first liquid, " + series, lo, 0.0,
+             "stationary points only; -1: none; the melting temperature lies between this and the next"});
         r.reports.push_back({"lowest liquid T*, " + series, hi, 0.0, "-1: no liquid up to the highest T*"});
       }
   // the quick mode's mechanism checks: the lattice at 1e-5 does not flow, the box at 1e-2 does
@@ -833,9 +833,9 @@ CaseResult run_fluid_state(const Context& ctx) {
          << p.quench << " steps (rate (1e-2 - T*) / " << fmt(p.quench * kDt) << " t)";
   note << ". Phases (classify_phase): ordered if Q6 >= 0.2; flows if the MSD exponent minus 2 errors is >= 0.8; caged "
           "if plus 2 errors it is < 0.5; liquid = flows and not ordered, crystal/glass = caged and ordered/not; else "
-          "mixed. Before that, a state that is not stationary is relaxing (stationary_state: T_kin/T* within 0.05 + "
-          "3 errors of 1, at T* = 0 nothing moving, D not falling between the plateau's halves by more than 3 "
-          "errors). T* = 0 on the lattice is frozen (nothing moves).";
+          "mixed. Each point is also marked stationary or not (stationary_state: T_kin/T* within 0.05 + 3 errors of "
+          "1, at T* = 0 nothing moving, D not falling between the plateau's halves by more than 3 errors); the "
+          "melting brackets use stationary points only. T* = 0 on the lattice is frozen (nothing moves).";
   r.notes.push_back(note.str());
   return r;
 }
