@@ -345,6 +345,42 @@ PointResult run_point(const Context& ctx, const Protocol& p, const PointSpec& s)
   return r;
 }
 
+/// A free drop (R = 2 h) in a periodic box of 8 h at T*: the fraction of its particles that left it,
+/// averaged over the last half of the run. A particle has left when its kernel density is below a
+/// quarter of n0: a surface particle keeps about half of the bulk density, a particle one h outside
+/// the drop only its own self-contribution W(0).
+struct Vapour {
+  double fraction = 0, final_fraction = 0;
+  std::size_t n = 0;
+};
+Vapour vapour_fraction(const Context& ctx, double kT, double s_ff, double mu, std::uint64_t steps) {
+  SceneText t;
+  t.name = "fluid-state-vapour";
+  t.seed = 16;
+  t.domain(Vec3::Constant(-4.0), Vec3::Constant(4.0), {true, true, true});
+  t.effects = {"pressure", "viscosity", "cohesion", "noise"};
+  t.set("s_ff", s_ff).set("viscosity", mu).set("kT", kT);
+  t.dt = kDt;
+  t.damping = std::nullopt;
+  t.steps = steps;
+  t.particles = drop(Vec3::Zero(), 2.0);
+  Run run = start_run(t.str(), "fluid-state vapour drop", ctx);
+  Simulation& sim = *run.sim;
+  Vapour v;
+  v.n = sim.particles().count(Kind::fluid);
+  std::vector<double> f;
+  run_sampling(sim, 50, [&](const Simulation& q) {
+    if (q.step_index() * 2 < steps) return;
+    std::size_t gone = 0;
+    for (std::size_t i = 0; i < q.particles().size(); ++i) gone += q.particles().rho[i] < 0.25 * kN0;
+    f.push_back(static_cast<double>(gone) / static_cast<double>(v.n));
+  });
+  for (double x : f) v.fraction += x / static_cast<double>(f.size());
+  v.final_fraction = f.empty() ? 0.0 : f.back();
+  ctx.say("  vapour drop T* = " + fmt(kT) + " s_ff = " + fmt(s_ff) + ": vapour fraction " + fmt(v.fraction));
+  return v;
+}
+
 /// Einstein force constant of the lattice: -d a_x / d x of one particle displaced by delta in the
 /// perfect fcc box (T = 0), by a central difference of the backend's own forces.
 double einstein_constant(const Context& ctx, int cells, double s_ff, double mu) {
@@ -571,6 +607,15 @@ CaseResult run_fluid_state(const Context& ctx) {
              "stationary points only; -1: none; the melting temperature lies between this and the next"});
         r.reports.push_back({"lowest liquid T*, " + series, hi, 0.0, "-1: no liquid up to the highest T*"});
       }
+  // a free drop at the highest T* of the map, at each cohesion: does it stay a drop?
+  for (double sff : p.sffs) {
+    const double Tmax = p.kTs.back();
+    const Vapour v = vapour_fraction(ctx, Tmax, sff, 0.1, ctx.quick ? 1000 : 2500);
+    r.reports.push_back({"vapour fraction of a free R = 2 h drop at T* = " + fmt(Tmax) + ", s_ff = " + fmt(sff),
+                         v.fraction, 0.0,
+                         "particles below a quarter of n0 in kernel density, mean over the run's second half (" +
+                             std::to_string(v.n) + " particles, mu = 0.1); at the end " + fmt(v.final_fraction)});
+  }
   // the quick mode's mechanism checks: the lattice at 1e-5 does not flow, the box at 1e-2 does
   for (const auto& pt : points) {
     if (pt.spec.s_ff != sff0) continue;
