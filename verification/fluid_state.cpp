@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -30,6 +31,7 @@
 #include "core/observables.hpp"
 #include "core/structure.hpp"
 #include "model/body_force.hpp"
+#include "model/kernel.hpp"
 #include "model/params.hpp"
 #include "reference/reference_backend.hpp"
 #include "suite/runner.hpp"
@@ -343,6 +345,66 @@ PointResult run_point(const Context& ctx, const Protocol& p, const PointSpec& s)
           (s.A != 0 ? ", U = " + fmt(r.U.mean) : "") + " -> " + to_string(r.phase) +
           (r.stationary ? "" : " (not stationary)"));
   return r;
+}
+
+/// The Morris viscosity's response to a shear wave u_x = U sin(k z), as mu_eff / mu in the
+/// Kolmogorov flow (U = A n / (mu_eff k^2), n the number density, m = 1): the kernel's smoothing at
+/// wavenumber k. With rho_s the kernel-summed density, the viscous term of eq. 2 on this field is
+/// -(2 mu / rho_s^2) U sin(k z_i) S(k), S = sum_j (-W'(r_j)/r_j) (1 - cos(k z_j)), so
+/// mu_eff / mu = 2 n S / (rho_s^2 k^2). Three ways to do the sum over neighbours:
+///   continuum  an integral over uniform density n (rho_s = n):
+///              f(k) = 4 int r (-W') (1 - sin(kr)/(kr)) dr / ((2/3) k^2 int r^3 (-W') dr) -> 1 as k h -> 0;
+///   lattice    the perfect fcc lattice at rest (its own rho_s);
+///   sliding    the fcc (001) layers (spacing a/2, areal density 2/a^2) each smeared uniformly in x and y,
+///              as layers that slide past each other in the shear sample: S = sum_l 2 pi sigma W(|z_l|) (1 - cos k
+///              z_l).
+/// The last two bracket the lattice's quadrature error under flow.
+enum class Sum { continuum, lattice, sliding };
+double morris_response(double k, Sum sum) {
+  const model::QuinticKernel W;
+  const double a = fcc_cell();
+  if (sum != Sum::continuum) {
+    const double base[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
+    double S = 0, rho = W.W(0.0);
+    for (int i = -4; i <= 4; ++i)
+      for (int j = -4; j <= 4; ++j)
+        for (int l = -4; l <= 4; ++l)
+          for (const auto& b : base) {
+            const Vec3 x = a * Vec3(i + b[0], j + b[1], l + b[2]);
+            const double r = x.norm();
+            if (r < 1e-12 || r >= W.h()) continue;
+            S += -W.dW(r) / r * (1.0 - std::cos(k * x.z()));
+            rho += W.W(r);
+          }
+    if (sum == Sum::sliding) {
+      S = 0;
+      const double sigma = 2.0 / (a * a);
+      for (int l = -10; l <= 10; ++l) {
+        const double z = l * a / 2.0;
+        if (std::abs(z) < W.h()) S += 2.0 * std::numbers::pi * sigma * W.W(std::abs(z)) * (1.0 - std::cos(k * z));
+      }
+    }
+    return 2.0 * kN0 * S / (rho * rho * k * k);
+  }
+  // composite Simpson on each of the kernel's three pieces (joints at h/3, 2h/3)
+  const auto simpson = [&](const std::function<double(double)>& f) {
+    double total = 0;
+    for (int piece = 0; piece < 3; ++piece) {
+      const int n = 2000;
+      const double lo = piece / 3.0, hi = (piece + 1) / 3.0, dx = (hi - lo) / n;
+      double acc = f(lo) + f(hi);
+      for (int q = 1; q < n; ++q) acc += (q % 2 ? 4.0 : 2.0) * f(lo + q * dx);
+      total += acc * dx / 3.0;
+    }
+    return total;
+  };
+  const double num = 4.0 * simpson([&](double r) {
+                       const double x = k * r;
+                       const double one_minus_sinc = x < 1e-4 ? x * x / 6.0 : 1.0 - std::sin(x) / x;
+                       return r * -W.dW(r) * one_minus_sinc;
+                     });
+  const double den = 2.0 / 3.0 * k * k * simpson([&](double r) { return r * r * r * -W.dW(r); });
+  return num / den;
 }
 
 /// A free drop (R = 2 h) in a periodic box of 8 h at T*: the fraction of its particles that left it,
@@ -686,17 +748,32 @@ CaseResult run_fluid_state(const Context& ctx) {
     s.A = 0.01 * s.mu * k2 / kN0;          // U_newton = 0.01 (Mach 0.01)
     s.U0 = 0.01;
     const auto steps = static_cast<std::uint64_t>(std::ceil(tau / kDt));
-    s.transient = 3 * steps;
+    s.transient = 6 * steps;  // the start's offset from the steady U decays as e^{-t/tau}: e^{-6} at the window
     s.plateau = 2 * steps;
     const PointResult pr = run_point(ctx, p, s);
     const double mu_eff = s.A * kN0 / (k2 * pr.U.mean);
+    const double transient_bound = std::abs(s.U0 - pr.U.mean) / pr.U.mean * std::exp(-6.0);
     const double mu_err = mu_eff * pr.U.error / pr.U.mean;
     nk2.push_back(k2);
     nmu.push_back(mu_eff);
     nmu_err.push_back(mu_err);
     visc.add({0, 0, 0, s.mu, Lz, s.A, pr.U.mean, pr.U.error, 0.01, mu_eff});
-    r.reports.push_back({"mu_eff / mu, cohesionless, T* = 0, L_z = " + fmt(Lz) + " h", mu_eff / s.mu, mu_err / s.mu,
-                         "A rho L_z^2 / (4 pi^2 U): the Morris operator at k = 2 pi / L_z"});
+    const double k = 2.0 * std::numbers::pi / Lz;
+    const double f = morris_response(k, Sum::continuum), f_lat = morris_response(k, Sum::lattice),
+                 f_slide = morris_response(k, Sum::sliding);
+    const double quadrature = std::max(std::abs(f_lat - f), std::abs(f_slide - f));
+    r.checks.push_back(make_check(
+        "mu_eff / mu, cohesionless, T* = 0, L_z = " + fmt(Lz) + " h", mu_eff / s.mu, mu_err / s.mu, f,
+        3.0 * mu_err / s.mu + quadrature + transient_bound, Relation::within,
+        "the Morris operator's response at k = 2 pi / L_z, f(k) = " + fmt(f) +
+            " (the kernel's smoothing, integrated; morris_response): 3 standard errors (10 blocks of the mode "
+            "amplitude), plus the lattice's quadrature error, bracketed by the lattice at rest (" +
+            fmt(f_lat) + ") and sliding layers (" + fmt(f_slide) + "): " + fmt(quadrature) +
+            ", plus what is left of the start's offset after 6 relaxation times, |U0 - U|/U e^-6 = " +
+            fmt(transient_bound)));
+    r.reports.push_back(
+        {"kernel smoothing f(k) at L_z = " + fmt(Lz) + " h", f, 0.0,
+         "continuum; the fcc lattice at rest gives " + fmt(f_lat) + ", sliding layers " + fmt(f_slide)});
   }
   if (nk2.size() == 2) {
     // mu(k) = mu_inf + c k^2: two lengths give mu_inf; its truncation error is bounded by the k^2 step
@@ -712,16 +789,6 @@ CaseResult run_fluid_state(const Context& ctx) {
                                   "mode amplitude) plus the extrapolation's truncation bound " +
                                       fmt(trunc)));
     r.reports.push_back({"smoothing coefficient c of mu_eff = mu (1 + c k^2) [h^2]", c, 0.0, ""});
-  } else if (nk2.size() == 1) {
-    // quick: one length; the Morris operator's smoothing error at k h = 2 pi / L_z stated from the kernel's
-    // second-moment expansion: the quartic term relative to the quadratic is of order (k h)^2 / 10
-    const double kh2 = nk2[0];
-    const double tol = kh2 / 10.0;
-    r.checks.push_back(make_check("mu_eff / mu, cohesionless, T* = 0, L_z = " + fmt(p.newton_cells_z[0] * fcc_cell()),
-                                  nmu[0], nmu_err[0], 1.0, 3.0 * nmu_err[0] + tol, Relation::within,
-                                  "the Morris viscosity is consistent; at one box length its smoothing error is "
-                                  "bounded by (k h)^2 / 10 = " +
-                                      fmt(tol) + " (the kernel's next moment; the full mode extrapolates)"));
   }
   double mu_eff_liquid = std::numeric_limits<double>::quiet_NaN();
   if (!ctx.quick) {
@@ -759,7 +826,9 @@ CaseResult run_fluid_state(const Context& ctx) {
                                   "errors of the intercept"));
     r.reports.push_back({"mu_eff / mu of the cohesive liquid at T* = " + fmt(p.liquid_kT) + ", L_z = " + fmt(Lz) + " h",
                          mu_eff_liquid, mu_err,
-                         "includes the kinetic share; compare the cohesionless mu_eff at this L_z and rho D"});
+                         "includes the kinetic share; the kernel's smoothing alone gives f(k) = " +
+                             fmt(morris_response(2.0 * std::numbers::pi / Lz, Sum::continuum)) +
+                             " at this L_z; compare rho D below"});
     if (yh_small)
       r.reports.push_back({"kinetic share estimate rho D / mu at T* = " + fmt(p.liquid_kT), kN0 * yh_small->msd.D, 0.0,
                            "order of the momentum carried by the particles' own motion"});
