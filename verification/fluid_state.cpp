@@ -88,10 +88,10 @@ std::vector<Check> evaluate_cage_plateau(const std::vector<double>& kT, const st
   for (std::size_t k = 0; k < kT.size(); ++k) {
     const double r = plateau[k] / kT[k], e = err[k] / kT[k];
     c.push_back(make_check("cage plateau / T* at T* = " + fmt(kT[k]) + " [h^2 / (m h^2/t^2)]", r, e, mean,
-                           3.0 * std::hypot(e, mean_err), Relation::within,
+                           3.0 * std::sqrt(std::max(e * e - mean_err * mean_err, 0.0)), Relation::within,
                            "caged: the variance's plateau is set by the cage's force constant, <u^2> = 3 kT / k, so "
-                           "plateau / T* is the same at every T* (the weighted mean over the T*); 3 combined "
-                           "standard errors (4 particle groups)"));
+                           "plateau / T* is the same at every T* (the weighted mean over the T*); 3 standard "
+                           "errors of the residual from that mean, sqrt(e^2 - e_mean^2) (4 particle groups)"));
   }
   return c;
 }
@@ -103,6 +103,19 @@ constexpr double kDt = 0.04;
 
 /// The friction time tau = n0 / (2 mu 18.0) of model.md §10 (the velocity memory of the noise).
 double friction_time(double mu) { return kN0 / (2.0 * mu * 18.0); }
+
+/// The error groups: 4 groups of particles by a multiplicative hash of the slot (slot mod 4 would be
+/// one sc sublattice of the fcc fill per group). The groups still share the box's collective modes, so
+/// their spread is a lower bound on the error where those dominate.
+std::size_t group_of(std::size_t i) { return static_cast<std::size_t>((i * 0x9E3779B97F4A7C15ull) >> 62); }
+
+/// A seed per run: FNV-1a of its defining numbers, so no two runs share a noise realisation (the noise
+/// is keyed by seed, step and particle ids; runs at different T* with one seed would be scaled copies).
+std::uint64_t seed_of(const std::string& key) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : key) h = (h ^ c) * 1099511628211ull;
+  return h % 1000000007ull;
+}
 
 struct Protocol {
   int cells;                                   ///< box of cells^3 fcc cells
@@ -163,7 +176,7 @@ Protocol protocol(bool quick) {
   p.newton_cells_z = {10, 20};
   p.liquid_kT = 1e-2;
   p.yield_As = {2e-5, 6e-5, 2e-4, 6e-4, 2e-3};
-  p.liquid_As = {1.8e-3, 5.5e-3, 1.8e-2};
+  p.liquid_As = {1e-3, 3e-3, 1e-2};  // U_newton = 0.022-0.22 at L_z = 4.67 h
   p.yield_steps = 3750;
   p.yh_cells = 8;
   p.paper_cells = 8;
@@ -192,7 +205,8 @@ struct PointResult {
   MsdFit msd;                 ///< over lags from the fit start to half the plateau
   double D_err = 0, exponent_err = 0;
   double D_gk = 0, D_gk_err = 0;
-  BlockMean U;  ///< sin-mode amplitude of v_x (Kolmogorov)
+  double D_diff_err = 0;  ///< error of D_GK - D_MSD from the groups' differences (the estimates share particles)
+  BlockMean U;            ///< sin-mode amplitude of v_x (Kolmogorov)
   Phase phase = Phase::mixed;
   bool frozen = false;  ///< nothing moved (T* = 0 on the lattice)
   MsdSeries msd_series;
@@ -209,7 +223,9 @@ std::string point_scene(const Protocol& p, const PointSpec& s) {
   const Vec3 L(s.cells * fcc_cell(), s.cells * fcc_cell(), cz * fcc_cell());
   SceneText t;
   t.name = "fluid-state";
-  t.seed = 16;
+  t.seed = seed_of("point " + toml(s.kT) + " " + toml(s.s_ff) + " " + toml(s.mu) + " " + std::to_string(s.quench) +
+                   " " + toml(s.A) + " " + std::to_string(s.cells) + " " + std::to_string(cz) + " " +
+                   std::to_string(s.transient + s.plateau));
   t.domain(Vec3::Zero(), L, {true, true, true});
   t.effects = {"pressure", "viscosity"};
   if (s.s_ff > 0) t.effects.push_back("cohesion");
@@ -287,7 +303,7 @@ PointResult run_point(const Context& ctx, const Protocol& p, const PointSpec& s)
   const BlockMean qm = block_mean(q6s, q6s.size());
   r.q6 = qm.mean;
   r.q6_err = qm.error;
-  // MSD and VACF: whole set, and 4 groups of particles (slot mod 4) for the errors
+  // MSD and VACF: whole set, and 4 groups of particles (group_of) for the errors
   const double frame_dt = static_cast<double>(p.origin_every) * kDt;
   const double t0 = fit_start(s.mu);
   const std::size_t max_lag = frames.size() / 2;
@@ -300,18 +316,22 @@ PointResult run_point(const Context& ctx, const Protocol& p, const PointSpec& s)
   const std::size_t vlag = std::min<std::size_t>(vel.size() / 2, static_cast<std::size_t>(t_gk / vdt) + 1);
   if (!r.frozen) {
     r.msd = fit_msd(r.msd_series, t0);
-    std::vector<double> Ds, ex, gk;
+    std::vector<double> Ds, ex, gk, dd;
     for (std::size_t g = 0; g < 4; ++g) {
       std::vector<std::vector<Vec3>> sub(frames.size()), sv(vel.size());
       for (std::size_t f = 0; f < frames.size(); ++f)
-        for (std::size_t i = g; i < frames[f].size(); i += 4) sub[f].push_back(frames[f][i]);
+        for (std::size_t i = 0; i < frames[f].size(); ++i)
+          if (group_of(i) == g) sub[f].push_back(frames[f][i]);
       for (std::size_t f = 0; f < vel.size(); ++f)
-        for (std::size_t i = g; i < vel[f].size(); i += 4) sv[f].push_back(vel[f][i]);
+        for (std::size_t i = 0; i < vel[f].size(); ++i)
+          if (group_of(i) == g) sv[f].push_back(vel[f][i]);
       const MsdFit m = fit_msd(origin_msd(sub, frame_dt, max_lag), t0);
       Ds.push_back(m.D);
       ex.push_back(m.exponent);
       gk.push_back(green_kubo_d(velocity_autocorrelation(sv, vdt, vlag), t_gk));
+      dd.push_back(gk.back() - m.D);
     }
+    r.D_diff_err = block_mean(dd, 4).error;
     r.D_err = block_mean(Ds, 4).error;
     r.exponent_err = block_mean(ex, 4).error;
     r.D_gk = green_kubo_d(velocity_autocorrelation(vel, vdt, vlag), t_gk);
@@ -326,7 +346,8 @@ PointResult run_point(const Context& ctx, const Protocol& p, const PointSpec& s)
       for (std::size_t g = 0; g < 4; ++g) {
         std::vector<std::vector<Vec3>> sub(seg.size());
         for (std::size_t f = 0; f < seg.size(); ++f)
-          for (std::size_t i = g; i < seg[f].size(); i += 4) sub[f].push_back(seg[f][i]);
+          for (std::size_t i = 0; i < seg[f].size(); ++i)
+            if (group_of(i) == g) sub[f].push_back(seg[f][i]);
         Dg.push_back(fit_msd(origin_msd(sub, frame_dt, h / 2), t0).D);
       }
       E[k] = block_mean(Dg, 4).error;
@@ -418,7 +439,7 @@ struct Vapour {
 Vapour vapour_fraction(const Context& ctx, double kT, double s_ff, double mu, std::uint64_t steps) {
   SceneText t;
   t.name = "fluid-state-vapour";
-  t.seed = 16;
+  t.seed = seed_of("vapour " + toml(kT) + " " + toml(s_ff));
   t.domain(Vec3::Constant(-4.0), Vec3::Constant(4.0), {true, true, true});
   t.effects = {"pressure", "viscosity", "cohesion", "noise"};
   t.set("s_ff", s_ff).set("viscosity", mu).set("kT", kT);
@@ -473,11 +494,11 @@ double einstein_constant(const Context& ctx, int cells, double s_ff, double mu) 
 
 struct PaperRun {
   double kT = 0;
-  double D_steps = 0, D_time = 0;        ///< slope of sigma^2 (no 6), h^2/t, the two readings
-  double plateau = 0, plateau_err = 0;   ///< mean sigma^2 over the time reading's window
-  double exponent = 0;                   ///< of the origin MSD at long lags
-  std::vector<double> t_steps, s_steps;  ///< sigma^2 from t0 = 210 steps
-  std::vector<double> t_time, s_time;    ///< sigma^2 from t0 = 210 t
+  double D_steps = 0, D_time = 0;         ///< slope of sigma^2 (no 6), h^2/t, the two readings
+  double plateau = 0, plateau_err = 0;    ///< mean sigma^2 over the time reading's window
+  double exponent = 0, exponent_err = 0;  ///< d log sigma^2 / d log t over the time reading's window
+  std::vector<double> t_steps, s_steps;   ///< sigma^2 from t0 = 210 steps
+  std::vector<double> t_time, s_time;     ///< sigma^2 from t0 = 210 t
 };
 
 PaperRun run_paper(const Context& ctx, const Protocol& p, double kT) {
@@ -499,14 +520,15 @@ PaperRun run_paper(const Context& ctx, const Protocol& p, double kT) {
   std::vector<std::vector<double>> groups(4);
   const auto sigma2 = [&](const std::vector<Vec3>& ref, const std::vector<Vec3>& x, std::vector<double>* g) {
     double s2 = 0;
-    std::vector<double> gs(4, 0.0);
+    std::vector<double> gs(4, 0.0), gn(4, 0.0);
     for (std::size_t i = 0; i < x.size(); ++i) {
       const double d = (x[i] - ref[i]).squaredNorm();
       s2 += d;
-      gs[i % 4] += d;
+      gs[group_of(i)] += d;
+      gn[group_of(i)] += 1.0;
     }
     if (g)
-      for (int k = 0; k < 4; ++k) g[k].push_back(gs[k] / static_cast<double>((x.size() + 3 - k) / 4));
+      for (int k = 0; k < 4; ++k) g[k].push_back(gs[k] / gn[k]);
     return s2 / static_cast<double>(x.size());
   };
   run_sampling(sim, 10, [&](const Simulation& q) {
@@ -545,6 +567,19 @@ PaperRun run_paper(const Context& ctx, const Protocol& p, double kT) {
   const BlockMean pm = block_mean(gm, 4);
   r.plateau = pm.mean;
   r.plateau_err = pm.error;
+  // caged or not: the log-log slope of sigma^2 over the window (lags >= 50 t), per group for its error
+  std::vector<double> lt;
+  for (double t : r.t_time)
+    if (t >= 50.0) lt.push_back(std::log(t));
+  const auto log_slope = [&](const std::vector<double>& y) {
+    std::vector<double> ly;
+    for (std::size_t k = y.size() - lt.size(); k < y.size(); ++k) ly.push_back(std::log(std::max(y[k], 1e-300)));
+    return fit_line(lt, ly).slope;
+  };
+  r.exponent = log_slope(r.s_time);
+  std::vector<double> ge;
+  for (const auto& g : groups) ge.push_back(log_slope(g));
+  r.exponent_err = block_mean(ge, 4).error;
   ctx.say("  paper protocol T* = " + fmt(kT) + ": D(steps) = " + fmt(r.D_steps) + ", D(time) = " + fmt(r.D_time) +
           ", plateau = " + fmt(r.plateau) + " +- " + fmt(r.plateau_err));
   return r;
@@ -571,6 +606,10 @@ std::vector<Onset> read_onsets(const std::filesystem::path& file) {
     }
     std::map<std::string, double> m;
     for (std::size_t k = 0; k < f.size() && k < cols.size(); ++k) m[cols[k]] = std::stod(f[k]);
+    bool complete = true;
+    for (const char* c : {"R", "ratio", "kT", "alpha", "theta_A", "theta_R"})
+      complete = complete && m.count(c) && std::isfinite(m[c]);
+    if (!complete) continue;  // no onset up to the last inclination (alpha NaN), or an older file
     v.push_back({m["R"], m["ratio"], m["kT"], m["alpha"], 0.5 * (m["theta_A"] + m["theta_R"])});
   }
   return v;
@@ -704,10 +743,12 @@ CaseResult run_fluid_state(const Context& ctx) {
     const double Sc = pt.spec.mu / (kN0 * pt.msd.D), Sc_paper = pt.spec.mu / (kN0 * 6.0 * pt.msd.D * kDt);
     diff.add({pt.spec.kT, pt.spec.mu, pt.Lz, pt.msd.D, pt.D_err, pt.D_gk, pt.D_gk_err, Dmf, Sc, Sc_paper});
     const std::string at = " at T* = " + fmt(pt.spec.kT) + ", mu = " + fmt(pt.spec.mu);
-    const double e = std::hypot(pt.D_err, pt.D_gk_err);
-    r.checks.push_back(make_check("D(Green-Kubo) - D(MSD)" + at, pt.D_gk - pt.msd.D, e, 0.0, 3.0 * e, Relation::within,
-                                  "two independent estimates of D (VACF integral to 5 friction times, at least 10 t; "
-                                  "MSD slope past 2 friction times); 3 combined standard errors of 4 particle groups"));
+    const double e = pt.D_diff_err;
+    r.checks.push_back(make_check(
+        "D(Green-Kubo) - D(MSD)" + at, pt.D_gk - pt.msd.D, e, 0.0, 3.0 * e, Relation::within,
+        "two independent estimates of D (VACF integral to 5 friction times, at least 10 t; "
+        "MSD slope past 2 friction times); 3 standard errors of the difference over 4 particle groups (the two "
+        "estimates share the particles, so the difference is taken per group)"));
     r.reports.push_back({"D / mean-field kT n/(2 mu 18.0)" + at, pt.msd.D / Dmf, pt.D_err / Dmf, ""});
     r.reports.push_back({"Schmidt number mu/(rho D)" + at, Sc, Sc * pt.D_err / pt.msd.D,
                          "the paper's eq. 17 convention (MSD per step, no 6) gives " + fmt(Sc_paper)});
@@ -818,7 +859,7 @@ CaseResult run_fluid_state(const Context& ctx) {
     const OriginFit f = fit_origin(As, Us, Ue);
     const LineFit g = fit_line(As, Us, Ue);
     const double Lz = 10 * fcc_cell(), k2 = std::pow(2.0 * std::numbers::pi / Lz, 2);
-    mu_eff_liquid = kN0 / (k2 * f.slope);
+    mu_eff_liquid = f.slope > 0 ? kN0 / (k2 * f.slope) : std::numeric_limits<double>::quiet_NaN();
     const double mu_err = mu_eff_liquid * f.slope_error / f.slope;
     r.checks.push_back(make_check("intercept of U against A in the liquid (T* = " + fmt(p.liquid_kT) + ") [h/t]",
                                   g.intercept, g.intercept_error, 0.0, 3.0 * g.intercept_error, Relation::within,
@@ -851,8 +892,11 @@ CaseResult run_fluid_state(const Context& ctx) {
                 A * kN0 * Lz * Lz / (4 * std::numbers::pi * std::numbers::pi * pr.U.mean)});
       // held: under a tenth of the Newtonian response (the transient of a liquid with mu: 1 - e^{-t/tau}
       // reaches 0.75 of U_N at the window's start, 75 t / 54 t); flows: above half of it
-      if (pr.U.mean < 0.1 * UN) held = A;
       if (pr.U.mean > 0.5 * UN && flows < 0) flows = A;
+      if (pr.U.mean < 0.1 * UN && flows < 0) held = A;  // held below the first amplitude that flows
+      if (pr.U.mean < 0.1 * UN && flows > 0)
+        r.notes.push_back("the yield scan is not monotone: A = " + fmt(A) + " is held above A = " + fmt(flows) +
+                          ", which flowed");
       r.reports.push_back({"U / U_newton at T* = 3e-6, A = " + fmt(A), pr.U.mean / UN, pr.U.error / UN, ""});
     }
     const double Ly = 5 * fcc_cell();  // the yield runs' L_z
@@ -905,7 +949,10 @@ CaseResult run_fluid_state(const Context& ctx) {
 
   // --- 4. the paper's protocol ----------------------------------------------------------------------
   if (!p.paper_kTs.empty()) {
-    Table pp{{"kT", "D_steps", "D_time", "plateau", "plateau_err", "plateau_einstein", "Sc_steps", "Sc_time"}, {}};
+    // Schmidt numbers: mu / (rho D) with D in h^2/t, and the paper's eq. 17 convention (D per step, no 6 in it)
+    Table pp{{"kT", "D_steps", "D_time", "plateau", "plateau_err", "plateau_einstein", "exponent", "exponent_err",
+              "Sc_steps_reading", "Sc_time_reading", "Sc_steps_reading_per_step"},
+             {}};
     Table ps{{"kT", "reading", "t", "sigma2"}, {}};
     const double kE = einstein_constant(ctx, p.paper_cells, sff0, 0.1);
     r.reports.push_back({"Einstein force constant of the fcc lattice [m/t^2]", kE, 0.0,
@@ -914,8 +961,13 @@ CaseResult run_fluid_state(const Context& ctx) {
     for (double T : p.paper_kTs) {
       const PaperRun pr = run_paper(ctx, p, T);
       const double ein = 6.0 * T / kE;
-      pp.add({T, pr.D_steps, pr.D_time, pr.plateau, pr.plateau_err, ein, 0.1 / (kN0 * pr.D_steps),
-              0.1 / (kN0 * pr.D_time)});
+      pp.add({T, pr.D_steps, pr.D_time, pr.plateau, pr.plateau_err, ein, pr.exponent, pr.exponent_err,
+              0.1 / (kN0 * pr.D_steps), 0.1 / (kN0 * pr.D_time), 0.1 / (kN0 * pr.D_steps * kDt)});
+      r.checks.push_back(
+          make_check("positional-variance exponent (time reading, lags >= 50 t) at T* = " + fmt(T), pr.exponent,
+                     pr.exponent_err, kCagedExponent, 3.0 * pr.exponent_err, Relation::at_most,
+                     "caged, the premise of the plateau gate: sigma^2 grows slower than t^0.5 (a liquid gives "
+                     "1, where plateau / T* would be constant too); 3 standard errors of 4 particle groups"));
       for (std::size_t k = 0; k < pr.t_steps.size(); ++k) ps.add({T, 0, pr.t_steps[k], pr.s_steps[k]});
       for (std::size_t k = 0; k < pr.t_time.size(); k += 10) ps.add({T, 1, pr.t_time[k], pr.s_time[k]});
       kT.push_back(T);
