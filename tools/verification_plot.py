@@ -169,7 +169,7 @@ def fluid_state(folder, ax):
     ax[0].set_title("phase (Q6, MSD exponent); hollow: not stationary")
     d = table(folder, "fluid-state-msd.csv")
     for key, idx in groups(d, "kT").items():
-        sel = [i for i in idx if d["s_ff"][i] == 0.18 and d["mu"][i] == 0.1 and d["quenched"][i] == 0 and d["msd"][i] > 0]
+        sel = [i for i in idx if d["s_ff"][i] == 0.18 and d["mu"][i] == 0.1 and d["quenched"][i] == 0 and d["msd"][i] > 1e-12]
         if sel:
             ax[1].loglog([d["lag"][i] for i in sel], [d["msd"][i] for i in sel], label="T* = %.0e" % key)
     ax[1].set_xlabel("lag t")

@@ -293,7 +293,11 @@ PointResult run_point(const Context& ctx, const Protocol& p, const PointSpec& s)
   if (!T.empty()) r.T = block_mean(T, 10);
   if (!U.empty()) r.U = block_mean(U, 10);
   for (double k : K) r.kinetic += k / static_cast<double>(K.size());
-  if (!s.structure) return r;
+  if (!s.structure) {
+    ctx.say("  fluid-state flow T* = " + fmt(s.kT) + " s_ff = " + fmt(s.s_ff) + " mu = " + fmt(s.mu) +
+            " L_z = " + fmt(r.Lz) + " A = " + fmt(s.A) + ": U = " + fmt(r.U.mean) + " +- " + fmt(r.U.error));
+    return r;
+  }
   std::vector<double> q6s;
   for (const auto& x : q6_frames) {
     const BondOrder b = steinhardt(x, box, 6, NeighbourRule{});
