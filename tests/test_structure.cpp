@@ -314,8 +314,10 @@ BOOST_AUTO_TEST_CASE(msd_of_a_random_walk) {
   BOOST_TEST(std::abs(fit.exponent - 1.0) < 4.0 * b.exponent,
              "exponent " << fit.exponent << " bound " << 4.0 * b.exponent);
   BOOST_TEST(fit.r2 > 0.99);
-  // rejected: a walk 15 % faster (4 sd is 7.7 % at N = 4000), and a caged exponent
-  BOOST_TEST(std::abs(fit.D - 1.15 * D * bias) > 4.0 * D_sd);
+  // rejected: a walk 15 % faster (4 sd is 7.7 % at N = 4000), or 10 sd faster where the instrumented
+  // build's smaller N makes 15 % less than 8 sd; and a caged exponent
+  const double faster = std::max(0.15, 10.0 * D_sd / (D * bias));
+  BOOST_TEST(std::abs(fit.D - (1.0 + faster) * D * bias) > 4.0 * D_sd);
   BOOST_TEST(std::abs(fit.exponent - 0.0) > 4.0 * b.exponent);
   // the window selects lags: [5, 10] has 6 points
   BOOST_TEST(fit_msd(s, 5.0, 10.0).points == 6u);
