@@ -109,6 +109,15 @@ double friction_time(double mu) { return kN0 / (2.0 * mu * 18.0); }
 /// their spread is a lower bound on the error where those dominate.
 std::size_t group_of(std::size_t i) { return static_cast<std::size_t>((i * 0x9E3779B97F4A7C15ull) >> 62); }
 
+/// Every frame restricted to the particles of error group g.
+std::vector<std::vector<Vec3>> group_frames(const std::vector<std::vector<Vec3>>& frames, std::size_t g) {
+  std::vector<std::vector<Vec3>> sub(frames.size());
+  for (std::size_t f = 0; f < frames.size(); ++f)
+    for (std::size_t i = 0; i < frames[f].size(); ++i)
+      if (group_of(i) == g) sub[f].push_back(frames[f][i]);
+  return sub;
+}
+
 /// A seed per run: FNV-1a of its defining numbers, so no two runs share a noise realisation (the noise
 /// is keyed by seed, step and particle ids; runs at different T* with one seed would be scaled copies).
 std::uint64_t seed_of(const std::string& key) {
@@ -322,13 +331,7 @@ PointResult run_point(const Context& ctx, const Protocol& p, const PointSpec& s)
     r.msd = fit_msd(r.msd_series, t0);
     std::vector<double> Ds, ex, gk, dd;
     for (std::size_t g = 0; g < 4; ++g) {
-      std::vector<std::vector<Vec3>> sub(frames.size()), sv(vel.size());
-      for (std::size_t f = 0; f < frames.size(); ++f)
-        for (std::size_t i = 0; i < frames[f].size(); ++i)
-          if (group_of(i) == g) sub[f].push_back(frames[f][i]);
-      for (std::size_t f = 0; f < vel.size(); ++f)
-        for (std::size_t i = 0; i < vel[f].size(); ++i)
-          if (group_of(i) == g) sv[f].push_back(vel[f][i]);
+      const auto sub = group_frames(frames, g), sv = group_frames(vel, g);
       const MsdFit m = fit_msd(origin_msd(sub, frame_dt, max_lag), t0);
       Ds.push_back(m.D);
       ex.push_back(m.exponent);
@@ -348,11 +351,7 @@ PointResult run_point(const Context& ctx, const Protocol& p, const PointSpec& s)
       D[k] = fit_msd(origin_msd(seg, frame_dt, h / 2), t0).D;
       std::vector<double> Dg;
       for (std::size_t g = 0; g < 4; ++g) {
-        std::vector<std::vector<Vec3>> sub(seg.size());
-        for (std::size_t f = 0; f < seg.size(); ++f)
-          for (std::size_t i = 0; i < seg[f].size(); ++i)
-            if (group_of(i) == g) sub[f].push_back(seg[f][i]);
-        Dg.push_back(fit_msd(origin_msd(sub, frame_dt, h / 2), t0).D);
+        Dg.push_back(fit_msd(origin_msd(group_frames(seg, g), frame_dt, h / 2), t0).D);
       }
       E[k] = block_mean(Dg, 4).error;
     }
@@ -988,7 +987,7 @@ CaseResult run_fluid_state(const Context& ctx) {
     }
     const auto cc = evaluate_cage_plateau(kT, pl, pe);
     r.checks.insert(r.checks.end(), cc.begin(), cc.end());
-    const LineFit f = fit_line(kT, std::vector<double>(pl));
+    const LineFit f = fit_line(kT, pl);
     r.reports.push_back({"R^2 of the plateau against T*", f.r2, 0.0, ""});
     pp.write(ctx, r, "fluid-state-paper.csv", "the paper's protocol (eq. 17) in its 4 h box from the lattice");
     ps.write(ctx, r, "fluid-state-paper-variance.csv", "sigma_r^2 against time; reading 0: steps, 1: time units");
