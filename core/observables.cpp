@@ -44,6 +44,15 @@ Observables measure(const ParticleSet& p, const ForceOutput& f, const model::Box
   return o;
 }
 
+void add_plate_energy(Observables& o, const ParticleSet& p, const model::BodyForce& body, double mass) {
+  if (body.plates.empty()) return;
+  double u = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.is_fluid(i)) u += mass * model::plate_potential(body, p.x[i]);
+  o.wall += u;
+  o.total += u;
+}
+
 double virial_pressure(const ParticleSet& p, std::span<const Vec3> virial, const model::Box& box, const Vec3& centre,
                        double r_v, double mass) {
   double kin = 0.0, vir = 0.0;

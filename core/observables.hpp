@@ -5,6 +5,7 @@
 
 #include "core/backend.hpp"
 #include "core/particles.hpp"
+#include "model/body_force.hpp"
 #include "model/box.hpp"
 #include "model/eos.hpp"
 
@@ -16,7 +17,8 @@ struct Observables {
   double internal = 0.0;       ///< sum over fluid (and walls with their own density) of m u(rho) (EOS internal energy)
   double interaction = 0.0;    ///< pair potential of the interaction force, s Phi(r) per pair
   double gravitational = 0.0;  ///< -sum m g . x (unwrapped); 0 without gravity
-  double total = 0.0;          ///< the sum of the four
+  double wall = 0.0;           ///< the plates' backstop, sum m (K/m) p^2 / 2 (wall_repulsion = plane; else 0)
+  double total = 0.0;          ///< the sum of the five
   Vec3 momentum = Vec3::Zero();
   Vec3 com = Vec3::Zero();  ///< fluid centre of mass (unwrapped positions)
   double front = 0.0;       ///< largest unwrapped fluid coordinate along the downhill direction
@@ -29,6 +31,10 @@ struct Observables {
 Observables measure(const ParticleSet& p, const ForceOutput& f, const model::Box& box, const model::Eos& eos,
                     double mass, const Vec3& gravity, bool gravity_on, double sound_speed,
                     const Vec3& downhill = Vec3::UnitX());
+
+/// Adds the backstop energy of wall_repulsion = plane (model/body_force.hpp plate_potential) over the fluid
+/// to o.wall and o.total; nothing without plates in `body`.
+void add_plate_energy(Observables& o, const ParticleSet& p, const model::BodyForce& body, double mass);
 
 /// Virial pressure of eq. (7), corrected (model.md §10):
 ///   P0 = (1/(3V)) [ sum_{i in V} m v_i^2 + 1/2 sum_{i in V} sum_j r_ij . f_ij ],  V = 4/3 pi r_v^3,

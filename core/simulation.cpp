@@ -90,7 +90,23 @@ double Simulation::effective_s_sf() const { return cfg_.effects.adhesion() && ha
 Vec3 Simulation::gravity() const { return model::gravity_vector(g(), alpha_deg()); }
 model::BodyForce Simulation::body_force() const {
   const auto& b = cfg_.box;
-  return model::BodyForce(gravity(), cfg_.params.kolmogorov_amplitude, b.lo.z(), b.hi.z() - b.lo.z());
+  model::BodyForce f(gravity(), cfg_.params.kolmogorov_amplitude, b.lo.z(), b.hi.z() - b.lo.z());
+  if (cfg_.params.wall_repulsion == model::WallRepulsion::plane) {
+    f.plate_stiffness = cfg_.params.wall_repulsion_stiffness;
+    f.period_z = b.periodic[2] ? b.hi.z() - b.lo.z() : 0.0;
+    for (const auto& w : cfg_.walls) {
+      model::RepulsivePlate r;
+      const bool floor = w.surface > w.z_hi;  // the fluid lies above
+      const double shift = w.velocity[2] * state_.time;
+      r.surface = w.surface + shift;
+      r.normal = floor ? 1.0 : -1.0;
+      const double half_layer = floor ? w.surface - w.z_hi : w.z_lo - w.surface;
+      r.depth = (w.z_hi - w.z_lo) + 2.0 * half_layer;
+      r.x_lo = w.x_lo, r.x_hi = w.x_hi, r.y_lo = w.y_lo, r.y_hi = w.y_hi;
+      f.plates.push_back(r);
+    }
+  }
+  return f;
 }
 
 model::PairContext Simulation::pair_context(std::uint64_t step, double dt) const {
@@ -177,7 +193,11 @@ DtBounds Simulation::dt_bounds() const {
   const double c_sq = cfg_.effects.pressure() ? eos_.max_sound_speed_sq(std::min(rho_min, eos_.params().rho0),
                                                                         std::max(rho_max, eos_.params().rho0))
                                               : 0.0;
-  return compute_dt_bounds(cfg_.params.h, c_sq, rho_min, cfg_.effects.viscosity() ? cfg_.params.mu : 0.0, a_max);
+  const double wall_k = cfg_.params.wall_repulsion == model::WallRepulsion::plane && !cfg_.walls.empty()
+                            ? cfg_.params.wall_repulsion_stiffness
+                            : 0.0;
+  return compute_dt_bounds(cfg_.params.h, c_sq, rho_min, cfg_.effects.viscosity() ? cfg_.params.mu : 0.0, a_max,
+                           wall_k);
 }
 
 double Simulation::next_dt() const {
@@ -354,8 +374,10 @@ std::uint64_t Simulation::total_steps() const { return cfg_.end_time ? 0 : cfg_.
 
 Observables Simulation::observe() const {
   ensure_diagnostics();
-  return measure(state_.particles, forces_, cfg_.box, eos_, cfg_.params.mass, gravity(), cfg_.effects.gravity(),
-                 sound_speed_);
+  Observables o = measure(state_.particles, forces_, cfg_.box, eos_, cfg_.params.mass, gravity(),
+                          cfg_.effects.gravity(), sound_speed_);
+  add_plate_energy(o, state_.particles, body_force(), cfg_.params.mass);
+  return o;
 }
 
 Simulation::Outcome Simulation::run(const std::vector<Observer*>& observers, const std::atomic<bool>* stop) {

@@ -279,10 +279,11 @@ CaseResult run_strong_adhesion(const Context& ctx) {
   Runs c(ctx, "strong-adhesion");
   const int n = pick(ctx, 10, 14, 24);
   const double R = pick(ctx, 1.0, 1.2, 2.5), a = verify::fcc_cell();
-  auto scene = [&](std::uint64_t settle) {
+  auto scene = [&](std::uint64_t settle, bool backstop = false) {
     SceneText s = plate_scene("strong-adhesion", n, n, 2 * R + 3);
     s.set("s_ff", "0.18").set("s_sf_ratio", "1.0").set("viscosity", "0.03").set("gravity", "1.1e-4");
     s.set("alpha", "45.0");
+    if (backstop) s.set_string("wall_repulsion", "plane");
     s.particles += drop(Vec3(0.5 * n * a, 0.5 * n * a, R + 0.12), R);
     s.settle = settle;
     s.steps = pick<std::uint64_t>(ctx, 300, 1500, 8000);
@@ -322,6 +323,13 @@ CaseResult run_strong_adhesion(const Context& ctx) {
       Relation::within,
       "whatever the landing does, the run must not continue with a particle inside the solid: 1 = completed or "
       "stopped with the wall-entry message"));
+  // the same landing with the plates' backstop (physics.wall_repulsion = plane, docs/paper-departures.md E8)
+  const Probe w = c.run(scene(0, true), "s_sf = s_ff, alpha = 45, released unsettled, wall_repulsion = plane", o);
+  c.finished(w, "unsettled landing, wall_repulsion = plane");
+  c.energy(w, "unsettled landing, wall_repulsion = plane");
+  c.margins(w, "unsettled landing, wall_repulsion = plane", true);
+  c.r.reports.push_back({"unsettled landing, wall_repulsion = plane: fraction of the fluid within 0.5 h of the wall",
+                         near_wall, 0.0, "the same drop and landing as above with the plates' backstop"});
   return c.done();
 }
 

@@ -5,6 +5,7 @@
 // The keys of a [[schedule]] or [[particles]] entry are rows too, bound to a member of the Schedule
 // or GeneratorSpec the entry is read into (io/scene.cpp reads and writes an entry by running the rows
 // of its sections: "schedule", or "particles" and "particles.<type>").
+#include <cmath>
 #include <cstdio>
 #include <iomanip>
 #include <sstream>
@@ -599,6 +600,24 @@ const std::vector<KeyRow>& key_rows() {
                     model::PairParams{}.morris_beta_max, PFSPH_AT(run.params.morris_beta_max),
                     [](const double& b, const Scene&) {
                       return b >= 1.0 ? std::string() : "must be >= 1 (got " + std::to_string(b) + ")";
+                    }),
+
+      choice<model::WallRepulsion>(
+          {"physics", "wall_repulsion", "-", "docs/paper-departures.md E8",
+           "A force of the plates themselves on a fluid particle behind a plate's surface: none (the default, model.md "
+           "§8: the pair terms alone hold the fluid out) or plane (a harmonic backstop a = n (K/m) p on the "
+           "penetration p behind the surface, the same at every point of the plate, so that no fluid particle can "
+           "slip between the wall particles; conservative, its energy counted in E_total; adds the time-step bound "
+           "0.25/sqrt(K/m))."},
+          model::to_string(model::ModelParams{}.wall_repulsion), PFSPH_AT(run.params.wall_repulsion),
+          model::parse_wall_repulsion, [](model::WallRepulsion w) { return model::to_string(w); }),
+      bound<double>({"physics", "wall_repulsion_stiffness", "1/t^2", "docs/paper-departures.md E8",
+                     "wall_repulsion = plane: K/m of the backstop, > 0; the default 9 = c0^2/h_M^2 (c0 = 1, h_M = h/3) "
+                     "makes its time-step bound equal the sound-speed bound."},
+                    model::ModelParams{}.wall_repulsion_stiffness, PFSPH_AT(run.params.wall_repulsion_stiffness),
+                    [](const double& k, const Scene&) {
+                      return k > 0.0 && std::isfinite(k) ? std::string()
+                                                         : "must be > 0 and finite (got " + std::to_string(k) + ")";
                     }),
 
       choice<model::EosKind>({"eos", "kind", "-", "model.md §4", "Equation of state: linear or van_der_waals."},

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "model/body_force.hpp"
 #include "model/effects.hpp"
 #include "model/eos.hpp"
 #include "model/interaction.hpp"
@@ -23,9 +24,11 @@ struct ModelParams : PairParams {
   KernelConstant kernel_constant = KernelConstant::exact;
   EosParams eos;  ///< eos.rho0 is resolved by resolve_rho0() unless rho0_explicit
   bool rho0_explicit = false;
-  double g = 0.0;                     ///< gravity magnitude, h/time^2
-  double alpha_deg = 0.0;             ///< plate inclination against the horizontal, degrees (§8)
-  double kolmogorov_amplitude = 0.0;  ///< A of the Kolmogorov forcing, h/time^2 (model/body_force.hpp)
+  double g = 0.0;                                      ///< gravity magnitude, h/time^2
+  double alpha_deg = 0.0;                              ///< plate inclination against the horizontal, degrees (§8)
+  double kolmogorov_amplitude = 0.0;                   ///< A of the Kolmogorov forcing, h/time^2 (model/body_force.hpp)
+  WallRepulsion wall_repulsion = WallRepulsion::none;  ///< the plates' backstop (model/body_force.hpp)
+  double wall_repulsion_stiffness = kWallRepulsionStiffness;  ///< its K/m, 1/time^2
 };
 
 /// g = |g| (sin a, 0, -cos a): the plate stays in the x-y plane and gravity turns (+x is downhill).

@@ -37,11 +37,17 @@ struct Protocol {
   std::uint64_t settle, run, every;
   double kT = 0.0;                        ///< > 0: thermal noise on (accuracy-cost study noise-distribution)
   std::string distribution = "gaussian";  ///< physics.noise_distribution
+  std::string wall_repulsion = "none";    ///< physics.wall_repulsion (model/body_force.hpp)
+  /// ratios rerun at every radius with wall_repulsion = plane: what the plates' backstop changes in the
+  /// angle (docs/paper-departures.md E8); reported, not part of the calibration or its checks
+  std::vector<double> backstop_ratios = {};
 };
 
 Protocol protocol(bool quick) {
   if (quick) return {{2.0}, {0.35, 0.8}, 2000, 2000, 50};
-  return {{2.0, 3.0}, {0.2, 0.35, 0.5, 0.65, 0.8, 0.95}, 3000, 5000, 50};
+  Protocol p{{2.0, 3.0}, {0.2, 0.35, 0.5, 0.65, 0.8, 0.95}, 3000, 5000, 50};
+  p.backstop_ratios = {0.65, 0.8, 0.95};  // where fluid sits in the top layer's hollows
+  return p;
 }
 
 /// Box side: the base of a 20-degree cap of the drop's volume, plus 2 h of margin each side, in
@@ -70,6 +76,7 @@ std::string scene(double R, double ratio, const Protocol& p) {
   s.effects = {"pressure", "viscosity", "cohesion", "adhesion", "gravity"};
   s.set("s_ff", kSff).set("s_sf", ssf).set("viscosity", 0.1).set("gravity", g).set("alpha", 0.0);
   s.set_string("wall_pressure", kWallPressure);
+  s.set_string("wall_repulsion", p.wall_repulsion);
   if (p.kT > 0.0) {
     s.effects.push_back("noise");
     s.set("kT", p.kT);
@@ -84,7 +91,8 @@ std::string scene(double R, double ratio, const Protocol& p) {
 }
 
 AnglePoint run_point(const Context& ctx, double R, double ratio, const Protocol& p, Table& series) {
-  Run run = start_run(scene(R, ratio, p), "contact-angle R=" + fmt(R) + " s_sf/s_ff=" + fmt(ratio), ctx);
+  const std::string backstop = p.wall_repulsion == "none" ? "" : ", wall_repulsion = " + p.wall_repulsion;
+  Run run = start_run(scene(R, ratio, p), "contact-angle R=" + fmt(R) + " s_sf/s_ff=" + fmt(ratio) + backstop, ctx);
   Simulation& sim = *run.sim;
   ContactAngleOptions o;
   o.wall_surface = 0.0;
@@ -129,8 +137,8 @@ AnglePoint run_point(const Context& ctx, double R, double ratio, const Protocol&
   const BlockMean last = block_mean(std::span<const double>(th).subspan(3 * q, q), 4);
   a.drift = last.mean - third.mean;
   a.drift_err = std::hypot(third.error, last.error);
-  ctx.say("  contact angle R = " + fmt(R) + ", s_sf/s_ff = " + fmt(ratio) + ": theta = " + fmt(a.theta) + " +- " +
-          fmt(a.theta_err) + " (cap " + fmt(a.theta_cap) + ")");
+  ctx.say("  contact angle R = " + fmt(R) + ", s_sf/s_ff = " + fmt(ratio) + backstop + ": theta = " + fmt(a.theta) +
+          " +- " + fmt(a.theta_err) + " (cap " + fmt(a.theta_cap) + ")");
   return a;
 }
 
@@ -219,6 +227,42 @@ CaseResult run_contact_angle(const Context& ctx) {
     const double x = inverse_interpolate(xr, yt, target, ue, &e);
     r.reports.push_back({"s_sf/s_ff giving θ = " + fmt(target) + "° (R = " + fmt(Rmax) + ")", x, e,
                          std::isnan(x) ? "outside the swept range" : "linear interpolation of the calibration table"});
+  }
+  // the plates' backstop (wall_repulsion = plane) at the strongly wetting end, against the same drops without
+  if (!p.backstop_ratios.empty()) {
+    Protocol b = p;
+    b.wall_repulsion = "plane";
+    Table bt{{"R", "ratio", "theta", "theta_err", "theta_cap", "theta_without", "u_without"}, {}};
+    std::vector<AnglePoint> with;
+    Table bseries{series.columns, {}};
+    for (double R : p.radii)
+      for (double q : p.backstop_ratios) {
+        const AnglePoint a = run_point(ctx, R, q, b, bseries);
+        with.push_back(a);
+        const auto same =
+            std::find_if(pts.begin(), pts.end(), [&](const AnglePoint& x) { return x.radius == R && x.ratio == q; });
+        if (same == pts.end()) continue;
+        const double u0 = std::hypot(same->theta_err, 0.5 * std::abs(same->theta - same->theta_cap));
+        const double u1 = std::hypot(a.theta_err, 0.5 * std::abs(a.theta - a.theta_cap));
+        bt.add({R, q, a.theta, a.theta_err, a.theta_cap, same->theta, u0});
+        r.reports.push_back(
+            {"θ with wall_repulsion = plane minus without [deg] at R = " + fmt(R) + ", s_sf/s_ff = " + fmt(q),
+             a.theta - same->theta, std::hypot(u0, u1),
+             "the same drop and protocol; ± combines both points' uncertainties (statistical, and "
+             "half the difference of sphere fit and cap)"});
+      }
+    for (std::size_t i = 0; i < with.size(); ++i)
+      for (std::size_t j = i + 1; j < with.size(); ++j) {
+        if (with[i].ratio != with[j].ratio || with[i].radius == with[j].radius) continue;
+        auto u = [](const AnglePoint& a) { return std::hypot(a.theta_err, 0.5 * std::abs(a.theta - a.theta_cap)); };
+        r.reports.push_back({"θ(R = " + fmt(with[j].radius) + ") - θ(R = " + fmt(with[i].radius) +
+                                 ") with wall_repulsion = plane at s_sf/s_ff = " + fmt(with[i].ratio) + " [deg]",
+                             with[j].theta - with[i].theta, std::hypot(u(with[i]), u(with[j])),
+                             "the resolution check above, with the plates' backstop"});
+      }
+    bseries.write(ctx, r, "contact-angle-backstop-series.csv", "the backstop's drops, as contact-angle-series.csv");
+    bt.write(ctx, r, "contact-angle-backstop.csv",
+             "drops rerun with wall_repulsion = plane (docs/paper-departures.md E8) beside the same drops without");
   }
   std::ostringstream note;
   note << "Drops of R = ";
