@@ -612,8 +612,9 @@ const std::vector<KeyRow>& key_rows() {
           model::to_string(model::ModelParams{}.wall_repulsion), PFSPH_AT(run.params.wall_repulsion),
           model::parse_wall_repulsion, [](model::WallRepulsion w) { return model::to_string(w); }),
       bound<double>({"physics", "wall_repulsion_stiffness", "1/t^2", "docs/paper-departures.md E8",
-                     "wall_repulsion = plane: K/m of the backstop, > 0; the default 9 = c0^2/h_M^2 (c0 = 1, h_M = h/3) "
-                     "makes its time-step bound equal the sound-speed bound."},
+                     "wall_repulsion = plane: K/m of the backstop, > 0; the default 36 = 4 c0^2/h_M^2 (c0 = 1, h_M = "
+                     "h/3) puts its time-step bound 0.25/sqrt(K/m) = 0.0417 at half the sound-speed bound, above the "
+                     "default dt, and stops a particle arriving at up to Mach 0.7 before the top layer's centres."},
                     model::ModelParams{}.wall_repulsion_stiffness, PFSPH_AT(run.params.wall_repulsion_stiffness),
                     [](const double& k, const Scene&) {
                       return k > 0.0 && std::isfinite(k) ? std::string()

@@ -49,13 +49,17 @@ inline WallRepulsion parse_wall_repulsion(const std::string& s) {
 }
 inline const char* to_string(WallRepulsion w) { return w == WallRepulsion::none ? "none" : "plane"; }
 
-/// The default K/m of wall_repulsion = plane: c0^2 / h_M^2 with c0^2 = 1 and h_M = h/3 (model.md §9), so a
-/// fluid particle's oscillation in the backstop, omega = sqrt(K/m) = 3 c0/h, is resolved by every step the
-/// sound-speed bound allows (omega dt <= 0.25). At the top layer's centres (p = a/4 = 0.117 h on the fcc
-/// lattice of n0 = 39.2) it pushes with 1.05 h/t^2, about ten times the interaction force of one wall
-/// particle at the distance a/2 of a hollow site (s_sf phi(a/2) = 0.096 at s_sf = 0.18) and twice that of
-/// the five around the site, and with no other force it stops a particle arriving at up to 0.35 c.
-inline constexpr double kWallRepulsionStiffness = 9.0;
+/// The default K/m of wall_repulsion = plane: 4 c0^2 / h_M^2 with c0^2 = 1 and h_M = h/3 (model.md §9):
+/// omega = sqrt(K/m) = 2 c0/h_M, and its bound 0.25/omega = 0.125 h_M/c0 = 0.0417 is half the sound-speed
+/// bound, above the default dt = 0.04 (omega dt = 0.24 there). At the top layer's centres (p = a/4 =
+/// 0.117 h on the fcc lattice of n0 = 39.2), where the wall guard stops a run, the backstop's energy is
+/// (K/m) p^2/2 = 0.246 (h/t)^2, the kinetic energy of a particle at 0.70 c: with no other force it stops a
+/// particle arriving at up to Mach 0.7 (the guards stop a run at Mach 1). There it pushes with 4.2 h/t^2,
+/// forty times the interaction force of one wall particle at the distance a/2 of a hollow site
+/// (s_sf phi(a/2) = 0.096 at s_sf = 0.18). Measured: K/m = 9 (the sound-speed bound's stiffness) held a
+/// drop landing at 0.2 c on a conservative wall at s_sf = s_ff but not one at 0.3 c; 36 held both
+/// (tests/test_walls.cpp).
+inline constexpr double kWallRepulsionStiffness = 36.0;
 
 /// One plate as the backstop sees it at this step (built from core's WallRegion).
 struct RepulsivePlate {
