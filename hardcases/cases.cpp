@@ -323,7 +323,7 @@ CaseResult run_strong_adhesion(const Context& ctx) {
       Relation::within,
       "whatever the landing does, the run must not continue with a particle inside the solid: 1 = completed or "
       "stopped with the wall-entry message"));
-  // the same landing with the plates' backstop (physics.wall_repulsion = plane, docs/paper-departures.md E8)
+  // the same landing with the plates' backstop (physics.wall_repulsion = plane, docs/paper-departures.md E10)
   const Probe w = c.run(scene(0, true), "s_sf = s_ff, alpha = 45, released unsettled, wall_repulsion = plane", o);
   c.finished(w, "unsettled landing, wall_repulsion = plane");
   c.energy(w, "unsettled landing, wall_repulsion = plane");

@@ -603,7 +603,7 @@ const std::vector<KeyRow>& key_rows() {
                     }),
 
       choice<model::WallRepulsion>(
-          {"physics", "wall_repulsion", "-", "docs/paper-departures.md E8",
+          {"physics", "wall_repulsion", "-", "docs/paper-departures.md E10",
            "A force of the plates themselves on a fluid particle behind a plate's surface: none (the default, model.md "
            "§8: the pair terms alone hold the fluid out) or plane (a harmonic backstop a = n (K/m) p on the "
            "penetration p behind the surface, the same at every point of the plate, so that no fluid particle can "
@@ -611,7 +611,7 @@ const std::vector<KeyRow>& key_rows() {
            "0.25/sqrt(K/m))."},
           model::to_string(model::ModelParams{}.wall_repulsion), PFSPH_AT(run.params.wall_repulsion),
           model::parse_wall_repulsion, [](model::WallRepulsion w) { return model::to_string(w); }),
-      bound<double>({"physics", "wall_repulsion_stiffness", "1/t^2", "docs/paper-departures.md E8",
+      bound<double>({"physics", "wall_repulsion_stiffness", "1/t^2", "docs/paper-departures.md E10",
                      "wall_repulsion = plane: K/m of the backstop, > 0; the default 36 = 4 c0^2/h_M^2 (c0 = 1, h_M = "
                      "h/3) puts its time-step bound 0.25/sqrt(K/m) = 0.0417 at half the sound-speed bound, above the "
                      "default dt, and stops a particle arriving at up to Mach 0.7 before the top layer's centres."},

@@ -4,7 +4,7 @@
 //   gravity     a = g = |g| (sin alpha, 0, -cos alpha)                     [h/t^2], model.md §8
 //   kolmogorov  a_x = A sin(2 pi (z - lo_z) / L_z)                         [h/t^2], docs/model.md §5a
 //
-//   plate       a_z = n (K/m) p   for 0 < p <= depth,  p = n (surface - z)  [h/t^2], docs/paper-departures.md E8
+//   plate       a_z = n (K/m) p   for 0 < p <= depth,  p = n (surface - z)  [h/t^2], docs/paper-departures.md E10
 //               (physics.wall_repulsion = plane: the wall the fluid cannot enter; below)
 //
 // The Kolmogorov forcing drives a fully periodic box into the steady shear flow
@@ -25,7 +25,7 @@
 
 namespace pfsph::model {
 
-/// physics.wall_repulsion (docs/paper-departures.md E8): whether a fluid particle behind a plate's surface
+/// physics.wall_repulsion (docs/paper-departures.md E10): whether a fluid particle behind a plate's surface
 /// (model.md §8) is pushed back out by a force of the plate itself.
 ///  none:  no such force (the default, model.md §8): the wall holds the fluid by the pair terms alone (the
 ///         pressure mirror, the interaction force's repulsive core), which leave the hollows between the top

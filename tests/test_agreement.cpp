@@ -241,6 +241,24 @@ std::vector<Case>& cases() {
       if (!mo.p.is_fluid(i)) mo.p.v[i] = Vec3(0.01, -0.005, 0.0);
     v.push_back(std::move(mo));
     v.push_back(scene_case("narrow channel, moving ceiling, morris wall velocity", "tests/data/narrow-channel.toml"));
+    // the plates' backstop (wall_repulsion = plane) with a fifth of the fluid's lowest layer pushed behind the
+    // surface, in a floor-and-ceiling channel (both normals) and on a plate
+    for (const char* file : {"tests/data/wall-drop.toml", "tests/data/narrow-channel.toml"}) {
+      Case b = scene_case(std::string("backstop, fluid behind the surface, ") + file, file,
+                          {"physics.wall_repulsion=\"plane\""});
+      std::size_t k = 0, behind = 0;
+      for (const auto& w : b.cfg.walls)
+        for (std::size_t i = 0; i < b.p.size(); ++i) {
+          if (!b.p.is_fluid(i)) continue;
+          const bool floor = w.surface > w.z_hi;
+          const double front = floor ? b.p.x[i].z() - w.surface : w.surface - b.p.x[i].z();
+          if (front < 0.0 || front > 0.3 || k++ % 5 != 0) continue;
+          b.p.x[i].z() = w.surface + (floor ? -0.08 : 0.08);  // behind the surface, in front of the top layer
+          ++behind;
+        }
+      BOOST_TEST_REQUIRE(behind > 0u, file);
+      v.push_back(std::move(b));
+    }
     return v;
   }();
   return all;
@@ -304,7 +322,12 @@ Compared compare_state(const Case& cs, model::EffectSet eff, OptimizedBackend& o
   const model::Eos eos(ep);
   // both body forces non-zero (gravity, and a Kolmogorov forcing of wavelength L_z: z varies over the state)
   const auto& box = cs.cfg.box;
-  const model::BodyForce g(Vec3(1e-3, -2e-3, -3e-3), 2e-3, box.lo.z(), box.hi.z() - box.lo.z());
+  // and the plates' backstop where the scene has it (wall_repulsion = plane: the run's plates, else none)
+  model::BodyForce g(Vec3(1e-3, -2e-3, -3e-3), 2e-3, box.lo.z(), box.hi.z() - box.lo.z());
+  const model::BodyForce run_body = sim.body_force();
+  g.plates = run_body.plates;
+  g.plate_stiffness = run_body.plate_stiffness;
+  g.period_z = run_body.period_z;
   ForceInput in{cs.p.id, cs.p.kind, cs.p.x, cs.p.v, cs.cfg.box, eos, ctx, eff, g};
   in.wall_depth = sim.wall_depth();  // wall_velocity = morris: the solids' depths (empty otherwise)
   ReferenceBackend ref;

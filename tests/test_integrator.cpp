@@ -109,6 +109,15 @@ BOOST_AUTO_TEST_CASE(bounds_formulas) {
   BOOST_TEST(b.limiting().find("sound") != std::string::npos);
   BOOST_TEST(compute_dt_bounds(1.0, 1.0, 39.2, 10.0, 0.0).limiting().find("viscous") != std::string::npos);
   BOOST_TEST(compute_dt_bounds(1.0, 1.0, 39.2, 0.1, 1e3).limiting().find("acceleration") != std::string::npos);
+  // wall_repulsion = plane: 0.25/sqrt(K/m), absent without it
+  BOOST_TEST(!std::isfinite(b.wall));
+  const DtBounds w = compute_dt_bounds(1.0, 1.0, 39.2, 0.1, 1.0, 36.0);
+  BOOST_TEST(std::abs(w.wall - 0.25 / 6.0) < 1e-15);
+  BOOST_TEST(w.min() == w.wall);  // the default K/m: 0.0417, half the sound bound 0.0833
+  const DtBounds stiff = compute_dt_bounds(1.0, 1.0, 39.2, 0.1, 1.0, 1e4);
+  BOOST_TEST(stiff.min() == stiff.wall);
+  BOOST_TEST(stiff.limiting().find("wall-repulsion bound") != std::string::npos, stiff.limiting());
+  BOOST_TEST(stiff.describe().find("wall repulsion 0.0025") != std::string::npos, stiff.describe());
 }
 
 BOOST_AUTO_TEST_CASE_TEMPLATE(divergence_is_caught_reported_and_rolled_back, B, test::Backends) {

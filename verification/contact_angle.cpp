@@ -39,7 +39,7 @@ struct Protocol {
   std::string distribution = "gaussian";  ///< physics.noise_distribution
   std::string wall_repulsion = "none";    ///< physics.wall_repulsion (model/body_force.hpp)
   /// ratios rerun at every radius with wall_repulsion = plane: what the plates' backstop changes in the
-  /// angle (docs/paper-departures.md E8); reported, not part of the calibration or its checks
+  /// angle (docs/paper-departures.md E10); reported, not part of the calibration or its checks
   std::vector<double> backstop_ratios = {};
 };
 
@@ -262,7 +262,7 @@ CaseResult run_contact_angle(const Context& ctx) {
       }
     bseries.write(ctx, r, "contact-angle-backstop-series.csv", "the backstop's drops, as contact-angle-series.csv");
     bt.write(ctx, r, "contact-angle-backstop.csv",
-             "drops rerun with wall_repulsion = plane (docs/paper-departures.md E8) beside the same drops without");
+             "drops rerun with wall_repulsion = plane (docs/paper-departures.md E10) beside the same drops without");
   }
   std::ostringstream note;
   note << "Drops of R = ";
