@@ -54,27 +54,37 @@ double cap_angle(double H, double V) {
   return deg(2.0 * std::atan(H / std::sqrt(a2)));
 }
 
-DropShape sessile_drop_shape(const ParticleSet& p, const model::Box& box, double mass, const ContactAngleOptions& o) {
-  DropShape d;
+std::vector<std::size_t> fluid_slots(const ParticleSet& p) {
   std::vector<std::size_t> fluid;
   for (std::size_t i = 0; i < p.size(); ++i)
     if (p.is_fluid(i)) fluid.push_back(i);
-  if (fluid.size() < 4) throw std::invalid_argument("drop shape: fewer than 4 fluid particles");
-  // centre of mass by minimum image about the first fluid particle (a drop smaller than half the box)
+  return fluid;
+}
+
+Vec3 drop_centre_of_mass(const ParticleSet& p, const model::Box& box, std::span<const std::size_t> fluid) {
+  if (fluid.empty()) throw std::invalid_argument("drop centre of mass: no fluid particles");
   const Vec3 ref = p.x[fluid.front()];
   Vec3 s = Vec3::Zero();
   for (auto i : fluid) s += box.displacement(p.x[i], ref);
-  d.com = ref + s / static_cast<double>(fluid.size());
+  return ref + s / static_cast<double>(fluid.size());
+}
+
+double bulk_density(const ParticleSet& p, std::span<const std::size_t> fluid) {
+  if (fluid.empty()) throw std::invalid_argument("bulk density: no fluid particles");
   std::vector<double> rho;
   rho.reserve(fluid.size());
   for (auto i : fluid) rho.push_back(p.rho[i]);
-  if (o.rho_bulk > 0.0) {
-    d.rho_bulk = o.rho_bulk;
-  } else {
-    auto k = rho.begin() + static_cast<std::ptrdiff_t>(0.9 * static_cast<double>(rho.size() - 1));
-    std::nth_element(rho.begin(), k, rho.end());
-    d.rho_bulk = *k;
-  }
+  auto k = rho.begin() + static_cast<std::ptrdiff_t>(0.9 * static_cast<double>(rho.size() - 1));
+  std::nth_element(rho.begin(), k, rho.end());
+  return *k;
+}
+
+DropShape sessile_drop_shape(const ParticleSet& p, const model::Box& box, double mass, const ContactAngleOptions& o) {
+  DropShape d;
+  const std::vector<std::size_t> fluid = fluid_slots(p);
+  if (fluid.size() < 4) throw std::invalid_argument("drop shape: fewer than 4 fluid particles");
+  d.com = drop_centre_of_mass(p, box, fluid);
+  d.rho_bulk = o.rho_bulk > 0.0 ? o.rho_bulk : bulk_density(p, fluid);
   const double cut = o.density_fraction * d.rho_bulk;
   const Vec3 dir = Vec3(o.downhill[0], o.downhill[1], 0.0).normalized();
   double zmax = -1e300;

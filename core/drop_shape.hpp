@@ -49,6 +49,15 @@ struct DropShape {
   std::size_t surface_points = 0;
 };
 
+/// What every drop measurement starts from (sessile_drop_shape, core/contact_line.hpp): the fluid
+/// particles' slots; the drop's centre of mass, by minimum image about the first fluid particle (a drop
+/// smaller than half the box on its periodic axes; the result is not wrapped); and the bulk density, the
+/// 90th percentile of the fluid particles' densities (p.rho: the interior, free of the surface's
+/// deficit). The last two throw std::invalid_argument for an empty `fluid`.
+std::vector<std::size_t> fluid_slots(const ParticleSet& p);
+Vec3 drop_centre_of_mass(const ParticleSet& p, const model::Box& box, std::span<const std::size_t> fluid);
+double bulk_density(const ParticleSet& p, std::span<const std::size_t> fluid);
+
 /// The drop is every fluid particle (one drop per scene); periodic x, y are handled by minimum image
 /// about the drop's centre. Throws std::invalid_argument if fewer than 4 surface points qualify.
 DropShape sessile_drop_shape(const ParticleSet& p, const model::Box& box, double mass, const ContactAngleOptions& o);

@@ -1,6 +1,10 @@
 // Small builders shared by the tests: particle sets on lattices, run configurations, comparisons.
 #pragma once
+#include <array>
 #include <cmath>
+#include <functional>
+#include <map>
+#include <numbers>
 #include <random>
 #include <string>
 #include <tuple>
@@ -42,6 +46,66 @@ inline ParticleSet periodic_fluid(int cells, double jitter, unsigned seed, model
     p.add(Kind::fluid, y);
   }
   return p;
+}
+
+/// The fluid's fcc cube side at n0 = 39.2 (as the synthetic drops of test_verification and test_contact_line use it).
+inline constexpr double kFluidLattice = 0.467295187169799;
+
+/// rho of every particle by the kernel sum over all particles, fluid and solid (model.md §3), through a
+/// grid of cells of side h (this also runs at -O0 in the coverage build, where all pairs took minutes).
+inline void set_densities(ParticleSet& p) {
+  p.resize_fields();
+  const model::QuinticKernel W;
+  Vec3 lo = p.x[0];
+  for (const auto& x : p.x) lo = lo.cwiseMin(x);
+  auto cell = [&](const Vec3& x) {
+    return std::array<long, 3>{static_cast<long>(std::floor(x[0] - lo[0])), static_cast<long>(std::floor(x[1] - lo[1])),
+                               static_cast<long>(std::floor(x[2] - lo[2]))};
+  };
+  std::map<std::array<long, 3>, std::vector<std::size_t>> cells;
+  for (std::size_t i = 0; i < p.size(); ++i) cells[cell(p.x[i])].push_back(i);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto c = cell(p.x[i]);
+    double rho = 0;
+    for (long a = -1; a <= 1; ++a)
+      for (long b = -1; b <= 1; ++b)
+        for (long d = -1; d <= 1; ++d) {
+          const auto it = cells.find({c[0] + a, c[1] + b, c[2] + d});
+          if (it == cells.end()) continue;
+          for (std::size_t j : it->second) rho += W.W((p.x[i] - p.x[j]).norm());
+        }
+    p.rho[i] = rho;
+  }
+}
+
+/// A synthetic sessile drop: fluid on the fcc lattice (kFluidLattice, layers at (m + 1/2) kFluidLattice/2
+/// above the wall surface z = 0) where z > 0 and inside(x), over i, j in [-n, n] and k in [-4, n] cube
+/// cells; a 4-layer solid below (z in (-1.1, 0)) out to `plate_radius` from the z axis; densities by
+/// set_densities. The lattice's steps are the roughness of a simulated drop's surface.
+inline ParticleSet lattice_drop(const std::function<bool(const Vec3&)>& inside, int n, double plate_radius) {
+  constexpr double kA = kFluidLattice;
+  ParticleSet p;
+  const Vec3 basis[4] = {Vec3(0, 0, 0), Vec3(0.5, 0.5, 0), Vec3(0.5, 0, 0.5), Vec3(0, 0.5, 0.5)};
+  for (int i = -n; i <= n; ++i)
+    for (int j = -n; j <= n; ++j)
+      for (int k = -4; k <= n; ++k)
+        for (const auto& b : basis) {
+          const Vec3 x = kA * (Vec3(i, j, k) + b) + Vec3(0, 0, 0.25 * kA);
+          if (x[2] > 0 && inside(x))
+            p.add(Kind::fluid, x);
+          else if (x[2] < 0 && x[2] > -1.1 && std::hypot(x[0], x[1]) < plate_radius)
+            p.add(Kind::solid, x);
+        }
+  set_densities(p);
+  return p;
+}
+
+/// Fluid on the fcc lattice inside the sphere |x - (0,0,zc)| < Rc above z = 0 (the wall surface), the cap
+/// of contact angle theta (zc = -Rc cos theta); the solid out to Rc + 1.5.
+inline ParticleSet lattice_cap(double theta_deg, double Rc) {
+  const double zc = -Rc * std::cos(theta_deg * std::numbers::pi / 180.0);
+  const int n = static_cast<int>(std::ceil((Rc + 1.0) / kFluidLattice)) + 1;
+  return lattice_drop([&](const Vec3& x) { return (x - Vec3(0, 0, zc)).norm() < Rc; }, n, Rc + 1.5);
 }
 
 /// A simulation on the reference backend.

@@ -17,62 +17,15 @@
 #include "suite/driver.hpp"
 #include "suite/scene_text.hpp"
 #include "suite/statistics.hpp"
+#include "tests/helpers.hpp"
 #include "verification/cases.hpp"
 #include "verification/suite.hpp"
 
 using namespace pfsph;
 using namespace pfsph::verify;
 
-namespace {
-constexpr double kA = 0.467295187169799;  // fcc cube side at n0 = 39.2
-
-void set_densities(ParticleSet& p) {
-  p.resize_fields();
-  const model::QuinticKernel W;
-  // a grid of cells of side h (this also runs at -O0 in the coverage build, where all pairs took minutes)
-  Vec3 lo = p.x[0];
-  for (const auto& x : p.x) lo = lo.cwiseMin(x);
-  auto cell = [&](const Vec3& x) {
-    return std::array<long, 3>{static_cast<long>(std::floor(x[0] - lo[0])), static_cast<long>(std::floor(x[1] - lo[1])),
-                               static_cast<long>(std::floor(x[2] - lo[2]))};
-  };
-  std::map<std::array<long, 3>, std::vector<std::size_t>> cells;
-  for (std::size_t i = 0; i < p.size(); ++i) cells[cell(p.x[i])].push_back(i);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const auto c = cell(p.x[i]);
-    double rho = 0;
-    for (long a = -1; a <= 1; ++a)
-      for (long b = -1; b <= 1; ++b)
-        for (long d = -1; d <= 1; ++d) {
-          const auto it = cells.find({c[0] + a, c[1] + b, c[2] + d});
-          if (it == cells.end()) continue;
-          for (std::size_t j : it->second) rho += W.W((p.x[i] - p.x[j]).norm());
-        }
-    p.rho[i] = rho;
-  }
-}
-
-/// Fluid on an fcc lattice inside the sphere |x - (0,0,zc)| < Rc above z = 0 (the wall surface),
-/// a 4-layer solid below; densities by the kernel sum over both (model.md §3).
-ParticleSet lattice_cap(double theta_deg, double Rc) {
-  const double zc = -Rc * std::cos(theta_deg * std::numbers::pi / 180.0);
-  ParticleSet p;
-  const Vec3 basis[4] = {Vec3(0, 0, 0), Vec3(0.5, 0.5, 0), Vec3(0.5, 0, 0.5), Vec3(0, 0.5, 0.5)};
-  const int n = static_cast<int>(std::ceil((Rc + 1.0) / kA)) + 1;
-  for (int i = -n; i <= n; ++i)
-    for (int j = -n; j <= n; ++j)
-      for (int k = -4; k <= n; ++k)
-        for (const auto& b : basis) {
-          const Vec3 x = kA * (Vec3(i, j, k) + b) + Vec3(0, 0, 0.25 * kA);  // layers at (m + 1/2) kA/2
-          if (x[2] > 0 && (x - Vec3(0, 0, zc)).norm() < Rc)
-            p.add(Kind::fluid, x);
-          else if (x[2] < 0 && x[2] > -1.1 && std::hypot(x[0], x[1]) < Rc + 1.5)
-            p.add(Kind::solid, x);
-        }
-  set_densities(p);
-  return p;
-}
-}  // namespace
+using test::lattice_cap;  // tests/helpers.hpp
+using test::set_densities;
 
 BOOST_AUTO_TEST_CASE(block_mean_of_independent_blocks) {
   // blocks of constant value: the mean and its standard error are those of the block values
