@@ -32,6 +32,8 @@ pfsph_test(test_scene LABEL unit SOURCES test_scene.cpp)
 target_link_libraries(test_scene PRIVATE pfsph_sliding)  # the shipped sweeps expand to scenes
 pfsph_test(test_observables LABEL unit SOURCES test_observables.cpp)
 pfsph_test(test_structure LABEL unit SOURCES test_structure.cpp)
+# local contact angles (core/contact_line.hpp) on synthetic lattice drops of known local angle
+pfsph_test(test_contact_line LABEL unit SOURCES test_contact_line.cpp)
 pfsph_test(test_io LABEL unit SOURCES test_io.cpp)
 pfsph_test(test_cli LABEL cli SOURCES test_cli.cpp)
 pfsph_test(test_hostile LABEL cli SOURCES test_hostile.cpp)
