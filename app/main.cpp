@@ -1,7 +1,7 @@
-// pfsph: the command-line program. Subcommands: run, check, keys, bench, and the suites verify, manufactured,
-// hard-cases, study. Library code throws; only this file turns exceptions into messages and exit codes, and only this
-// file installs signal handlers (the one piece of process-wide state: a flag that SIGINT/SIGTERM set and the time loop
-// polls).
+// pfsph: the command-line program. Subcommands: run, check, keys, bench, contact-angles, sweep, and the suites verify,
+// manufactured, hard-cases, study. Library code throws; only this file turns exceptions into messages and exit codes,
+// and only this file installs signal handlers (the one piece of process-wide state: a flag that SIGINT/SIGTERM set and
+// the time loop polls).
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -12,14 +12,19 @@
 #include <ctime>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "bench/bench.hpp"
+#include "core/contact_line.hpp"
+#include "core/drop_shape.hpp"
 #include "core/simulation.hpp"
 #include "hardcases/suite.hpp"
 #include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
 #include "io/run_output.hpp"
 #include "io/scene.hpp"
+#include "io/scene_diff.hpp"
 #include "manufactured/suite.hpp"
 #include "runs/run.hpp"
 #include "sliding/sweep.hpp"
@@ -210,6 +215,104 @@ int run_sweep_command(int argc, char** argv, const std::string& file, const std:
   return sum.done == sum.total ? 0 : 1;
 }
 
+/// `pfsph contact-angles FILE`: the three contact-angle measures of the drop in a checkpoint. The scene the
+/// checkpoint records gives the box, the particle mass, h, the kernel constant and the default wall surface.
+struct AnglesCommand {
+  std::string file, downhill = "x";
+  std::optional<double> wall_surface;
+  int sectors = 16;
+  std::vector<double> band;
+};
+
+int run_contact_angles(const AnglesCommand& a) {
+  const std::string what = "checkpoint " + a.file;
+  pfsph::io::Checkpoint c = pfsph::io::read_checkpoint(a.file);
+  const std::string recorded = pfsph::io::resolved_part(c.scene);
+  if (recorded.empty())
+    throw std::invalid_argument(what +
+                                " holds no record of its scene (box, mass, kernel), so its drop cannot be "
+                                "measured");
+  const pfsph::io::Scene scene = pfsph::io::parse_scene(recorded, what);
+  const pfsph::ParticleSet& p = c.state.particles;
+  const std::size_t nfluid = p.count(pfsph::Kind::fluid);
+  if (nfluid == 0) throw std::invalid_argument(what + " holds no fluid particles: there is no drop to measure");
+
+  pfsph::LocalAngleOptions lo;
+  std::string wall_from = "--wall-surface";
+  if (a.wall_surface) {
+    lo.wall_surface = *a.wall_surface;
+  } else {  // a plate with its solid below the surface has the fluid above it
+    std::vector<std::size_t> plates;
+    for (std::size_t g = 0; g < scene.generators.size(); ++g)
+      if (scene.generators[g].type == "plate" && scene.generators[g].side == "below") plates.push_back(g);
+    if (plates.size() != 1 || scene.generators[plates[0]].velocity[2] != 0.0)
+      throw std::invalid_argument(what + "'s scene has " + std::to_string(plates.size()) +
+                                  (plates.size() == 1 ? " plate with the fluid above it, moving normal to its surface"
+                                                      : " plates with the fluid above them") +
+                                  ": give the wall's surface height with --wall-surface Z");
+    lo.wall_surface = scene.generators[plates[0]].surface;
+    wall_from = "plate particles." + std::to_string(plates[0]);
+  }
+  lo.sectors = a.sectors;
+  if (!a.band.empty()) {
+    lo.band_lo = a.band[0];
+    lo.band_hi = a.band[1];
+  }
+  lo.downhill = a.downhill == "y" ? pfsph::Vec3::UnitY() : pfsph::Vec3::UnitX();
+  const auto& mp = scene.run.params;
+  lo.h = mp.h;
+  lo.kernel = mp.kernel_constant;
+  const pfsph::model::Box& box = scene.run.box;
+  const pfsph::LocalAngles la = pfsph::local_contact_angles(p, box, mp.mass, lo);
+
+  pfsph::ContactAngleOptions co;
+  co.wall_surface = lo.wall_surface;
+  co.downhill = lo.downhill;
+  co.rho_bulk = la.rho_bulk;  // the same bulk density for every measure
+  co.part = pfsph::DropPart::front;
+  const pfsph::DropShape front = pfsph::sessile_drop_shape(p, box, mp.mass, co);
+  co.part = pfsph::DropPart::rear;
+  const pfsph::DropShape rear = pfsph::sessile_drop_shape(p, box, mp.mass, co);
+  co.part = pfsph::DropPart::whole;
+  const pfsph::DropShape whole = pfsph::sessile_drop_shape(p, box, mp.mass, co);
+
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(2);
+  o << "checkpoint: " << a.file << " (scene " << scene.name << ", step " << c.state.step << ", t = " << c.state.time
+    << ")\n"
+    << "fluid: " << nfluid << " particles, rho_bulk " << la.rho_bulk << "; wall surface z = " << lo.wall_surface << " ("
+    << wall_from << "); downhill +" << a.downhill << "\n"
+    << "contact line centre (x, y) = (" << la.base_centre[0] << ", " << la.base_centre[1] << "), drop top " << la.top
+    << " h above the wall; band [" << lo.band_lo << ", " << lo.band_hi << "] h, " << la.bands
+    << " band(s) for the spread\n\n"
+    << "local contact angles (core/contact_line.hpp), phi counter-clockwise about +z from downhill:\n"
+    << std::setw(10) << "phi_deg" << std::setw(12) << "theta_deg" << std::setw(11) << "radius_h" << std::setw(12)
+    << "spread_deg"
+    << "\n";
+  for (const auto& s : la.sectors)
+    o << std::setw(10) << s.phi << std::setw(12) << s.theta << std::setw(11) << s.radius << std::setw(12) << s.spread
+      << "\n";
+  o << "\n"
+    << "theta_max      " << std::setw(8) << la.theta_max << " deg at phi " << la.phi_max << "  (band spread "
+    << la.spread_max << ")\n"
+    << "theta_min      " << std::setw(8) << la.theta_min << " deg at phi " << la.phi_min << "  (band spread "
+    << la.spread_min << ")\n"
+    << "front (phi 0)  " << std::setw(8) << la.theta_front << " deg  (band spread " << la.spread_front << ")\n"
+    << "rear (phi 180) " << std::setw(8) << la.theta_rear << " deg  (band spread " << la.spread_rear << ")\n"
+    << "band spread    " << std::setw(8) << std::max({la.spread_max, la.spread_min, la.spread_front, la.spread_rear})
+    << " deg (largest of the above)\n\n"
+    << "half-dome sphere fit (core/drop_shape.hpp): front " << front.theta_fit << " deg, rear " << rear.theta_fit
+    << " deg\n"
+    << "whole drop (core/drop_shape.hpp): sphere fit " << whole.theta_fit << " deg, cap of height and volume "
+    << whole.theta_cap << " deg\n\n"
+    << "accuracy on lattice caps (core/contact_line.hpp): local angles of spherical caps (R = 3-4 h) within 1.5 deg, a "
+       "sheared "
+       "cap's front and rear within 0.5 deg (other sectors up to 4.8), ellipsoidal and linear theta(phi) caps up to "
+       "about 8-9 deg off; a half-dome fit reads about half of a contact-line lean\n";
+  std::cout << o.str();
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -328,6 +431,22 @@ int main(int argc, char** argv) {
   sweep->add_option("--threads", sweep_threads, "Threads per run (default: the sweep's threads key)")
       ->check(thread_count());
 
+  AnglesCommand angles_o;
+  auto* angles = app.add_subcommand(
+      "contact-angles",
+      "Measure the drop in a checkpoint: local contact angles around the contact line (theta per sector, max, min, "
+      "front, rear, band spread), the half-dome sphere fits' front and rear, and the whole drop's sphere-fit and cap "
+      "angles");
+  angles->add_option("checkpoint", angles_o.file, "Checkpoint written by pfsph run (checkpoint.pfc)")->required();
+  angles->add_option("--wall-surface", angles_o.wall_surface,
+                     "Height of the wall surface, fluid above it (default: the scene's plate, if it has exactly one "
+                     "with the fluid above)");
+  angles->add_option("--sectors", angles_o.sectors, "Azimuthal sectors (even, >= 4; default 16)");
+  angles->add_option("--band", angles_o.band, "Band of the profile fit above the wall, LO HI in h (default 0.5 1.5)")
+      ->expected(2);
+  angles->add_option("--downhill", angles_o.downhill, "Direction of phi = 0, the front: x (default) or y")
+      ->check(CLI::IsMember({"x", "y"}));
+
   const CLI::App& app_c = app;
   const auto commands = app_c.get_subcommands(std::function<bool(const CLI::App*)>{});
   if (argc > 1 && argv[1][0] != '-' &&
@@ -365,6 +484,7 @@ int main(int argc, char** argv) {
     }
     for (SuiteCommand* sc : {&verify_cmd, &manufactured_cmd, &hard_cmd, &study_cmd})
       if (sc->parsed()) return sc->run(argc, argv);
+    if (angles->parsed()) return run_contact_angles(angles_o);
     if (sweep->parsed())
       return run_sweep_command(argc, argv, sweep_file, sweep_run, sweep_out, sweep_threads, sweep_manifest,
                                sweep_collect, sweep_retry, sweep_remeasure);
