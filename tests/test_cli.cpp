@@ -1,6 +1,6 @@
 // The pfsph program end to end: check on every shipped scene, a run's files, exact restart through
 // the checkpoint file, SIGTERM writes a checkpoint, a diverging run leaves the last good state,
-// bad input leaves existing output alone.
+// bad input leaves existing output alone, contact-angles measures a checkpoint's drop.
 #define BOOST_TEST_MODULE cli
 #include <boost/test/unit_test.hpp>
 
@@ -9,8 +9,10 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 #include <thread>
 
@@ -244,5 +246,81 @@ BOOST_AUTO_TEST_CASE(bad_input_is_refused_and_existing_output_kept) {
   BOOST_TEST(run("--help", &out) == 0);
   BOOST_TEST(out.find("run") != std::string::npos);
   BOOST_TEST(out.find("check") != std::string::npos);
+  fs::remove_all(d);
+}
+
+namespace {
+/// The number after the first `label` in `out` (NaN when absent).
+double value_after(const std::string& out, const std::string& label) {
+  const auto at = out.find(label);
+  if (at == std::string::npos) return std::nan("");
+  std::istringstream s(out.substr(at + label.size()));
+  double v = std::nan("");
+  s >> v;
+  return s ? v : std::nan("");
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(contact_angles_measures_the_drop_of_a_checkpoint) {
+  // A 90-degree lattice cap of radius 3 h (tests/helpers.hpp, the cap of tests/test_contact_line.cpp) read
+  // from CSV onto pfsph's plate, one step run: the checkpoint's drop is that cap, whose local angles the
+  // header of core/contact_line.hpp puts within 1.5 degrees (test_contact_line's tolerance).
+  const fs::path d = fresh("angles");
+  fs::create_directories(d);
+  {
+    const ParticleSet cap = test::lattice_cap(90.0, 3.0);
+    std::ofstream csv(d / "cap.csv");
+    csv << "x,y,z\n" << std::setprecision(17);
+    for (std::size_t i = 0; i < cap.size(); ++i)
+      if (cap.is_fluid(i)) csv << cap.x[i][0] << "," << cap.x[i][1] << "," << cap.x[i][2] << "\n";
+  }
+  const std::string head =
+      "[domain]\nlo=[-4.5,-4.5,-1.5]\nhi=[4.5,4.5,4.5]\nperiodic=[false,false,false]\n[physics]\n"
+      "effects=[\"pressure\",\"cohesion\",\"adhesion\"]\ns_sf_ratio=0.5\n[run]\nsteps=1\n[output]\nvtu=false\n"
+      "[[particles]]\ntype=\"plate\"\nsurface=0.0\n";
+  std::ofstream(d / "cap.toml") << "[scene]\nname=\"cap\"\n"
+                                << head << "[[particles]]\ntype=\"csv\"\nfile=\"cap.csv\"\n";
+  std::ofstream(d / "plate.toml") << "[scene]\nname=\"plate\"\n" << head;
+  std::string out;
+  BOOST_TEST_REQUIRE(run("run " + (d / "cap.toml").string() + " --quiet --output " + (d / "cap").string(), &out) == 0,
+                     out);
+  const std::string cp = (d / "cap" / "checkpoint.pfc").string();
+  BOOST_TEST_REQUIRE(run("contact-angles " + cp + " --sectors 12", &out) == 0, out);
+  BOOST_TEST_MESSAGE(out);
+  // the table: one row per sector, phi every 30 degrees, the contact line at the cap's base radius 3 h
+  std::istringstream lines(out.substr(out.find("spread_deg")));
+  std::string line;
+  std::getline(lines, line);
+  int rows = 0;
+  for (double phi, theta, radius, spread; std::getline(lines, line) && !line.empty(); ++rows) {
+    std::istringstream r(line);
+    BOOST_TEST_REQUIRE(static_cast<bool>(r >> phi >> theta >> radius >> spread), line);
+    BOOST_TEST(phi == 30.0 * rows);
+    BOOST_TEST(std::abs(theta - 90.0) < 1.5, line);
+    BOOST_TEST(std::abs(radius - 3.0) < 0.15, line);  // test_contact_line's contact-line check
+    BOOST_TEST(std::isfinite(spread));
+  }
+  BOOST_TEST(rows == 12);
+  for (const char* label : {"theta_max", "theta_min", "front (phi 0)", "rear (phi 180)"})
+    BOOST_TEST(std::abs(value_after(out, label) - 90.0) < 1.5, label);
+  BOOST_TEST(std::isfinite(value_after(out, "band spread")));
+  // the other two measures, labelled
+  for (const char* label : {"half-dome sphere fit (core/drop_shape.hpp): front", ", rear",
+                            "whole drop (core/drop_shape.hpp): sphere fit", "cap of height and volume"})
+    BOOST_TEST(std::isfinite(value_after(out, label)), label);
+  BOOST_TEST(out.find("accuracy on lattice caps") != std::string::npos);
+  BOOST_TEST(out.find("wall surface z = 0.00 (plate particles.0)") != std::string::npos);
+  // refused input: exit 2 and one line naming the problem
+  BOOST_TEST(run("contact-angles " + (d / "none.pfc").string(), &out) == 2);
+  BOOST_TEST(out.find("error: ") == 0u, out);
+  BOOST_TEST(out.find("cannot open the checkpoint") != std::string::npos, out);
+  BOOST_TEST(run("contact-angles " + (d / "cap.csv").string(), &out) == 2);
+  BOOST_TEST(out.find("not a pfsph checkpoint") != std::string::npos, out);
+  BOOST_TEST(run("contact-angles " + cp + " --band 3.5 4", &out) == 2);
+  BOOST_TEST(out.find("error: ") == 0u, out);
+  BOOST_TEST(out.find("above the drop's top") != std::string::npos, out);
+  BOOST_TEST(run("run " + (d / "plate.toml").string() + " --quiet --output " + (d / "plate").string(), &out) == 0, out);
+  BOOST_TEST(run("contact-angles " + (d / "plate" / "checkpoint.pfc").string(), &out) == 2);
+  BOOST_TEST(out.find("holds no fluid particles") != std::string::npos, out);
   fs::remove_all(d);
 }
