@@ -305,10 +305,10 @@ int run_contact_angles(const AnglesCommand& a) {
     << " deg\n"
     << "whole drop (core/drop_shape.hpp): sphere fit " << whole.theta_fit << " deg, cap of height and volume "
     << whole.theta_cap << " deg\n\n"
-    << "accuracy on lattice caps (core/contact_line.hpp): local angles of spherical caps (R = 3-4 h) within 1.5 deg, a "
-       "sheared "
-       "cap's front and rear within 0.5 deg (other sectors up to 4.8), ellipsoidal and linear theta(phi) caps up to "
-       "about 8-9 deg off; a half-dome fit reads about half of a contact-line lean\n";
+    << "accuracy on lattice caps (core/contact_line.hpp): the 60/90/120-degree caps of R = 3-4 h tested within 1.5 "
+       "deg, but a hemisphere of R = 2.5 h reads 8 deg low and one of 4 h 1.9 deg high; a sheared cap's front and "
+       "rear within 0.5 deg (other sectors up to 4.8), ellipsoidal and linear theta(phi) caps up to about 8-9 deg "
+       "off; a half-dome fit reads about half of a contact-line lean\n";
   std::cout << o.str();
   return 0;
 }

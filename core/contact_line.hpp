@@ -58,7 +58,11 @@
 // ellipsoidal cap up to about 8 degrees off and a linear theta(phi) cap's front 101 for 110: the issue's
 // 3 degrees are not reached on those. What limits it: the lattice-filled surface departs from the exact one by
 // 0.015-0.06 h varying over 1 h of height, and a tangent extrapolated 0.5 h to the wall magnifies that
-// (about 2 degrees per 0.005 h); the mean angle (order 0) carries most of it.
+// (about 2 degrees per 0.005 h); the mean angle (order 0) carries most of it. Hemispheres of other radii
+// through `pfsph contact-angles` (lattice caps on a plate, one step): 82.2 degrees at R = 2.5 h (8 low),
+// 88.75 at 3 h, 88.4 at 3.5 h, 91.9 at 4 h: the 1.5 degrees hold only for the radii tested, and drops
+// below 3 h (the critical-angle case's R = 2-2.5 h) are read several degrees off. Not yet the measure
+// issue 17 asks for; the sphere and cap angles of core/drop_shape.hpp stay the shipped ones.
 //
 // Errors are std::invalid_argument with what and where: fewer than 50 fluid particles, densities that
 // are not positive, a band above the drop's top (the iso-surface's height on the vertical through the
