@@ -32,7 +32,8 @@ const char* kGuards =
     "Simulation checks after every step: finite x, v, a; density > 0 and in the EOS's range; no fluid particle "
     "inside a wall; max|v|/c below run.mach_limit = 1. 1 = the run reached its last step";
 const char* kEnergy =
-    "total energy (kinetic + EOS internal + interaction + gravitational) cannot grow in a scene without noise, "
+    "total energy (kinetic + EOS internal + interaction + gravitational, + the plates' backstop when on) cannot "
+    "grow in a scene without noise, "
     "driving or moving walls (viscosity and damping only remove it); measured: the largest gain over the lowest "
     "energy sampled before, max_t [E(t) - min_{s<=t} E(s)], samples every 50 steps, in units of N m (0.01 c)^2 / 2, "
     "the energy of every particle at Mach 0.01 (a divergent run "
