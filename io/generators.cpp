@@ -1,11 +1,12 @@
-// Particle generators (model.md §1, §8): lattice blocks, drops cut from a lattice, plates (walls)
-// with their guard regions, films, and particles read from CSV.
+// Particle generators (model.md §1, §8): lattice blocks, drops cut from a lattice, spherical caps on a
+// wall, plates (walls) with their guard regions, films, and particles read from CSV.
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <numbers>
 #include <sstream>
 #include <type_traits>
 
@@ -148,6 +149,27 @@ Slab slab(const GeneratorSpec& g) {
   return b;
 }
 
+/// A spherical cap lying on the surface z = g.surface: the part above the surface of a sphere of radius rc,
+/// centred at (centre x, centre y, surface - rc cos(angle)), whose volume is that of a sphere of radius
+/// g.radius (V = pi rc^3 (2 - 3 cos + cos^3) / 3 = 4 pi R^3 / 3). Its lattice continues a plate's on the
+/// domain's x-y (slab(): origin at the domain's lower x-y corner plus half a layer, z half a layer above the
+/// surface), so a cap on a plate starts in the fluid's own stacking against the wall.
+struct Cap {
+  double rc = 0.0, zc = 0.0, base = 0.0, height = 0.0;
+  Vec3 origin;
+};
+Cap cap(const Scene& s, const GeneratorSpec& g) {
+  Cap c;
+  const double th = g.angle * std::numbers::pi / 180.0, ct = std::cos(th);
+  c.rc = g.radius * std::cbrt(4.0 / (2.0 - 3.0 * ct + ct * ct * ct));
+  c.zc = g.surface - c.rc * ct;
+  c.height = c.rc * (1.0 - ct);
+  c.base = g.angle < 90.0 ? c.rc * std::sin(th) : c.rc;  // the widest horizontal radius
+  c.origin = block_origin(g.lattice, g.spacing, s.run.box.lo);
+  c.origin[2] = g.surface + 0.5 * layer_spacing(g.lattice, g.spacing);
+  return c;
+}
+
 /// What count_particles passes to generate(): it counts the particles emitted, and lattice regions
 /// (blocks, plates, films) are counted by count_block without visiting their sites.
 struct Counter {
@@ -181,6 +203,28 @@ void generate(const Scene& s, std::size_t gi, std::size_t room, Emit&& emit) {
           for (const auto& e : b) {
             const Vec3 d = g.spacing * (Vec3(i, j, k) + e);
             if (d.norm() < g.radius) emit(Kind::fluid, g.centre + d, g.velocity);
+          }
+  } else if (g.type == "cap") {
+    const Cap c = cap(s, g);
+    const auto b = basis(g.lattice);
+    const double a = g.spacing;
+    Eigen::Vector3i first, last;
+    for (int d = 0; d < 2; ++d) {
+      first[d] = static_cast<int>(std::floor((g.centre[d] - c.base - c.origin[d]) / a)) - 1;
+      last[d] = static_cast<int>(std::ceil((g.centre[d] + c.base - c.origin[d]) / a)) + 1;
+    }
+    first[2] = -1;
+    last[2] = static_cast<int>(std::ceil(c.height / a)) + 1;
+    double sites = static_cast<double>(b.size());
+    for (int d = 0; d < 3; ++d) sites *= static_cast<double>(last[d] - first[d] + 1);
+    check_sites(sites, room, what);
+    const Vec3 centre(g.centre[0], g.centre[1], c.zc);
+    for (int i = first[0]; i <= last[0]; ++i)
+      for (int j = first[1]; j <= last[1]; ++j)
+        for (int k = first[2]; k <= last[2]; ++k)
+          for (const auto& e : b) {
+            const Vec3 p = c.origin + a * (Vec3(i, j, k) + e);
+            if (p[2] > g.surface && (p - centre).norm() < c.rc) emit(Kind::fluid, p, g.velocity);
           }
   } else if (g.type == "plate" || g.type == "film") {
     const Slab b = slab(g);

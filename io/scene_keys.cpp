@@ -772,7 +772,7 @@ const std::vector<KeyRow>& key_rows() {
           OutputSpec{}.checkpoint_every, PFSPH_AT(output.checkpoint_every)),
 
       entry<GeneratorSpec, std::string>(
-          {"particles", "type", "-", "model.md §1, §8", "block, drop, plate, film or csv."}, 0, {}, PFSPH_AT(type),
+          {"particles", "type", "-", "model.md §1, §8", "block, drop, cap, plate, film or csv."}, 0, {}, PFSPH_AT(type),
           check_generator_type),
       entry_choice<GeneratorSpec>({"particles.block", "kind", "-", "model.md §1", "fluid or solid."}, 2,
                                   std::string(kind_name(GeneratorSpec{}.kind)), PFSPH_AT(kind), parse_kind, kind_name),
@@ -795,6 +795,36 @@ const std::vector<KeyRow>& key_rows() {
                                    PFSPH_AT(radius),
                                    [](const double& r, const GeneratorSpec&) { return r > 0.0 ? "" : "must be > 0"; }),
       velocity_key("particles.drop", 4, "-", "Initial velocity."),
+      entry<GeneratorSpec, double>(
+          {"particles.cap", "surface", "h", "model.md §8", "Height of the wall surface the cap lies on."}, 2, {},
+          PFSPH_AT(surface)),
+      entry_custom<GeneratorSpec>(
+          {"particles.cap", "centre", "array of 2 numbers", "h", "domain x-y centre", "model.md §11",
+           "x-y of the centre of the cap's base."},
+          2,
+          [](const Table& t, const Scene& s, GeneratorSpec& g) {
+            const auto& b = s.run.box;
+            g.centre = Vec3(0.5 * (b.lo[0] + b.hi[0]), 0.5 * (b.lo[1] + b.hi[1]), 0.0);
+            if (t.has("centre")) {
+              const auto v = t.numbers("centre", 2);
+              g.centre = Vec3(v[0], v[1], 0.0);
+            }
+          },
+          [](std::ostream& o, const GeneratorSpec& g) {
+            o << "centre = [" << g.centre[0] << ", " << g.centre[1] << "]\n";
+          }),
+      entry<GeneratorSpec, double>({"particles.cap", "radius", "h", "model.md §11",
+                                    "Radius of the sphere of the cap's volume (a drop of this radius, spread)."},
+                                   2, {}, PFSPH_AT(radius),
+                                   [](const double& r, const GeneratorSpec&) { return r > 0.0 ? "" : "must be > 0"; }),
+      entry<GeneratorSpec, double>(
+          {"particles.cap", "angle", "degrees", "model.md §10", "Contact angle of the cap with the surface."}, 2, {},
+          PFSPH_AT(angle),
+          [](const double& a,
+             const GeneratorSpec&) { return a > 0.0 && a < 180.0 ? "" : "must lie strictly between 0 and 180 degrees"; }),
+      lattice_key("particles.cap", "Lattice the cap is cut from (continuing a plate's on the domain's x-y)."),
+      spacing_key("particles.cap"),
+      velocity_key("particles.cap", 4, "-", "Initial velocity."),
       entry<GeneratorSpec, double>({"particles.plate", "surface", "h", "model.md §8",
                                     "Height of the wall surface (half a layer beyond the outer solid layer)."},
                                    2, {}, PFSPH_AT(surface)),

@@ -130,6 +130,12 @@ BOOST_AUTO_TEST_CASE(every_class_of_scene_error_is_named) {
        edit("radius = 1.2", "radius = 1.2\nthickness = 0.4"),
        {"particles.1.thickness", "unknown key"}},
       {"missing radius", edit("radius = 1.2", ""), {"particles.1.radius", "required"}},
+      {"cap angle of 180",
+       kBase + "\n[[particles]]\ntype = \"cap\"\nsurface = 0.0\nradius = 1\nangle = 180\n",
+       {"particles.2.angle", "strictly between 0 and 180"}},
+      {"cap without angle",
+       kBase + "\n[[particles]]\ntype = \"cap\"\nsurface = 0.0\nradius = 1\n",
+       {"particles.2.angle", "required"}},
       {"thin plate", edit("surface = 0.0", "surface = 0.0\nlayers = 2"), {"particles.0.layers", "at least 4 layers"}},
       {"empty film",
        kBase + "\n[[particles]]\ntype = \"film\"\nsurface = 0.0\nthickness = 0.01\n",
@@ -208,6 +214,50 @@ BOOST_AUTO_TEST_CASE(generators_follow_model_md) {
   BOOST_TEST(p.count(Kind::solid) == 10u * 10u * 2u * 5u);
 }
 
+BOOST_AUTO_TEST_CASE(a_cap_has_its_volume_angle_and_the_plates_lattice) {
+  // A cap of the volume of a sphere of radius R at angle theta on the plate's surface: N ~ V n within the
+  // lattice's roughness over its surface; its first layer half a layer above the surface; its top within a
+  // layer below H = rc (1 - cos theta); its base radius within a spacing of rc sin theta (theta < 90) or its
+  // widest radius within one of rc; and its lattice continues the plate's (no fluid site nearer a solid site
+  // than the fcc nearest-neighbour distance a/sqrt 2: a cap cut from a shifted lattice would have some).
+  const double a = 0.4672951871697985, n = 39.2, R = 2.0, L = 25 * a;
+  for (const double theta : {30.0, 60.0, 90.0, 120.0}) {
+    std::ostringstream t;
+    t << std::setprecision(17) << "[domain]\nlo = [0, 0, -1.5]\nhi = [" << L << ", " << L
+      << ", 8]\nperiodic = [true, true, false]\n[physics]\neffects = [\"pressure\"]\n[run]\nsteps = 1\n"
+      << "[[particles]]\ntype = \"plate\"\nsurface = 0.0\n[[particles]]\ntype = \"cap\"\nsurface = 0.0\n"
+      << "radius = " << R << "\nangle = " << theta << "\n";
+    Scene s = parse_scene(t.str(), "cap.toml");
+    const ParticleSet p = build_particles(s);
+    BOOST_TEST_CONTEXT("theta = " << theta) {
+      const double th = theta * std::numbers::pi / 180.0, c = std::cos(th);
+      const double rc = R * std::cbrt(4.0 / (2.0 - 3.0 * c + c * c * c)), H = rc * (1.0 - c);
+      const double area = 2.0 * std::numbers::pi * rc * H + std::numbers::pi * std::pow(rc * std::sin(th), 2);
+      const double V = 4.0 / 3.0 * std::numbers::pi * R * R * R;
+      BOOST_TEST(std::abs(static_cast<double>(p.count(Kind::fluid)) - V * n) < area * n * a / 2.0);
+      double zmin = 1e9, zmax = -1e9, rbase = 0.0, rwide = 0.0, nearest = 1e9;
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!p.is_fluid(i)) continue;
+        const double z = p.x[i][2], r = std::hypot(p.x[i][0] - L / 2, p.x[i][1] - L / 2);
+        zmin = std::min(zmin, z);
+        zmax = std::max(zmax, z);
+        rwide = std::max(rwide, r);
+        if (z < a / 2) rbase = std::max(rbase, r);
+        for (std::size_t j = 0; j < p.size(); ++j)
+          if (!p.is_fluid(j)) nearest = std::min(nearest, s.run.box.displacement(p.x[i], p.x[j]).norm());
+      }
+      BOOST_TEST(std::abs(zmin - a / 4.0) < 1e-9);
+      BOOST_TEST(zmax < H);
+      BOOST_TEST(zmax > H - a / 2.0);
+      if (theta < 90.0)
+        BOOST_TEST(std::abs(rbase - rc * std::sin(th)) < a);
+      else
+        BOOST_TEST(std::abs(rwide - rc) < a);
+      BOOST_TEST(nearest > a / std::sqrt(2.0) - 1e-9);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(kolmogorov_amplitude_without_its_effect_is_a_warning) {
   Scene s = parse_scene(edit("s_sf = 0.05", "s_sf = 0.05\nkolmogorov_amplitude = 1e-4"), "k.toml");
   BOOST_TEST(s.warnings.size() == 1u);
@@ -277,6 +327,7 @@ BOOST_AUTO_TEST_CASE(key_table_drives_entries) {
       {"particles.drop", "{ type = \"drop\", centre = [2.3, 2.3, 1.5], radius = 1.2 }"},
       {"particles.plate", "{ type = \"plate\", surface = 0.0 }"},
       {"particles.film", "{ type = \"film\", surface = 0.0, thickness = 0.4 }"},
+      {"particles.cap", "{ type = \"cap\", surface = 0.0, radius = 1.2, angle = 60 }"},
       {"particles.csv", "{ type = \"csv\", file = \"absent.csv\" }"}};
   const std::vector<std::string> schedules = {
       "\n[[schedule]]\nparameter = \"alpha\"\nkind = \"ramp\"\nend = 10\nto = 5\n",

@@ -4,7 +4,7 @@
 # and cap angles of `pfsph contact-angles` per copy, then their mean over the second half of the released run
 # and the drift (last quarter minus third quarter), as the case measures them.
 # Usage: verification/trials/contact-angle-settling/run-and-measure.sh OUT_DIR SCENE.toml...
-# (from the source folder, with build/release/pfsph built; 2 threads; about 1-5 min per scene on 2 cores)
+# (from the source folder, with build/release/pfsph built; THREADS threads, default 2; about 1-5 min per scene on 2 cores)
 set -euo pipefail
 pfsph=${PFSPH:-build/release/pfsph}
 out=$1
@@ -13,7 +13,7 @@ mkdir -p "$out"
 for scene in "$@"; do
   tag=$(basename "$scene" .toml)
   mkdir -p "$out/$tag/copies"
-  "$pfsph" run "$scene" --threads 2 --output "$out/$tag/run" --force >"$out/$tag/run.log" 2>&1 &
+  "$pfsph" run "$scene" --threads "${THREADS:-2}" --output "$out/$tag/run" --force >"$out/$tag/run.log" 2>&1 &
   pid=$!
   last=""
   while kill -0 $pid 2>/dev/null; do
