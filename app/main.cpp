@@ -263,7 +263,17 @@ int run_contact_angles(const AnglesCommand& a) {
   lo.h = mp.h;
   lo.kernel = mp.kernel_constant;
   const pfsph::model::Box& box = scene.run.box;
-  const pfsph::LocalAngles la = pfsph::local_contact_angles(p, box, mp.mass, lo);
+  // the local measure may fail on a drop the others still measure (a band above a flat drop's top, a profile
+  // that does not reach the wall): then the others are printed, the reason named, and the exit status is 1
+  pfsph::LocalAngles la;
+  std::string local_failed;
+  try {
+    la = pfsph::local_contact_angles(p, box, mp.mass, lo);
+  } catch (const std::invalid_argument& e) {
+    local_failed = e.what();
+    const auto fluid = pfsph::fluid_slots(p);
+    la.rho_bulk = pfsph::bulk_density(p, fluid);
+  }
 
   pfsph::ContactAngleOptions co;
   co.wall_surface = lo.wall_surface;
@@ -281,8 +291,18 @@ int run_contact_angles(const AnglesCommand& a) {
   o << "checkpoint: " << a.file << " (scene " << scene.name << ", step " << c.state.step << ", t = " << c.state.time
     << ")\n"
     << "fluid: " << nfluid << " particles, rho_bulk " << la.rho_bulk << "; wall surface z = " << lo.wall_surface << " ("
-    << wall_from << "); downhill +" << a.downhill << "\n"
-    << "contact line centre (x, y) = (" << la.base_centre[0] << ", " << la.base_centre[1] << "), drop top " << la.top
+    << wall_from << "); downhill +" << a.downhill << "\n";
+  if (!local_failed.empty()) {
+    o << "\nlocal contact angles (core/contact_line.hpp): not measured: " << local_failed << "\n\n"
+      << "half-dome sphere fit (core/drop_shape.hpp): front " << front.theta_fit << " deg, rear " << rear.theta_fit
+      << " deg\n"
+      << "whole drop (core/drop_shape.hpp): sphere fit " << whole.theta_fit << " deg, cap of height and volume "
+      << whole.theta_cap << " deg\n";
+    std::cout << o.str();
+    std::cerr << "error: local contact angles not measured: " << local_failed << "\n";
+    return 1;
+  }
+  o << "contact line centre (x, y) = (" << la.base_centre[0] << ", " << la.base_centre[1] << "), drop top " << la.top
     << " h above the wall; band [" << lo.band_lo << ", " << lo.band_hi << "] h, " << la.bands
     << " band(s) for the spread\n\n"
     << "local contact angles (core/contact_line.hpp), phi counter-clockwise about +z from downhill:\n"

@@ -316,9 +316,12 @@ BOOST_AUTO_TEST_CASE(contact_angles_measures_the_drop_of_a_checkpoint) {
   BOOST_TEST(out.find("cannot open the checkpoint") != std::string::npos, out);
   BOOST_TEST(run("contact-angles " + (d / "cap.csv").string(), &out) == 2);
   BOOST_TEST(out.find("not a pfsph checkpoint") != std::string::npos, out);
-  BOOST_TEST(run("contact-angles " + cp + " --band 3.5 4", &out) == 2);
-  BOOST_TEST(out.find("error: ") == 0u, out);
+  // a band the local measure cannot use: the other measures are still printed, the reason named, exit 1
+  BOOST_TEST(run("contact-angles " + cp + " --band 3.5 4", &out) == 1);
+  BOOST_TEST(out.find("local contact angles (core/contact_line.hpp): not measured") != std::string::npos, out);
   BOOST_TEST(out.find("above the drop's top") != std::string::npos, out);
+  BOOST_TEST(std::isfinite(value_after(out, "whole drop (core/drop_shape.hpp): sphere fit")), out);
+  BOOST_TEST(out.find("spread_deg") == std::string::npos, out);
   BOOST_TEST(run("run " + (d / "plate.toml").string() + " --quiet --output " + (d / "plate").string(), &out) == 0, out);
   BOOST_TEST(run("contact-angles " + (d / "plate" / "checkpoint.pfc").string(), &out) == 2);
   BOOST_TEST(out.find("holds no fluid particles") != std::string::npos, out);
