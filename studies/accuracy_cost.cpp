@@ -147,9 +147,9 @@ CaseResult run_angle_resolution(const Context& ctx) {
   std::vector<double> secs;
   for (double R : radii) {
     verify::AnglePoint p;
-    // the case's protocol is sized for R <= 3 h (3000 + 5000 steps); the slowest shape mode's time grows
-    // as R^(3/2) (capillary: omega^2 ~ sigma / (rho R^3)), so larger drops get proportionally longer
-    const double scale = R > 3.0 ? std::pow(R / 3.0, 1.5) : 1.0;
+    // the case's released run already grows as R (its run_per_h); the slowest shape mode's time grows as
+    // R^(3/2) (capillary: omega^2 ~ sigma / (rho R^3)), so drops above 3 h get the remaining (R/3)^(1/2)
+    const double scale = R > 3.0 ? std::sqrt(R / 3.0) : 1.0;
     secs.push_back(timed([&] { p = verify::contact_angle_point(ctx, R, ratio, scale); }));
     a.push_back(p);
   }

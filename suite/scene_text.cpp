@@ -74,6 +74,13 @@ std::string drop(const Vec3& centre, double radius, const Vec3& velocity) {
   return o.str();
 }
 
+std::string cap(double surface, const Vec3& centre, double radius, double angle_deg) {
+  std::ostringstream o;
+  o << "[[particles]]\ntype = \"cap\"\nsurface = " << toml(surface) << "\ncentre = [" << toml(centre[0]) << ", "
+    << toml(centre[1]) << "]\nradius = " << toml(radius) << "\nangle = " << toml(angle_deg) << "\n";
+  return o.str();
+}
+
 std::string block(const Vec3& lo, const Vec3& hi, const std::string& kind) {
   std::ostringstream o;
   o << "[[particles]]\ntype = \"block\"\n";

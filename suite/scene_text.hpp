@@ -59,6 +59,9 @@ std::string toml(const Vec3& v);
 /// A periodic x-y cell of nx x ny fcc cells with a plate (surface z = 0) and open z up to `top`.
 SceneText plate_scene(const std::string& name, int nx, int ny, double top);
 std::string drop(const Vec3& centre, double radius, const Vec3& velocity = Vec3::Zero());
+/// A spherical cap of the volume of a sphere of radius `radius` at contact angle `angle_deg` on the surface z =
+/// `surface`, its base centred at (x, y) of `centre` (particles.cap).
+std::string cap(double surface, const Vec3& centre, double radius, double angle_deg);
 /// A block of the lattice; `kind` "" leaves the parser's default (fluid).
 std::string block(const Vec3& lo, const Vec3& hi, const std::string& kind = "");
 /// A plate whose surface is the plane z = `surface`; `side` "" leaves the default (below), `velocity` none.

@@ -285,6 +285,28 @@ BOOST_AUTO_TEST_CASE(contact_angle_checker) {
   auto drifting = good;
   drifting[0].drift = 5;
   BOOST_TEST(!all_pass(evaluate_contact_angle(drifting)));
+  // two sides (placed above and below): their agreement is a gate, and each side's drift is one
+  auto sided = good;
+  for (auto& a : sided)
+    a.sides = {{a.theta + 10, a.theta + 0.4, 0.5, a.theta_cap, 0.1, 0.3},
+               {a.theta - 10, a.theta - 0.4, 0.5, a.theta_cap, 0.1, 0.3}};
+  BOOST_TEST(all_pass(evaluate_contact_angle(sided)));
+  auto hysteresis = sided;
+  hysteresis[2].sides[0].theta += 6;  // placed above, the drop stays 6.8 degrees above the one placed below
+  BOOST_TEST(!all_pass(evaluate_contact_angle(hysteresis)));
+  auto side_drifts = sided;
+  side_drifts[1].sides[1].drift = 4;  // the point's own drift is quiet; one of its drops still moves
+  BOOST_TEST(!all_pass(evaluate_contact_angle(side_drifts)));
+  // the resolution target is 3 degrees plus 3 standard errors of the means: 4 degrees apart with errors of
+  // 0.1 fails, 2.5 passes
+  auto near = good;
+  for (auto& a : near) a.theta_err = 0.1;
+  near[3].theta = near[1].theta - 2.5;
+  near[3].theta_cap = near[3].theta + 1;
+  BOOST_TEST(all_pass(evaluate_contact_angle(near)));
+  near[3].theta = near[1].theta - 4;
+  near[3].theta_cap = near[3].theta + 1;
+  BOOST_TEST(!all_pass(evaluate_contact_angle(near)));
 }
 
 BOOST_AUTO_TEST_CASE(critical_angle_checker) {

@@ -78,18 +78,35 @@ struct DiffusionRun {
 std::vector<Check> evaluate_diffusion(const std::vector<DiffusionRun>& runs);
 
 // --- contact angle ------------------------------------------------------------------------------
+/// One drop of a contact-angle point: placed as a cap at `start` degrees, then measured.
+struct AngleSide {
+  double start = 0;                 ///< placement angle, degrees (particles.cap)
+  double theta = 0, theta_err = 0;  ///< sphere-fit angle and the statistical error of its time mean
+  double theta_cap = 0;             ///< spherical-cap angle
+  double drift = 0, drift_err = 0;  ///< mean of the last quarter minus the third quarter
+};
 struct AnglePoint {
   double ratio = 0;                 ///< s_sf / s_ff
   double radius = 0;                ///< drop radius (resolution) in h
-  double theta = 0;                 ///< sphere-fit angle, degrees (time mean)
+  double theta = 0;                 ///< sphere-fit angle, degrees (time mean; with two sides, their mean)
   double theta_err = 0;             ///< statistical error of the mean
   double theta_cap = 0;             ///< spherical-cap angle, degrees
   double cap_tolerance = 0;         ///< the cap method's own uncertainty (height known to half a spacing)
-  double drift = 0, drift_err = 0;  ///< mean of the last quarter minus the third quarter
+  double drift = 0, drift_err = 0;  ///< mean of the last quarter minus the third quarter (one side)
+  /// The drops behind the point: one placed above the expected angle and one below (the contact-angle
+  /// case), or none (a point given directly). With two, theta is their mean, and their difference bounds
+  /// where the equilibrium lies (a gap that does not close is hysteresis or a drop still moving).
+  std::vector<AngleSide> sides = {};
+  /// The standard uncertainty of theta used for the calibration table and the resolution comparison:
+  /// statistics, half the sphere fit's difference from the cap (the measure), and half the sides' gap.
+  double uncertainty() const;
+  double gap() const { return sides.size() == 2 ? sides[0].theta - sides[1].theta : 0.0; }
 };
-std::vector<Check> evaluate_contact_angle(const std::vector<AnglePoint>& points);
-/// One sessile drop of the contact-angle case (its scene and protocol for ctx.quick), the protocol's
-/// settling and sampling times multiplied by `time_scale` (larger drops relax more slowly).
+/// The checks of the contact-angle points; `label` is appended to every check's quantity (a series' name).
+std::vector<Check> evaluate_contact_angle(const std::vector<AnglePoint>& points, const std::string& label = "");
+/// One sessile drop of the contact-angle case (its scene and protocol for ctx.quick; the drop placed
+/// above its expected angle, the case's first side), the protocol's settling and sampling times
+/// multiplied by `time_scale` (larger drops relax more slowly).
 /// With kT > 0 the drop also feels the thermal noise (variates of `distribution`, physics.noise_distribution).
 AnglePoint contact_angle_point(const Context& ctx, double R, double ratio, double time_scale = 1.0, double kT = 0.0,
                                const std::string& distribution = "gaussian");

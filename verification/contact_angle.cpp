@@ -1,10 +1,18 @@
 // Case contact-angle (paper III.B; model.md §6, §8, §10): sessile drops at Bo = 1 on a flat plate,
-// the wettability s_sf/s_ff swept, at one (quick) or two (full) resolutions R/h.
+// the wettability s_sf/s_ff swept, at one (quick) or three (full) resolutions R/h.
 //
-// Placement: during a damped settling phase g ramps down from 3x its target and s_sf up from
-// 0.35 s_ff to its target (over the first 70 %), held for the rest; then the drop is released and
-// runs undamped. The angle is sampled over the second half of the released run.
-// Equilibrium: the mean of the last quarter equals the third quarter's (a gate per point).
+// Placement, from both sides: each point is two drops, each placed already spread as a spherical cap
+// (particles.cap, on the plate's lattice) of the drop's volume, one at an angle above the expected one
+// and one below (expected_angle() +- kStartOffset), at the target s_sf and g. A short damped settling
+// takes out the lattice start's sound, then each runs undamped; the angle is sampled over the second
+// half of the released run, whose length grows with R (spreading is slow: the contact line's speed
+// does not grow with the drop). The point's angle is the mean of the two sides; their gap is what the
+// equilibrium is known to (a gap that stays open is hysteresis, or a drop still moving).
+// Why both sides: the earlier protocol spread a sphere under 3000 damped steps whatever R, and from
+// R = 3 h the drops were released far from their shape, overshot and were measured where they
+// stopped (verification/trials/contact-angle-settling/README.md): the angle read the history.
+// Equilibrium gates: per drop, the mean of the last quarter equals the third quarter's; per point, the
+// two sides agree.
 // Both methods of §10: the sphere fit to the surface particles (rho < 0.9 rho_bulk, > 0.5 h above
 // the wall surface) and the spherical cap of the drop's height and volume.
 #include <algorithm>
@@ -25,36 +33,61 @@ namespace {
 constexpr double kSff = model::ModelParams{}.s_ff;  // the model's default (model::PairParams, model/pair.hpp)
 constexpr double kSigma = 0.25;                     // g for Bo = 1 uses the paper's sigma = 0.25 (eq. 8)
 constexpr double kAngleResolution = 1.0;            // degrees: the resolution asked of the calibration
-// Placement: s_sf ramps UP from 0.35 s_ff (theta ~ 110 degrees) to its target while the drop is
-// damped, so a wetting drop spreads slowly (an advancing approach). Lowering s_sf from 1.25x, as
-// scenes/sessile-drop.toml does, drove the strongly wetting drops (s_sf >= 0.8 s_ff) to Mach 0.2
-// and, with the mirror wall, a fluid particle into the wall's top layer in a trial. The walls are
-// `summed` (runner.hpp).
-constexpr double kStartRatio = 0.35;
+constexpr double kResolutionTarget = 3.0;           // degrees: issue 18's radii "within 3 degrees of each other"
+constexpr double kStartOffset = 10.0;               // degrees above and below the expected angle
+constexpr double kLowestStart = 12.0;               // degrees: a flatter cap is under 3 lattice layers at R = 2 h
+
+/// Where each side is placed from: the calibration of the earlier protocol (R = 2 h, where it did not
+/// depend on the settling) rounded, and below its range (s_sf/s_ff > 0.95) extended by its last slope.
+/// Only a starting point: each side then moves to where the model holds it.
+double expected_angle(double ratio) {
+  static const double q[] = {0.2, 0.35, 0.5, 0.65, 0.8, 0.95, 1.1, 1.25};
+  static const double t[] = {115.0, 100.0, 84.0, 66.0, 48.0, 36.0, 24.0, 14.0};
+  const std::size_t n = std::size(q);
+  if (ratio <= q[0]) return t[0];
+  for (std::size_t k = 1; k < n; ++k)
+    if (ratio <= q[k]) return t[k - 1] + (t[k] - t[k - 1]) * (ratio - q[k - 1]) / (q[k] - q[k - 1]);
+  return t[n - 1];
+}
+double start_above(double ratio) { return std::min(170.0, expected_angle(ratio) + kStartOffset); }
+double start_below(double ratio) { return std::max(kLowestStart, expected_angle(ratio) - kStartOffset); }
 
 struct Protocol {
   std::vector<double> radii, ratios;
-  std::uint64_t settle, run, every;
+  /// radii added at the strongly wetting end only (the ratios listed): the resolution there costs the most
+  std::vector<double> wetting_radii = {}, wetting_ratios = {};
+  std::uint64_t settle_per_h;             ///< damped steps after placement per h of drop radius
+  std::uint64_t run_per_h;                ///< released steps per h of drop radius
+  std::uint64_t every;                    ///< sampling interval (steps)
   double kT = 0.0;                        ///< > 0: thermal noise on (accuracy-cost study noise-distribution)
   std::string distribution = "gaussian";  ///< physics.noise_distribution
-  std::string wall_repulsion = "none";    ///< physics.wall_repulsion (model/body_force.hpp)
-  /// ratios rerun at every radius with wall_repulsion = plane: what the plates' backstop changes in the
-  /// angle (docs/paper-departures.md E10); reported, not part of the calibration or its checks
-  std::vector<double> backstop_ratios = {};
+  std::uint64_t run(double R) const { return per_h(run_per_h, R); }
+  std::uint64_t settle(double R) const { return per_h(settle_per_h, R); }
+  static std::uint64_t per_h(std::uint64_t n, double R) {
+    return static_cast<std::uint64_t>(std::llround(static_cast<double>(n) * R / 100.0)) * 100;
+  }
 };
 
 Protocol protocol(bool quick) {
-  if (quick) return {{2.0}, {0.35, 0.8}, 2000, 2000, 50};
-  Protocol p{{2.0, 3.0}, {0.2, 0.35, 0.5, 0.65, 0.8, 0.95}, 3000, 5000, 50};
-  p.backstop_ratios = {0.65, 0.8, 0.95};  // where fluid sits in the top layer's hollows
-  return p;
+  if (quick) return {{2.0}, {0.2, 0.35}, {}, {}, 750, 1500, 50};
+  return {{2.0, 3.0}, {0.2, 0.35, 0.5, 0.65, 0.8, 0.95, 1.1}, {4.0}, {0.8, 0.95, 1.1}, 750, 2000, 50};
 }
 
-/// Box side: the base of a 20-degree cap of the drop's volume, plus 2 h of margin each side, in
-/// whole fcc cells (the plate's lattice closes across the periodic x, y boundaries).
-int box_cells(double R) {
+/// The liquid series (full mode): the same two-sided points with thermal noise at kLiquidT, inside the
+/// fluid-state case's liquid window (the lattice start melts between T* = 1e-4 and 3e-4; T* = 0, as above,
+/// leaves the drop the fcc crystal it was cut from, which holds a shape by its yield stress).
+constexpr double kLiquidT = 1e-3;
+struct LiquidPoint {
+  double R, ratio;
+};
+const std::vector<LiquidPoint> kLiquidPoints = {{2.0, 0.35}, {2.0, 0.8}, {2.0, 0.95}, {3.0, 0.8}, {3.0, 0.95}};
+
+/// Box side: the base of a cap of the drop's volume at the flattest angle the point places (and at most
+/// 20 degrees), plus 2 h of margin each side, in whole fcc cells (the plate's lattice closes across the
+/// periodic x, y boundaries).
+int box_cells(double R, double ratio) {
   const double V = 4.0 / 3.0 * std::numbers::pi * R * R * R;
-  const double th = 20.0 * std::numbers::pi / 180.0;
+  const double th = std::min(20.0, start_below(ratio)) * std::numbers::pi / 180.0;
   const double Rc = std::cbrt(3.0 * V / (std::numbers::pi * (2.0 - 3.0 * std::cos(th) + std::pow(std::cos(th), 3))));
   const double base = 2.0 * Rc * std::sin(th);
   return static_cast<int>(std::ceil((base + 4.0) / fcc_cell()));
@@ -65,10 +98,9 @@ double bond_gravity(double R) {
   return kSigma / (39.2 * std::pow(V, 2.0 / 3.0));  // Bo = rho g V^(2/3) / sigma = 1
 }
 
-std::string scene(double R, double ratio, const Protocol& p) {
-  const int cells = box_cells(R);
+std::string scene(double R, double ratio, double start, const Protocol& p) {
+  const int cells = box_cells(R, ratio);
   const double L = cells * fcc_cell(), g = bond_gravity(R), ssf = ratio * kSff;
-  const auto ramp_end = static_cast<std::uint64_t>(0.7 * static_cast<double>(p.settle));
   SceneText s;
   s.name = "contact-angle";
   s.seed = 2;
@@ -76,31 +108,36 @@ std::string scene(double R, double ratio, const Protocol& p) {
   s.effects = {"pressure", "viscosity", "cohesion", "adhesion", "gravity"};
   s.set("s_ff", kSff).set("s_sf", ssf).set("viscosity", 0.1).set("gravity", g).set("alpha", 0.0);
   s.set_string("wall_pressure", kWallPressure);
-  s.set_string("wall_repulsion", p.wall_repulsion);
+  // the plates' backstop (docs/paper-departures.md E10): s_sf up to 1.1 s_ff pulls the first layer into the
+  // wall; where no fluid comes behind the surface it changes nothing (bit-identical angles, 0352a90)
+  s.set_string("wall_repulsion", "plane");
   if (p.kT > 0.0) {
     s.effects.push_back("noise");
     s.set("kT", p.kT);
     s.set_string("noise_distribution", p.distribution);
   }
-  s.settle = p.settle;
+  s.settle = p.settle(R);
+  // v <- 0.998 v per step: a friction rate of 0.05/t; the l = 2 shape mode a placement 10 degrees off
+  // excites (period ~ 2 pi sqrt(rho R^3 / (8 sigma)) = 80 t at R = 2 h, viscous decay time ~ R^2 / (5 nu)
+  // = 300 t) is damped before the release
   s.damping = 0.002;
-  s.steps = p.run;
-  s.schedules = ramp("g", 0, ramp_end, 3 * g, g) + ramp("s_sf", 0, ramp_end, std::min(ssf, kStartRatio * kSff), ssf);
-  s.particles = plate(0.0) + drop(Vec3(L / 2, L / 2, R + 0.12), R);
+  s.steps = p.run(R);
+  s.particles = plate(0.0) + cap(0.0, Vec3(L / 2, L / 2, 0.0), R, start);
   return s.str();
 }
 
-AnglePoint run_point(const Context& ctx, double R, double ratio, const Protocol& p, Table& series) {
-  const std::string backstop = p.wall_repulsion == "none" ? "" : ", wall_repulsion = " + p.wall_repulsion;
-  Run run = start_run(scene(R, ratio, p), "contact-angle R=" + fmt(R) + " s_sf/s_ff=" + fmt(ratio) + backstop, ctx);
+/// One drop placed at `start` degrees: its time means over the second half of the released run.
+AnglePoint run_side(const Context& ctx, double R, double ratio, double start, const Protocol& p, Table& series) {
+  const std::string what = "contact-angle R=" + fmt(R) + " s_sf/s_ff=" + fmt(ratio) + " from " + fmt(start) + " deg";
+  Run run = start_run(scene(R, ratio, start, p), what, ctx);
   Simulation& sim = *run.sim;
   ContactAngleOptions o;
   o.wall_surface = 0.0;
   std::vector<double> th, cap, H, V;
-  const std::uint64_t measure_from = p.settle + p.run / 2;
+  const std::uint64_t measure_from = p.settle(R) + p.run(R) / 2;
   run_sampling(sim, p.every, [&](const Simulation& s) {
     const DropShape d = sessile_drop_shape(s.particles(), s.config().box, run.mass(), o);
-    series.add({R, ratio, s.time(), d.theta_fit, d.theta_cap, d.height, d.sphere.radius, s.observe().kinetic});
+    series.add({R, ratio, start, s.time(), d.theta_fit, d.theta_cap, d.height, d.sphere.radius, s.observe().kinetic});
     if (s.step_index() <= measure_from) return;
     th.push_back(d.theta_fit);
     cap.push_back(d.theta_cap);
@@ -137,21 +174,63 @@ AnglePoint run_point(const Context& ctx, double R, double ratio, const Protocol&
   const BlockMean last = block_mean(std::span<const double>(th).subspan(3 * q, q), 4);
   a.drift = last.mean - third.mean;
   a.drift_err = std::hypot(third.error, last.error);
-  ctx.say("  contact angle R = " + fmt(R) + ", s_sf/s_ff = " + fmt(ratio) + backstop + ": theta = " + fmt(a.theta) +
-          " +- " + fmt(a.theta_err) + " (cap " + fmt(a.theta_cap) + ")");
+  ctx.say("  " + what + ": theta = " + fmt(a.theta) + " +- " + fmt(a.theta_err) + " (cap " + fmt(a.theta_cap) +
+          ", drift " + fmt(a.drift) + ")");
   return a;
+}
+
+/// The point: its two sides, above and below the expected angle, and their mean.
+AnglePoint run_point(const Context& ctx, double R, double ratio, const Protocol& p, Table& series) {
+  AnglePoint pt;
+  pt.ratio = ratio;
+  pt.radius = R;
+  double th = 0, e2 = 0, cap = 0, tol = 0;
+  for (const double start : {start_above(ratio), start_below(ratio)}) {
+    const AnglePoint a = run_side(ctx, R, ratio, start, p, series);
+    pt.sides.push_back({start, a.theta, a.theta_err, a.theta_cap, a.drift, a.drift_err});
+    th += 0.5 * a.theta;
+    e2 += 0.25 * a.theta_err * a.theta_err;
+    cap += 0.5 * a.theta_cap;
+    tol = std::max(tol, a.cap_tolerance);
+    if (pt.sides.size() == 1 || std::abs(a.drift) - 3.0 * a.drift_err > std::abs(pt.drift) - 3.0 * pt.drift_err) {
+      pt.drift = a.drift;  // the point's drift: its side's that moves the most beyond its errors
+      pt.drift_err = a.drift_err;
+    }
+  }
+  pt.theta = th;
+  pt.theta_err = std::sqrt(e2);
+  pt.theta_cap = cap;
+  pt.cap_tolerance = tol;
+  return pt;
 }
 
 }  // namespace
 
-std::vector<Check> evaluate_contact_angle(const std::vector<AnglePoint>& pts) {
+double AnglePoint::uncertainty() const {
+  return std::sqrt(theta_err * theta_err + 0.25 * std::pow(theta - theta_cap, 2) + 0.25 * gap() * gap());
+}
+
+std::vector<Check> evaluate_contact_angle(const std::vector<AnglePoint>& pts, const std::string& label) {
   std::vector<Check> c;
-  auto u = [](const AnglePoint& a) { return std::hypot(a.theta_err, 0.5 * std::abs(a.theta - a.theta_cap)); };
+  auto make_check = [&](const std::string& q, auto... rest) { return verify::make_check(q + label, rest...); };
+  const std::string drift_why =
+      "equilibrium: 3 combined standard errors plus the 1-degree resolution of the calibration";
   for (const auto& a : pts) {
     const std::string at = " at R = " + fmt(a.radius) + ", s_sf/s_ff = " + fmt(a.ratio);
-    c.push_back(make_check("angle drift, last minus third quarter [deg]" + at, a.drift, a.drift_err, 0.0,
-                           3.0 * a.drift_err + kAngleResolution, Relation::within,
-                           "equilibrium: 3 combined standard errors plus the 1-degree resolution of the calibration"));
+    if (a.sides.empty())
+      c.push_back(make_check("angle drift, last minus third quarter [deg]" + at, a.drift, a.drift_err, 0.0,
+                             3.0 * a.drift_err + kAngleResolution, Relation::within, drift_why));
+    for (const auto& d : a.sides)
+      c.push_back(make_check("angle drift, last minus third quarter [deg]" + at + ", placed at " + fmt(d.start) + "°",
+                             d.drift, d.drift_err, 0.0, 3.0 * d.drift_err + kAngleResolution, Relation::within,
+                             drift_why));
+    if (a.sides.size() == 2) {
+      const double e = std::hypot(a.sides[0].theta_err, a.sides[1].theta_err);
+      c.push_back(make_check("θ placed above minus θ placed below [deg]" + at, a.gap(), e, 0.0,
+                             3.0 * e + kAngleResolution, Relation::within,
+                             "one equilibrium reached from both sides: 3 combined standard errors plus the 1-degree "
+                             "resolution; a larger gap is hysteresis or a drop still moving"));
+    }
     c.push_back(make_check("sphere fit minus spherical cap [deg]" + at, a.theta - a.theta_cap, a.theta_err, 0.0,
                            a.cap_tolerance + 3.0 * a.theta_err, Relation::within,
                            "the two methods of model.md §10: the cap's angle moves by its tolerance when the height "
@@ -184,12 +263,14 @@ std::vector<Check> evaluate_contact_angle(const std::vector<AnglePoint>& pts) {
   for (std::size_t i = 0; i < pts.size(); ++i)
     for (std::size_t j = i + 1; j < pts.size(); ++j) {
       if (pts[i].ratio != pts[j].ratio || pts[i].radius == pts[j].radius) continue;
-      const double e = std::hypot(u(pts[i]), u(pts[j]));
+      const double e = std::hypot(pts[i].theta_err, pts[j].theta_err);
       c.push_back(make_check("θ(R = " + fmt(pts[j].radius) + ") - θ(R = " + fmt(pts[i].radius) +
                                  ") at s_sf/s_ff = " + fmt(pts[i].ratio) + " [deg]",
-                             pts[j].theta - pts[i].theta, e, 0.0, 3.0 * e, Relation::within,
-                             "resolution independence: 3 combined uncertainties (statistical, and half the difference "
-                             "of the two methods as the measurement's systematic error)"));
+                             pts[j].theta - pts[i].theta, std::hypot(pts[i].uncertainty(), pts[j].uncertainty()), 0.0,
+                             kResolutionTarget + 3.0 * e, Relation::within,
+                             "resolution independence: issue 18's 3 degrees plus 3 combined standard errors of the "
+                             "means (± shows the combined uncertainty: statistics, half the sphere-cap difference, "
+                             "half each point's gap between its sides)"));
     }
   return c;
 }
@@ -197,94 +278,116 @@ std::vector<Check> evaluate_contact_angle(const std::vector<AnglePoint>& pts) {
 CaseResult run_contact_angle(const Context& ctx) {
   CaseResult r = start_case(ctx, "contact-angle");
   const Protocol p = protocol(ctx.quick);
-  Table series{{"R", "ratio", "time", "theta_fit", "theta_cap", "height", "R_fit", "E_kin"}, {}};
+  Table series{{"R", "ratio", "start", "time", "theta_fit", "theta_cap", "height", "R_fit", "E_kin"}, {}};
   std::vector<AnglePoint> pts;
   for (double R : p.radii)
     for (double q : p.ratios) pts.push_back(run_point(ctx, R, q, p, series));
-  series.write(ctx, r, "contact-angle-series.csv", "drop shape after settling, every 50 steps");
-  Table tab{{"R", "ratio", "theta", "theta_err", "theta_cap", "cap_tolerance", "drift", "u"}, {}};
-  for (const auto& a : pts)
-    tab.add({a.radius, a.ratio, a.theta, a.theta_err, a.theta_cap, a.cap_tolerance, a.drift,
-             std::hypot(a.theta_err, 0.5 * std::abs(a.theta - a.theta_cap))});
-  tab.write(ctx, r, "contact-angle-points.csv", "time means over the second half of the released run");
-  // calibration table from the finest resolution: theta(s_sf/s_ff) with its combined uncertainty
-  const double Rmax = p.radii.back();
+  for (double R : p.wetting_radii)
+    for (double q : p.wetting_ratios) pts.push_back(run_point(ctx, R, q, p, series));
+  series.write(ctx, r, "contact-angle-series.csv", "drop shape of every drop (start: placement angle), every 50 steps");
+  Table tab{{"R", "ratio", "theta", "theta_err", "theta_cap", "cap_tolerance", "drift", "u", "start_above",
+             "theta_above", "err_above", "drift_above", "start_below", "theta_below", "err_below", "drift_below"},
+            {}};
+  for (const auto& a : pts) {
+    std::vector<double> row{a.radius,    a.ratio,         a.theta, a.theta_err,
+                            a.theta_cap, a.cap_tolerance, a.drift, a.uncertainty()};
+    for (const auto& d : a.sides)
+      for (double v : {d.start, d.theta, d.theta_err, d.drift}) row.push_back(v);
+    tab.add(row);
+  }
+  tab.write(ctx, r, "contact-angle-points.csv",
+            "time means over the second half of the released runs; theta: the mean of the drop placed above and "
+            "the drop placed below");
+  // calibration table: at each ratio the largest radius measured there, theta with its combined uncertainty
   Table cal{{"s_sf_over_s_ff", "theta_deg", "u_deg"}, {}};
   std::vector<double> xr, yt, ue;
-  for (const auto& a : pts)
-    if (a.radius == Rmax) {
-      const double u = std::hypot(a.theta_err, 0.5 * std::abs(a.theta - a.theta_cap));
-      cal.add({a.ratio, a.theta, u});
-      xr.push_back(a.ratio);
-      yt.push_back(a.theta);
-      ue.push_back(u);
-    }
+  std::vector<double> ratios = p.ratios;
+  for (double q : p.wetting_ratios)
+    if (std::find(ratios.begin(), ratios.end(), q) == ratios.end()) ratios.push_back(q);
+  std::sort(ratios.begin(), ratios.end());
+  std::ostringstream from;
+  for (double q : ratios) {
+    const AnglePoint* best = nullptr;
+    for (const auto& a : pts)
+      if (a.ratio == q && (!best || a.radius > best->radius)) best = &a;
+    if (!best) continue;
+    cal.add({q, best->theta, best->uncertainty()});
+    xr.push_back(q);
+    yt.push_back(best->theta);
+    ue.push_back(best->uncertainty());
+    from << (from.tellp() > 0 ? ", " : "") << fmt(q) << ": R = " << fmt(best->radius) << " h";
+  }
   cal.write(ctx, r, "contact-angle-calibration.csv",
-            "static contact angle against s_sf/s_ff at R = " + fmt(Rmax) + " h, s_ff = " + fmt(kSff) + ", Bo = 1");
+            "static contact angle against s_sf/s_ff (" + from.str() +
+                "; each the mean of a drop placed above and one "
+                "below, u with half their gap), s_ff = " +
+                fmt(kSff) + ", Bo = 1");
   r.checks = evaluate_contact_angle(pts);
   for (double target : {110.0, 90.0, 60.0, 25.0}) {
     double e = 0;
     const double x = inverse_interpolate(xr, yt, target, ue, &e);
-    r.reports.push_back({"s_sf/s_ff giving θ = " + fmt(target) + "° (R = " + fmt(Rmax) + ")", x, e,
+    r.reports.push_back({"s_sf/s_ff giving θ = " + fmt(target) + "° (the calibration table)", x, e,
                          std::isnan(x) ? "outside the swept range" : "linear interpolation of the calibration table"});
   }
-  // the plates' backstop (wall_repulsion = plane) at the strongly wetting end, against the same drops without
-  if (!p.backstop_ratios.empty()) {
-    Protocol b = p;
-    b.wall_repulsion = "plane";
-    Table bt{{"R", "ratio", "theta", "theta_err", "theta_cap", "theta_without", "u_without"}, {}};
-    std::vector<AnglePoint> with;
-    Table bseries{series.columns, {}};
-    for (double R : p.radii)
-      for (double q : p.backstop_ratios) {
-        const AnglePoint a = run_point(ctx, R, q, b, bseries);
-        with.push_back(a);
-        const auto same =
-            std::find_if(pts.begin(), pts.end(), [&](const AnglePoint& x) { return x.radius == R && x.ratio == q; });
-        if (same == pts.end()) continue;
-        const double u0 = std::hypot(same->theta_err, 0.5 * std::abs(same->theta - same->theta_cap));
-        const double u1 = std::hypot(a.theta_err, 0.5 * std::abs(a.theta - a.theta_cap));
-        bt.add({R, q, a.theta, a.theta_err, a.theta_cap, same->theta, u0});
+  // the liquid series: the same points with the fluid melted by the noise (full mode)
+  if (!ctx.quick) {
+    Protocol l = p;
+    l.kT = kLiquidT;
+    std::vector<AnglePoint> liq;
+    Table lseries{series.columns, {}};
+    for (const auto& lp : kLiquidPoints) liq.push_back(run_point(ctx, lp.R, lp.ratio, l, lseries));
+    lseries.write(ctx, r, "contact-angle-liquid-series.csv", "the liquid series' drops, as contact-angle-series.csv");
+    Table lt{tab.columns, {}};
+    for (const auto& a : liq) {
+      std::vector<double> row{a.radius,    a.ratio,         a.theta, a.theta_err,
+                              a.theta_cap, a.cap_tolerance, a.drift, a.uncertainty()};
+      for (const auto& d : a.sides)
+        for (double v : {d.start, d.theta, d.theta_err, d.drift}) row.push_back(v);
+      lt.add(row);
+      const auto same = std::find_if(pts.begin(), pts.end(),
+                                     [&](const AnglePoint& x) { return x.radius == a.radius && x.ratio == a.ratio; });
+      if (same != pts.end())
         r.reports.push_back(
-            {"θ with wall_repulsion = plane minus without [deg] at R = " + fmt(R) + ", s_sf/s_ff = " + fmt(q),
-             a.theta - same->theta, std::hypot(u0, u1),
-             "the same drop and protocol; ± combines both points' uncertainties (statistical, and "
-             "half the difference of sphere fit and cap)"});
-      }
-    for (std::size_t i = 0; i < with.size(); ++i)
-      for (std::size_t j = i + 1; j < with.size(); ++j) {
-        if (with[i].ratio != with[j].ratio || with[i].radius == with[j].radius) continue;
-        auto u = [](const AnglePoint& a) { return std::hypot(a.theta_err, 0.5 * std::abs(a.theta - a.theta_cap)); };
-        r.reports.push_back({"θ(R = " + fmt(with[j].radius) + ") - θ(R = " + fmt(with[i].radius) +
-                                 ") with wall_repulsion = plane at s_sf/s_ff = " + fmt(with[i].ratio) + " [deg]",
-                             with[j].theta - with[i].theta, std::hypot(u(with[i]), u(with[j])),
-                             "the resolution check above, with the plates' backstop"});
-      }
-    bseries.write(ctx, r, "contact-angle-backstop-series.csv", "the backstop's drops, as contact-angle-series.csv");
-    bt.write(ctx, r, "contact-angle-backstop.csv",
-             "drops rerun with wall_repulsion = plane (docs/paper-departures.md E10) beside the same drops without");
+            {"θ in the liquid (T* = " + fmt(kLiquidT) + ") minus at T* = 0 [deg] at R = " + fmt(a.radius) +
+                 ", s_sf/s_ff = " + fmt(a.ratio),
+             a.theta - same->theta, std::hypot(a.uncertainty(), same->uncertainty()),
+             "T* = 0 gap between its sides " + fmt(same->gap()) + " deg, in the liquid " + fmt(a.gap()) + " deg"});
+    }
+    lt.write(ctx, r, "contact-angle-liquid.csv",
+             "the liquid series (thermal noise at T* = " + fmt(kLiquidT) + "), as contact-angle-points.csv");
+    for (auto& c : evaluate_contact_angle(liq, " (liquid, T* = " + fmt(kLiquidT) + ")")) r.checks.push_back(c);
   }
   std::ostringstream note;
   note << "Drops of R = ";
   for (double R : p.radii) note << R << " ";
+  note << "h";
+  if (!p.wetting_radii.empty()) {
+    note << " and, at s_sf/s_ff = ";
+    for (double q : p.wetting_ratios) note << q << " ";
+    note << "only, R = ";
+    for (double R : p.wetting_radii) note << R << " ";
+    note << "h";
+  }
   note
-      << "h, s_ff = " << fmt(kSff) << ", Bo = 1, wall_pressure = " << kWallPressure
-      << " (g = sigma/(rho V^(2/3)) with the paper's sigma = 0.25), periodic plate; settle " << p.settle
-      << " damped steps with the placement ramps (g from 3x down, s_sf up from 0.35 s_ff: an advancing approach), then "
-      << p.run << " released steps; angles sampled every " << p.every << " steps over the second half (4 blocks).";
+      << ", s_ff = " << fmt(kSff) << ", Bo = 1, wall_pressure = " << kWallPressure
+      << ", wall_repulsion = plane (g = sigma/(rho V^(2/3)) with the paper's sigma = 0.25), periodic plate. Each point "
+         "is two drops placed as spherical caps "
+      << fmt(kStartOffset) << " degrees above and below the expected angle (at least " << fmt(kLowestStart)
+      << "), at the target s_sf and g; settle " << p.settle_per_h << " damped steps per h of R, then " << p.run_per_h
+      << " released steps per h of R; angles sampled every " << p.every << " steps over the second half (4 blocks).";
   r.notes.push_back(note.str());
   return r;
 }
 
 AnglePoint contact_angle_point(const Context& ctx, double R, double ratio, double time_scale, double kT,
                                const std::string& distribution) {
-  Table series{{"R", "ratio", "t", "theta_fit", "theta_cap", "height", "sphere_R", "kinetic"}, {}};
+  Table series{{"R", "ratio", "start", "t", "theta_fit", "theta_cap", "height", "sphere_R", "kinetic"}, {}};
   Protocol p = protocol(ctx.quick);
-  p.settle = static_cast<std::uint64_t>(std::llround(static_cast<double>(p.settle) * time_scale / 100.0)) * 100;
-  p.run = static_cast<std::uint64_t>(std::llround(static_cast<double>(p.run) * time_scale / 100.0)) * 100;
+  p.settle_per_h = static_cast<std::uint64_t>(std::llround(static_cast<double>(p.settle_per_h) * time_scale));
+  p.run_per_h = static_cast<std::uint64_t>(std::llround(static_cast<double>(p.run_per_h) * time_scale));
   p.kT = kT;
   p.distribution = distribution;
-  return run_point(ctx, R, ratio, p, series);
+  return run_side(ctx, R, ratio, start_above(ratio), p, series);
 }
 
 }  // namespace pfsph::verify

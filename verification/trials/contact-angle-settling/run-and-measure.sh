@@ -29,7 +29,7 @@ for scene in "$@"; do
   settle=$(awk -F' = ' '/^\[settle\]/{s=1} s&&/^steps/{print $2; exit}' "$scene")
   run=$(awk -F' = ' '/^\[run\]/{s=1} s&&/^steps/{print $2; exit}' "$scene")
   for c in "$out/$tag"/copies/*.pfc; do
-    "$pfsph" contact-angles "$c" --band 0.5 1.0 2>/dev/null |
+    { "$pfsph" contact-angles "$c" --band 0.5 1.0 2>/dev/null || true; } |
       awk '/^checkpoint/{for(i=1;i<=NF;i++) if($i=="step"){s=$(i+1); sub(",","",s)}} /whole drop/{print s, $6, $13}'
   done | sort -n -u >"$out/$tag/angles.txt"
   awk -v tag="$tag" -v settle="$settle" -v run="$run" '
