@@ -35,25 +35,47 @@ def young_laplace(folder, ax):
 
 def contact_angle(folder, ax):
     d = table(folder, "contact-angle-points.csv")
-    for R, idx in groups(d, "R").items():
-        ax[0].errorbar([d["ratio"][i] for i in idx], [d["theta"][i] for i in idx],
-                       yerr=[d["u"][i] for i in idx], fmt="o-", label="sphere fit, R = %g h" % R)
-        ax[0].plot([d["ratio"][i] for i in idx], [d["theta_cap"][i] for i in idx], "x:", label="cap, R = %g h" % R)
+    colours = ["C0", "C1", "C2", "C3"]
+    for k, (R, idx) in enumerate(groups(d, "R").items()):
+        c = colours[k % len(colours)]
+        q = [d["ratio"][i] for i in idx]
+        # the band between the drop placed above and the drop placed below: where a drop rests at T* = 0
+        ax[0].fill_between(q, [d["theta_below"][i] for i in idx], [d["theta_above"][i] for i in idx], color=c,
+                           alpha=0.2)
+        ax[0].errorbar(q, [d["theta"][i] for i in idx], yerr=[d["u"][i] for i in idx], fmt="o-", color=c, ms=3,
+                       label="T* = 0, R = %g h (band: placed above / below)" % R)
+    try:
+        liq = table(folder, "contact-angle-liquid.csv")
+        for k, (R, idx) in enumerate(groups(liq, "R").items()):
+            ax[0].errorbar([liq["ratio"][i] for i in idx], [liq["theta"][i] for i in idx],
+                           yerr=[liq["u"][i] for i in idx], fmt="s", mfc="none", color=colours[k % len(colours)],
+                           label="liquid T* = 1e-3, R = %g h" % R)
+    except (OSError, KeyError):
+        pass
     ax[0].axhspan(25, 110, color="grey", alpha=0.1, label="paper's 25°–110°")
     ax[0].set_xlabel("s_sf / s_ff")
-    ax[0].set_ylabel("θ [deg]")
-    ax[0].legend(fontsize=7)
+    ax[0].set_ylabel("θ (sphere fit) [deg]")
+    ax[0].legend(fontsize=6)
     ax[0].set_title("static contact angle, Bo = 1")
     s = table(folder, "contact-angle-series.csv")
-    for key, idx in groups(s, "ratio").items():
-        for R, jdx in groups({"R": [s["R"][i] for i in idx]}, "R").items():
-            sel = [idx[j] for j in jdx]
-            ax[1].plot([s["time"][i] for i in sel], [s["theta_fit"][i] for i in sel], lw=0.8,
-                       label="%g, R = %g" % (key, R))
+    radii = sorted(set(s["R"]))
+    seen, run = set(), []
+    rows = list(range(len(s["time"])))
+    for n, i in enumerate(rows):
+        run.append(i)
+        nxt = rows[n + 1] if n + 1 < len(rows) else None
+        same = nxt is not None and all(s[c][nxt] == s[c][i] for c in ("R", "ratio", "start"))
+        if same:
+            continue
+        R = s["R"][i]  # one line per drop (its rows are contiguous: the drops run one after another)
+        ax[1].plot([s["time"][r] for r in run], [s["theta_fit"][r] for r in run], lw=0.6,
+                   color=colours[radii.index(R) % len(colours)], label=None if R in seen else "R = %g h" % R)
+        seen.add(R)
+        run = []
     ax[1].set_xlabel("t")
     ax[1].set_ylabel("θ (sphere fit) [deg]")
-    ax[1].set_title("after release")
-    ax[1].legend(fontsize=6, ncol=2)
+    ax[1].set_title("every drop, from its placement")
+    ax[1].legend(fontsize=6)
 
 
 def thermostat(folder, ax):
