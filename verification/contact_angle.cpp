@@ -35,7 +35,8 @@ constexpr double kSigma = 0.25;                     // g for Bo = 1 uses the pap
 constexpr double kAngleResolution = 1.0;            // degrees: the resolution asked of the calibration
 constexpr double kResolutionTarget = 3.0;           // degrees: issue 18's radii "within 3 degrees of each other"
 constexpr double kStartOffset = 10.0;               // degrees above and below the expected angle
-constexpr double kLowestStart = 12.0;               // degrees: a flatter cap is under 3 lattice layers at R = 2 h
+constexpr double kLowestStart = 20.0;               // degrees: at R = 2 h a flatter cap is under 0.9 h tall, and
+                                                    // the sphere fit (surface particles 0.5 h above the wall) fails
 
 /// Where each side is placed from: the calibration of the earlier protocol (R = 2 h, where it did not
 /// depend on the settling) rounded, and below its range (s_sf/s_ff > 0.95) extended by its last slope.
@@ -135,8 +136,18 @@ AnglePoint run_side(const Context& ctx, double R, double ratio, double start, co
   o.wall_surface = 0.0;
   std::vector<double> th, cap, H, V;
   const std::uint64_t measure_from = p.settle(R) + p.run(R) / 2;
+  std::size_t unmeasured = 0;
   run_sampling(sim, p.every, [&](const Simulation& s) {
-    const DropShape d = sessile_drop_shape(s.particles(), s.config().box, run.mass(), o);
+    DropShape d;
+    try {
+      d = sessile_drop_shape(s.particles(), s.config().box, run.mass(), o);
+    } catch (const std::invalid_argument&) {
+      // a drop too flat for the sphere fit (fewer than 4 surface particles 0.5 h above the wall): the sample
+      // is left out of the means and counted; a side with no sample left reads nan and fails its checks
+      ++unmeasured;
+      series.add({R, ratio, start, s.time(), NAN, NAN, NAN, NAN, s.observe().kinetic});
+      return;
+    }
     series.add({R, ratio, start, s.time(), d.theta_fit, d.theta_cap, d.height, d.sphere.radius, s.observe().kinetic});
     if (s.step_index() <= measure_from) return;
     th.push_back(d.theta_fit);
@@ -147,6 +158,12 @@ AnglePoint run_side(const Context& ctx, double R, double ratio, double start, co
   AnglePoint a;
   a.ratio = ratio;
   a.radius = R;
+  if (th.size() < 16) {  // 4 blocks per quarter for the drift
+    ctx.say("  " + what + ": " + std::to_string(th.size()) + " measured samples (" + std::to_string(unmeasured) +
+            " too flat for the sphere fit): not measured");
+    a.theta = a.theta_err = a.theta_cap = a.cap_tolerance = a.drift = a.drift_err = std::nan("");
+    return a;
+  }
   const BlockMean b = block_mean(th, 4);
   a.theta = b.mean;
   a.theta_err = b.error;
@@ -175,7 +192,8 @@ AnglePoint run_side(const Context& ctx, double R, double ratio, double start, co
   a.drift = last.mean - third.mean;
   a.drift_err = std::hypot(third.error, last.error);
   ctx.say("  " + what + ": theta = " + fmt(a.theta) + " +- " + fmt(a.theta_err) + " (cap " + fmt(a.theta_cap) +
-          ", drift " + fmt(a.drift) + ")");
+          ", drift " + fmt(a.drift) +
+          (unmeasured ? ", " + std::to_string(unmeasured) + " samples too flat to fit" : "") + ")");
   return a;
 }
 
