@@ -311,10 +311,13 @@ BOOST_AUTO_TEST_CASE(calibration_tables_forward) {
   const auto mid = io::sigma_for_sff(c, 0.15);
   BOOST_TEST(mid.sigma == 0.3, boost::test_tools::tolerance(1e-12));
   BOOST_TEST(mid.u == std::hypot(std::hypot(0.0015, 0.002), 0.02), boost::test_tools::tolerance(1e-12));
-  const auto a = io::angle_for_ratio(io::angle_calibration(), 0.5);
-  BOOST_TEST(a.theta == 84.0980531207, boost::test_tools::tolerance(1e-9));
-  const auto m = io::angle_for_ratio(io::angle_calibration(), 0.575);  // half way: the mean angle
-  BOOST_TEST(m.theta == 0.5 * (84.0980531207 + 65.6198985663), boost::test_tools::tolerance(1e-9));
+  // the shipped angle table at a node and half way between two (its values change when it is regenerated)
+  const io::AngleCalibration& cal = io::angle_calibration();
+  BOOST_TEST_REQUIRE(cal.ratio.size() >= 3u);
+  const auto a = io::angle_for_ratio(cal, cal.ratio[1]);
+  BOOST_TEST(a.theta == cal.theta[1], boost::test_tools::tolerance(1e-9));
+  const auto m = io::angle_for_ratio(cal, 0.5 * (cal.ratio[1] + cal.ratio[2]));  // half way: the mean angle
+  BOOST_TEST(m.theta == 0.5 * (cal.theta[1] + cal.theta[2]), boost::test_tools::tolerance(1e-9));
   BOOST_CHECK_THROW(io::angle_for_ratio(io::angle_calibration(), 0.1), std::invalid_argument);
   BOOST_CHECK_THROW(io::parse_sigma_calibration("s_ff,sigma,u_stat,u_sys\n0.1,0.2,0,0\n", "t"), std::invalid_argument);
   BOOST_CHECK_THROW(io::parse_sigma_calibration("s_ff,sigma,u_stat,u_sys\n0.2,0.2,0,0\n0.1,0.3,0,0\n", "t"),

@@ -325,9 +325,13 @@ CaseResult run_contact_angle(const Context& ctx) {
   std::sort(ratios.begin(), ratios.end());
   std::ostringstream from;
   for (double q : ratios) {
+    // the largest radius whose two measures agree (its sphere-cap check's tolerance): on a flat drop of a large
+    // radius the sphere fit can fail while the cap does not (R = 4 h at s_sf/s_ff = 1.1 read 35 against 20)
     const AnglePoint* best = nullptr;
-    for (const auto& a : pts)
-      if (a.ratio == q && (!best || a.radius > best->radius)) best = &a;
+    for (const auto& a : pts) {
+      const bool measured = std::abs(a.theta - a.theta_cap) <= a.cap_tolerance + 3.0 * a.theta_err;
+      if (a.ratio == q && measured && (!best || a.radius > best->radius)) best = &a;
+    }
     if (!best) continue;
     cal.add({q, best->theta, best->uncertainty()});
     xr.push_back(q);
