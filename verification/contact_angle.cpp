@@ -222,6 +222,15 @@ AnglePoint run_point(const Context& ctx, double R, double ratio, const Protocol&
   return pt;
 }
 
+/// A row of contact-angle-points.csv: the point, then each side's start, angle, error and drift.
+std::vector<double> point_row(const AnglePoint& a) {
+  std::vector<double> row{a.radius,    a.ratio,         a.theta, a.theta_err,
+                          a.theta_cap, a.cap_tolerance, a.drift, a.uncertainty()};
+  for (const auto& d : a.sides)
+    for (double v : {d.start, d.theta, d.theta_err, d.drift}) row.push_back(v);
+  return row;
+}
+
 }  // namespace
 
 double AnglePoint::uncertainty() const {
@@ -306,13 +315,7 @@ CaseResult run_contact_angle(const Context& ctx) {
   Table tab{{"R", "ratio", "theta", "theta_err", "theta_cap", "cap_tolerance", "drift", "u", "start_above",
              "theta_above", "err_above", "drift_above", "start_below", "theta_below", "err_below", "drift_below"},
             {}};
-  for (const auto& a : pts) {
-    std::vector<double> row{a.radius,    a.ratio,         a.theta, a.theta_err,
-                            a.theta_cap, a.cap_tolerance, a.drift, a.uncertainty()};
-    for (const auto& d : a.sides)
-      for (double v : {d.start, d.theta, d.theta_err, d.drift}) row.push_back(v);
-    tab.add(row);
-  }
+  for (const auto& a : pts) tab.add(point_row(a));
   tab.write(ctx, r, "contact-angle-points.csv",
             "time means over the second half of the released runs; theta: the mean of the drop placed above and "
             "the drop placed below");
@@ -361,11 +364,7 @@ CaseResult run_contact_angle(const Context& ctx) {
     lseries.write(ctx, r, "contact-angle-liquid-series.csv", "the liquid series' drops, as contact-angle-series.csv");
     Table lt{tab.columns, {}};
     for (const auto& a : liq) {
-      std::vector<double> row{a.radius,    a.ratio,         a.theta, a.theta_err,
-                              a.theta_cap, a.cap_tolerance, a.drift, a.uncertainty()};
-      for (const auto& d : a.sides)
-        for (double v : {d.start, d.theta, d.theta_err, d.drift}) row.push_back(v);
-      lt.add(row);
+      lt.add(point_row(a));
       const auto same = std::find_if(pts.begin(), pts.end(),
                                      [&](const AnglePoint& x) { return x.radius == a.radius && x.ratio == a.ratio; });
       if (same != pts.end())
