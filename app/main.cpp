@@ -292,40 +292,39 @@ int run_contact_angles(const AnglesCommand& a) {
     << ")\n"
     << "fluid: " << nfluid << " particles, rho_bulk " << la.rho_bulk << "; wall surface z = " << lo.wall_surface << " ("
     << wall_from << "); downhill +" << a.downhill << "\n";
+  if (local_failed.empty()) {
+    o << "contact line centre (x, y) = (" << la.base_centre[0] << ", " << la.base_centre[1] << "), drop top " << la.top
+      << " h above the wall; band [" << lo.band_lo << ", " << lo.band_hi << "] h, " << la.bands
+      << " band(s) for the spread\n\n"
+      << "local contact angles (core/contact_line.hpp), phi counter-clockwise about +z from downhill:\n"
+      << std::setw(10) << "phi_deg" << std::setw(12) << "theta_deg" << std::setw(11) << "radius_h" << std::setw(12)
+      << "spread_deg"
+      << "\n";
+    for (const auto& s : la.sectors)
+      o << std::setw(10) << s.phi << std::setw(12) << s.theta << std::setw(11) << s.radius << std::setw(12) << s.spread
+        << "\n";
+    o << "\n"
+      << "theta_max      " << std::setw(8) << la.theta_max << " deg at phi " << la.phi_max << "  (band spread "
+      << la.spread_max << ")\n"
+      << "theta_min      " << std::setw(8) << la.theta_min << " deg at phi " << la.phi_min << "  (band spread "
+      << la.spread_min << ")\n"
+      << "front (phi 0)  " << std::setw(8) << la.theta_front << " deg  (band spread " << la.spread_front << ")\n"
+      << "rear (phi 180) " << std::setw(8) << la.theta_rear << " deg  (band spread " << la.spread_rear << ")\n"
+      << "band spread    " << std::setw(8) << std::max({la.spread_max, la.spread_min, la.spread_front, la.spread_rear})
+      << " deg (largest of the above)\n\n";
+  } else {
+    o << "\nlocal contact angles (core/contact_line.hpp): not measured: " << local_failed << "\n\n";
+  }
+  o << "half-dome sphere fit (core/drop_shape.hpp): front " << front.theta_fit << " deg, rear " << rear.theta_fit
+    << " deg\n"
+    << "whole drop (core/drop_shape.hpp): sphere fit " << whole.theta_fit << " deg, cap of height and volume "
+    << whole.theta_cap << " deg\n";
   if (!local_failed.empty()) {
-    o << "\nlocal contact angles (core/contact_line.hpp): not measured: " << local_failed << "\n\n"
-      << "half-dome sphere fit (core/drop_shape.hpp): front " << front.theta_fit << " deg, rear " << rear.theta_fit
-      << " deg\n"
-      << "whole drop (core/drop_shape.hpp): sphere fit " << whole.theta_fit << " deg, cap of height and volume "
-      << whole.theta_cap << " deg\n";
     std::cout << o.str();
     std::cerr << "error: local contact angles not measured: " << local_failed << "\n";
     return 1;
   }
-  o << "contact line centre (x, y) = (" << la.base_centre[0] << ", " << la.base_centre[1] << "), drop top " << la.top
-    << " h above the wall; band [" << lo.band_lo << ", " << lo.band_hi << "] h, " << la.bands
-    << " band(s) for the spread\n\n"
-    << "local contact angles (core/contact_line.hpp), phi counter-clockwise about +z from downhill:\n"
-    << std::setw(10) << "phi_deg" << std::setw(12) << "theta_deg" << std::setw(11) << "radius_h" << std::setw(12)
-    << "spread_deg"
-    << "\n";
-  for (const auto& s : la.sectors)
-    o << std::setw(10) << s.phi << std::setw(12) << s.theta << std::setw(11) << s.radius << std::setw(12) << s.spread
-      << "\n";
-  o << "\n"
-    << "theta_max      " << std::setw(8) << la.theta_max << " deg at phi " << la.phi_max << "  (band spread "
-    << la.spread_max << ")\n"
-    << "theta_min      " << std::setw(8) << la.theta_min << " deg at phi " << la.phi_min << "  (band spread "
-    << la.spread_min << ")\n"
-    << "front (phi 0)  " << std::setw(8) << la.theta_front << " deg  (band spread " << la.spread_front << ")\n"
-    << "rear (phi 180) " << std::setw(8) << la.theta_rear << " deg  (band spread " << la.spread_rear << ")\n"
-    << "band spread    " << std::setw(8) << std::max({la.spread_max, la.spread_min, la.spread_front, la.spread_rear})
-    << " deg (largest of the above)\n\n"
-    << "half-dome sphere fit (core/drop_shape.hpp): front " << front.theta_fit << " deg, rear " << rear.theta_fit
-    << " deg\n"
-    << "whole drop (core/drop_shape.hpp): sphere fit " << whole.theta_fit << " deg, cap of height and volume "
-    << whole.theta_cap << " deg\n\n"
-    << "accuracy on lattice caps (core/contact_line.hpp): the 60/90/120-degree caps of R = 3-4 h tested within 1.5 "
+  o << "\naccuracy on lattice caps (core/contact_line.hpp): the 60/90/120-degree caps of R = 3-4 h tested within 1.5 "
        "deg, but a hemisphere of R = 2.5 h reads 8 deg low and one of 4 h 1.9 deg high; a sheared cap's front and "
        "rear within 0.5 deg (other sectors up to 4.8), ellipsoidal and linear theta(phi) caps up to about 8-9 deg "
        "off; a half-dome fit reads about half of a contact-line lean\n";

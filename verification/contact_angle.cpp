@@ -60,7 +60,7 @@ struct Protocol {
   std::uint64_t settle_per_h;             ///< damped steps after placement per h of drop radius
   std::uint64_t run_per_h;                ///< released steps per h of drop radius
   std::uint64_t every;                    ///< sampling interval (steps)
-  double kT = 0.0;                        ///< > 0: thermal noise on (accuracy-cost study noise-distribution)
+  double kT = 0.0;                        ///< > 0: thermal noise on (the liquid series; study noise-distribution)
   std::string distribution = "gaussian";  ///< physics.noise_distribution
   std::uint64_t run(double R) const { return per_h(run_per_h, R); }
   std::uint64_t settle(double R) const { return per_h(settle_per_h, R); }
@@ -222,6 +222,10 @@ AnglePoint run_point(const Context& ctx, double R, double ratio, const Protocol&
   return pt;
 }
 
+/// The sphere-cap check's tolerance (model.md §10's two methods agree within it): the cap's angle moves by
+/// cap_tolerance when the height changes by half a mean spacing, plus 3 standard errors of the fit's mean.
+double measure_tolerance(const AnglePoint& a) { return a.cap_tolerance + 3.0 * a.theta_err; }
+
 /// A row of contact-angle-points.csv: the point, then each side's start, angle, error and drift.
 std::vector<double> point_row(const AnglePoint& a) {
   std::vector<double> row{a.radius,    a.ratio,         a.theta, a.theta_err,
@@ -259,7 +263,7 @@ std::vector<Check> evaluate_contact_angle(const std::vector<AnglePoint>& pts, co
                              "resolution; a larger gap is hysteresis or a drop still moving"));
     }
     c.push_back(make_check("sphere fit minus spherical cap [deg]" + at, a.theta - a.theta_cap, a.theta_err, 0.0,
-                           a.cap_tolerance + 3.0 * a.theta_err, Relation::within,
+                           measure_tolerance(a), Relation::within,
                            "the two methods of model.md §10: the cap's angle moves by its tolerance when the height "
                            "changes by half a mean spacing; plus 3 standard errors of the fit's mean"));
   }
@@ -332,7 +336,7 @@ CaseResult run_contact_angle(const Context& ctx) {
     // radius the sphere fit can fail while the cap does not (R = 4 h at s_sf/s_ff = 1.1 read 35 against 20)
     const AnglePoint* best = nullptr;
     for (const auto& a : pts) {
-      const bool measured = std::abs(a.theta - a.theta_cap) <= a.cap_tolerance + 3.0 * a.theta_err;
+      const bool measured = std::abs(a.theta - a.theta_cap) <= measure_tolerance(a);
       if (a.ratio == q && measured && (!best || a.radius > best->radius)) best = &a;
     }
     if (!best) continue;
