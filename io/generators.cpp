@@ -121,6 +121,39 @@ void check_commensurate(Scene& s, const GeneratorSpec& g, const Vec3& lo, const 
   }
 }
 
+/// A film of fill = "volume": its mean thickness (its volume at the rest density over its area) g.thickness is `full` whole lattice layers
+/// (each layer holds a layer spacing's worth of volume: fcc (100) layers 2/a^2 sites at a/2 apart, sc 1/a^2 at
+/// a) and a fraction `part` of the next layer's sites; `slab` layers are generated in all.
+struct FilmLayers {
+  int full = 0, slab = 0;
+  double part = 0.0;
+};
+FilmLayers film_layers(const GeneratorSpec& g) {
+  const double n = g.thickness / layer_spacing(g.lattice, g.spacing);
+  if (!(n <= 1e6))  // before the int cast; a million layers are far beyond the particle limit anyway
+    throw SceneError("particles (film): thickness " + std::to_string(g.thickness) + " h is " + std::to_string(n) +
+                     " lattice layers, beyond 10^6");
+  FilmLayers f;
+  f.full = static_cast<int>(std::floor(n + 1e-9));
+  f.part = std::max(0.0, n - f.full);
+  if (f.part < 1e-9) f.part = 0.0;
+  f.slab = f.full + (f.part > 0.0 ? 1 : 0);
+  return f;
+}
+
+/// The rank key of the site `p` of a fill = "volume" film's partial top layer: frac(i a1 + j a2), (i, j) the
+/// site's x and y in steps of `step` from the lattice origin (fcc: a/2, where a (100) layer's sites have i + j
+/// of one parity; sc: a), a1 = 1/rho, a2 = 1/rho^2 (rho^3 = rho + 1: the 2-d Kronecker sequence of the
+/// plastic number, Roberts' R2). The layer keeps the sites of the smallest keys: a fraction `part` of
+/// them, spread evenly over the layer with no patch and no stripe (a random choice would leave holes and
+/// clusters of a few spacings), the same for every seed.
+double partial_layer_key(const Vec3& p, const Vec3& origin, double step) {
+  constexpr double a1 = 0.75487766624669276, a2 = 0.56984029099805327;
+  const double i = std::round((p[0] - origin[0]) / step), j = std::round((p[1] - origin[1]) / step);
+  const double u = i * a1 + j * a2;
+  return u - std::floor(u);
+}
+
 /// A plate's or film's slab: its extent in z and the origin of its lattice.
 struct Slab {
   Vec3 lo, hi, origin;
@@ -136,7 +169,7 @@ Slab slab(const GeneratorSpec& g) {
     zhi = zlo + t;
   } else {
     zlo = g.surface;
-    zhi = g.surface + g.thickness;
+    zhi = g.surface + (g.fill == "volume" ? film_layers(g).slab * b.layer : g.thickness);
   }
   b.lo = Vec3(g.lo[0], g.lo[1], zlo);
   b.hi = Vec3(g.hi[0], g.hi[1], zhi);
@@ -226,6 +259,26 @@ void generate(const Scene& s, std::size_t gi, std::size_t room, Emit&& emit) {
             const Vec3 p = c.origin + a * (Vec3(i, j, k) + e);
             if (p[2] > g.surface && (p - centre).norm() < c.rc) emit(Kind::fluid, p, g.velocity);
           }
+  } else if (g.type == "film" && g.fill == "volume") {
+    // whole layers as they come; the partial top layer's sites are ranked (partial_layer_key) and the
+    // round(part x its sites) first kept, so the film holds its mean thickness to within one site
+    const Slab b = slab(g);
+    const FilmLayers f = film_layers(g);
+    const double top = g.surface + (f.full + 0.5) * b.layer;  // the partial layer's sites' height
+    const double step = g.lattice == Lattice::fcc ? 0.5 * g.spacing : g.spacing;
+    std::vector<std::pair<double, Vec3>> partial;
+    fill_block(
+        g.lattice, g.spacing, b.lo, b.hi, b.origin,
+        [&](const Vec3& x) {
+          if (std::abs(x[2] - top) < 0.25 * b.layer)
+            partial.emplace_back(partial_layer_key(x, b.origin, step), x);
+          else
+            emit(g.kind, x, g.velocity);
+        },
+        room, what);
+    const auto keep = static_cast<std::size_t>(std::llround(f.part * static_cast<double>(partial.size())));
+    std::sort(partial.begin(), partial.end(), [](const auto& u, const auto& v) { return u.first < v.first; });
+    for (std::size_t k = 0; k < keep; ++k) emit(g.kind, partial[k].second, g.velocity);
   } else if (g.type == "plate" || g.type == "film") {
     const Slab b = slab(g);
     if constexpr (counting)

@@ -258,6 +258,67 @@ BOOST_AUTO_TEST_CASE(a_cap_has_its_volume_angle_and_the_plates_lattice) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(a_volume_film_has_its_mean_thickness_spread_evenly) {
+  // fill = "volume": N m / (n0 A) (m = 1) equals the mean thickness t to within half a site (the partial layer keeps
+  // round(part x its sites)); whole layers below it, every site on the plate's lattice (half-layer heights);
+  // the partial layer's sites spread evenly: in every patch of 2 a x 2 a (8 sites of a whole layer) the
+  // count stays within 2 sites of 8 part (seen: within 1.6), where a random choice of the same fraction has
+  // a standard deviation of 1.1-1.4 sites a patch (binomial) and strays further over 144 patches.
+  // fill = "layers" keeps whole layers (the slab's sites). count_particles agrees with build_particles.
+  const double a = 0.4672951871697985, n0 = 39.2, d = a / 2.0, L = 24 * a;
+  for (const double t : {0.1, 0.19, 0.2336475935848993, 0.3, 0.5}) {
+    std::ostringstream s;
+    s << std::setprecision(17) << "[domain]\nlo = [0, 0, -1.5]\nhi = [" << L << ", " << L
+      << ", 4]\nperiodic = [true, true, false]\n[physics]\neffects = [\"pressure\"]\n[run]\nsteps = 1\n"
+      << "[[particles]]\ntype = \"plate\"\nsurface = 0.0\n[[particles]]\ntype = \"film\"\nsurface = 0.0\n"
+      << "fill = \"volume\"\nthickness = " << t << "\n";
+    Scene sc = parse_scene(s.str(), "film.toml");
+    const auto counted = count_particles(sc);
+    const ParticleSet p = build_particles(sc);
+    BOOST_TEST_CONTEXT("t = " << t) {
+      BOOST_TEST(counted.at(1) == p.count(Kind::fluid));
+      const double area = L * L, mean = static_cast<double>(p.count(Kind::fluid)) / (n0 * area);
+      BOOST_TEST(std::abs(mean - t) <= 0.5 / (n0 * area) + 1e-12);
+      const int full = static_cast<int>(std::floor(t / d + 1e-9));
+      const double part = t / d - full;
+      const int cells = 12;  // patches of 2 a (0.93 h): a whole layer puts exactly 8 sites in each
+      const double patch = L / cells;
+      std::vector<int> in_patch(cells * cells, 0);
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!p.is_fluid(i)) continue;
+        const double k = p.x[i][2] / d - 0.5;  // layer index: a whole number
+        BOOST_TEST(std::abs(k - std::round(k)) < 1e-9);
+        BOOST_TEST(std::round(k) <= full);
+        if (std::round(k) == full)
+          ++in_patch[static_cast<int>(p.x[i][0] / patch) * cells + static_cast<int>(p.x[i][1] / patch)];
+      }
+      if (part > 1e-9) {
+        const double expect = part * 2.0 / (a * a) * patch * patch;  // fcc (100): 2 sites per a^2
+        int worst = 0;
+        for (const int c : in_patch) worst = std::max(worst, static_cast<int>(std::abs(c - expect) + 0.5));
+        BOOST_TEST(worst <= 2);
+      }
+    }
+  }
+  // the slab mode: thickness 0.19 fills the one whole layer below it (0.2336 h of volume)
+  std::ostringstream s;
+  s << std::setprecision(17) << "[domain]\nlo = [0, 0, -1.5]\nhi = [" << L << ", " << L
+    << ", 4]\nperiodic = [true, true, false]\n[physics]\neffects = [\"pressure\"]\n[run]\nsteps = 1\n"
+    << "[[particles]]\ntype = \"plate\"\nsurface = 0.0\n[[particles]]\ntype = \"film\"\nsurface = 0.0\n"
+    << "thickness = 0.19\n";
+  Scene sc = parse_scene(s.str(), "film.toml");
+  const ParticleSet p = build_particles(sc);
+  BOOST_TEST(static_cast<double>(p.count(Kind::fluid)) == 2.0 / (a * a) * L * L, boost::test_tools::tolerance(1e-9));
+  // an unknown fill is refused by name
+  try {
+    parse_scene(s.str() + "fill = \"half\"\n", "film.toml");
+    BOOST_TEST(false, "fill = half accepted");
+  } catch (const SceneError& e) {
+    BOOST_TEST(std::string(e.what()).find("fill") != std::string::npos, e.what());
+    BOOST_TEST(std::string(e.what()).find("'layers' or 'volume'") != std::string::npos, e.what());
+  }
+}
+
 BOOST_AUTO_TEST_CASE(kolmogorov_amplitude_without_its_effect_is_a_warning) {
   Scene s = parse_scene(edit("s_sf = 0.05", "s_sf = 0.05\nkolmogorov_amplitude = 1e-4"), "k.toml");
   BOOST_TEST(s.warnings.size() == 1u);
