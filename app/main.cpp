@@ -106,8 +106,8 @@ void print_check(const pfsph::io::Scene& scene, pfsph::Simulation& sim, pfsph::B
       // the film's volume at the rest density over the domain's x-y area (the film spans it by default)
       const double mean = static_cast<double>(scene.generated[g]) * rc.params.mass / (rc.params.n0 * L[0] * L[1]);
       if (gen.fill == "volume")
-        std::cout << " fluid, " << std::floor(mean / d + 1e-9) << " whole lattice layers and part of the next ("
-                  << mean << " h of fluid for mean thickness " << gen.thickness << ")";
+        std::cout << " fluid, " << std::floor(mean / d + 1e-9) << " whole lattice layers and part of the next (" << mean
+                  << " h of fluid for mean thickness " << gen.thickness << ")";
       else
         std::cout << " fluid, " << std::floor(gen.thickness / d + 0.5) << " lattice layers (" << mean
                   << " h of fluid for thickness " << gen.thickness << ")";

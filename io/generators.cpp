@@ -121,9 +121,9 @@ void check_commensurate(Scene& s, const GeneratorSpec& g, const Vec3& lo, const 
   }
 }
 
-/// A film of fill = "volume": its mean thickness (its volume at the rest density over its area) g.thickness is `full` whole lattice layers
-/// (each layer holds a layer spacing's worth of volume: fcc (100) layers 2/a^2 sites at a/2 apart, sc 1/a^2 at
-/// a) and a fraction `part` of the next layer's sites; `slab` layers are generated in all.
+/// A film of fill = "volume": its mean thickness (its volume at the rest density over its area) g.thickness is `full`
+/// whole lattice layers (each layer holds a layer spacing's worth of volume: fcc (100) layers 2/a^2 sites at a/2 apart,
+/// sc 1/a^2 at a) and a fraction `part` of the next layer's sites; `slab` layers are generated in all.
 struct FilmLayers {
   int full = 0, slab = 0;
   double part = 0.0;

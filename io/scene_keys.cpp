@@ -866,16 +866,21 @@ const std::vector<KeyRow>& key_rows() {
            "Film thickness (0.3-0.5 h in the paper): with fill = layers the height of the slab whose lattice sites "
            "are filled (whole layers, 0.2336 h each on the default fcc lattice), with fill = volume the film's mean "
            "thickness (its volume at the rest density, N m / n0, over the area)."},
-          4, {}, PFSPH_AT(thickness), [](const double& x, const GeneratorSpec&) { return x > 0.0 ? "" : "must be > 0"; }),
-      entry<GeneratorSpec, std::string>(
-          {"particles.film", "fill", "-", "docs/reports/sliding-drops.md",
-           "layers: every lattice site of the slab (whole layers); volume: whole layers up to the mean thickness and "
-           "the fraction of the next layer's sites that makes it up, spread evenly (a 2-d Kronecker sequence, the "
-           "same for every seed), for a film of any thickness (a trailing film's 0.14-0.24 h is below one layer)."},
-          4, {GeneratorSpec{}.fill}, PFSPH_AT(fill),
-          [](const std::string& f, const GeneratorSpec&) {
-            return f == "layers" || f == "volume" ? "" : "expected 'layers' or 'volume', got '" + f + "'";
-          }),
+          4, {}, PFSPH_AT(thickness),
+          [](const double& x, const GeneratorSpec&) { return x > 0.0 ? "" : "must be > 0"; }),
+      entry<GeneratorSpec, std::string>({"particles.film", "fill", "-", "docs/reports/sliding-drops.md",
+                                         "layers: every lattice site of the slab (whole layers); volume: whole layers "
+                                         "up to the mean thickness and "
+                                         "the fraction of the next layer's sites that makes it up, spread evenly (a "
+                                         "2-d Kronecker sequence, the "
+                                         "same for every seed), for a film of any thickness (a trailing film's "
+                                         "0.14-0.24 h is below one layer)."},
+                                        4, {GeneratorSpec{}.fill}, PFSPH_AT(fill),
+                                        [](const std::string& f, const GeneratorSpec&) {
+                                          return f == "layers" || f == "volume"
+                                                     ? ""
+                                                     : "expected 'layers' or 'volume', got '" + f + "'";
+                                        }),
       lattice_key("particles.film", "fcc or sc."),
       spacing_key("particles.film"),
       xy_key("particles.film", "lo", "x-y lower corner.", &GeneratorSpec::lo, &model::Box::lo),

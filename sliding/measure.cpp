@@ -209,6 +209,12 @@ const char* to_string(ShapeClass c) {
   return "?";
 }
 
+std::size_t body_count(const ParticleSet& p, const Geometry& g) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) n += p.is_fluid(i) && p.x[i][2] > g.body_height();
+  return n;
+}
+
 Footprint analyse_footprint(const ParticleSet& p, const Geometry& g) {
   Footprint f;
   const Vec3 L = g.box.length();
@@ -227,7 +233,7 @@ Footprint analyse_footprint(const ParticleSet& p, const Geometry& g) {
   }
   f.fluid = fluid.size();
   f.body = body.size();
-  if (body.size() < 4)
+  if (body.size() < kMinBody)
     throw std::runtime_error("sliding drop: " + std::to_string(body.size()) +
                              " fluid particles above the body height " + std::to_string(cut) +
                              " h; there is no drop left to measure");
@@ -329,6 +335,48 @@ Footprint analyse_footprint(const ParticleSet& p, const Geometry& g) {
   }
   f.left_thickness = nl ? f.left_volume / (static_cast<double>(nl) * col_area) : 0.0;
   f.coverage = static_cast<double>(nlow) / static_cast<double>(cx * cy);
+  return f;
+}
+
+FilmState analyse_film(const ParticleSet& p, const Geometry& g, double column) {
+  if (!(column > 0.0)) throw std::invalid_argument("analyse_film: the column size must be > 0");
+  const Vec3 L = g.box.length();
+  const std::size_t cx = std::max<std::size_t>(1, static_cast<std::size_t>(std::round(L[0] / column)));
+  const std::size_t cy = std::max<std::size_t>(1, static_cast<std::size_t>(std::round(L[1] / column)));
+  std::vector<double> vol(cx * cy, 0.0);
+  FilmState f;
+  f.columns = cx * cy;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!p.is_fluid(i)) continue;
+    if (!(p.rho[i] > 0.0)) throw std::invalid_argument("analyse_film: a fluid particle has no density (not evaluated)");
+    const Vec3& x = p.x[i];
+    const double ux = (x[0] - g.box.lo[0]) / L[0], uy = (x[1] - g.box.lo[1]) / L[1];
+    const std::size_t ix = std::min(cx - 1, static_cast<std::size_t>(std::max(0.0, ux) * static_cast<double>(cx)));
+    const std::size_t iy = std::min(cy - 1, static_cast<std::size_t>(std::max(0.0, uy) * static_cast<double>(cy)));
+    vol[ix * cy + iy] += g.mass / p.rho[i];
+    f.top = std::max(f.top, x[2] - g.surface);
+    ++f.fluid;
+  }
+  if (f.fluid == 0) throw std::invalid_argument("analyse_film: no fluid on the plate");
+  const double area = (L[0] / static_cast<double>(cx)) * (L[1] / static_cast<double>(cy));
+  double sum = 0.0, tmax = 0.0;
+  std::size_t wet = 0, holes = 0;
+  for (const double v : vol) {
+    sum += v / area;
+    tmax = std::max(tmax, v / area);
+    wet += v > 0.0;
+  }
+  const double n = static_cast<double>(f.columns);
+  f.mean = sum / n;
+  double dev2 = 0.0;  // two passes: no cancellation for an even film
+  for (const double v : vol) {
+    holes += v / area < 0.25 * f.mean;
+    dev2 += (v / area - f.mean) * (v / area - f.mean);
+  }
+  f.coverage = static_cast<double>(wet) / n;
+  f.holes = static_cast<double>(holes) / n;
+  f.spread = std::sqrt(dev2 / n) / f.mean;
+  f.thickest = tmax / f.mean;
   return f;
 }
 

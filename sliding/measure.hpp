@@ -26,6 +26,26 @@ struct Geometry {
   double body_height() const { return surface + film + body_cut; }
 };
 
+/// A prewetting film's state, from one particle set (a film alone on the plate: every fluid particle is
+/// the film's). The plate is cut into columns of about `column` h on a side (a whole number per periodic
+/// length); a column's thickness is the volume of its fluid, sum m / rho_i, over its area.
+/// Definitions (not fitted; docs/reports/prewetted-drops.md): a column is a **hole** when it holds less
+/// than a quarter of the mean thickness (at 0.19 h and 1 h^2 columns: under 2 of its ~7 particles), a
+/// **bead** when it holds more than three times the mean (fluid gathered to a droplet); the film is
+/// **stable** when at most 5 % of its columns are holes and none is a bead. A film that dewets opens
+/// holes and gathers beads; one that only rearranges its partial layer does neither.
+struct FilmState {
+  double mean = 0.0;      ///< h: the fluid's volume over the plate's area
+  double coverage = 0.0;  ///< fraction of columns holding any fluid
+  double holes = 0.0;     ///< fraction of columns below a quarter of the mean
+  double spread = 0.0;    ///< standard deviation of the column thicknesses over the mean
+  double thickest = 0.0;  ///< the thickest column over the mean
+  double top = 0.0;       ///< h: the highest fluid particle above the surface
+  std::size_t columns = 0, fluid = 0;
+  bool stable() const { return holes <= 0.05 && thickest <= 3.0; }
+};
+FilmState analyse_film(const ParticleSet& p, const Geometry& g, double column = 1.0);
+
 /// The drop's body along x: every fluid particle above Geometry::body_height() (the cut keeps film
 /// and trailing-film particles out), by minimum image about `ref` (an unwrapped x), so that the
 /// periodic boundary does not move it. `ref` is replaced by the new centre (track it from sample to sample: the drop
@@ -34,6 +54,11 @@ struct BodySample {
   double front = 0.0, com = 0.0, rear = 0.0;  ///< unwrapped x: largest, mean, smallest
   std::size_t count = 0;
 };
+/// A drop is **absorbed** when its body holds fewer than this many particles: it has spread into a film (its
+/// own, or the prewetting film) and there is no drop left to track or measure (analyse_footprint needs as many).
+constexpr std::size_t kMinBody = 4;
+/// The number of fluid particles above Geometry::body_height().
+std::size_t body_count(const ParticleSet& p, const Geometry& g);
 BodySample measure_body(const ParticleSet& p, const Geometry& g, double& ref);
 
 /// Mean of positions on a periodic axis of length L starting at lo (the circular mean; the plain mean

@@ -10,8 +10,10 @@
 #include <sstream>
 
 #include "io/atomic_file.hpp"
+#include "io/calibration.hpp"
 #include "io/run_output.hpp"
 #include "sliding/dimensionless.hpp"
+#include "sliding/measure.hpp"
 #include "sliding/sweep.hpp"
 
 namespace pfsph::sliding {
@@ -37,10 +39,20 @@ struct Row {
   double d(const char* k) const { return r.contains(k) && r[k].is_number() ? r[k].get<double>() : NAN; }
   std::string s(const char* k) const { return r.contains(k) && r[k].is_string() ? r[k].get<std::string>() : ""; }
   bool b(const char* k) const { return r.contains(k) && r[k].is_boolean() && r[k].get<bool>(); }
-  std::string plate() const { return d("film") > 0.0 ? "prewetted" : "dry"; }
+  std::string surface() const { return d("film") > 0.0 ? "prewetted" : "dry"; }
+  /// kT of the run's noise (0: none; runs measured before it was recorded had none)
+  double kT() const { return std::isfinite(d("kT")) ? d("kT") : 0.0; }
+  /// what the fits and regimes group by: the surface and, with noise, the temperature (another fluid state)
+  std::string plate() const { return kT() > 0.0 ? surface() + " T*=" + num(kT()) : surface(); }
+  /// the prewetting film's mean thickness as generated (runs measured before it was recorded: its layers)
+  double film_mean() const { return std::isfinite(d("film_mean")) ? d("film_mean") : d("film"); }
+  /// a film check (a film alone on the plate, sliding/sweep.cpp film_only): no drop, not in the fits
+  bool film_check() const { return spec->film_check || s("kind") == "film"; }
+  bool drop() const { return done() && !film_check(); }
   /// in the Podgorski fit: steady, moving, and not a rivulet (the scaling assumes a rounded or
   /// cornered drop, as the paper's Fig. 4)
   std::string excluded() const {
+    if (film_check()) return "film check";
     if (b("spans_cell")) return "spans the cell";
     if (b("pinned")) return "pinned";
     if (!b("steady")) return s("verdict");
@@ -59,6 +71,8 @@ const char* kColumns[] = {"R",
                           "theta",
                           "u_theta",
                           "film",
+                          "film_mean",
+                          "kT",
                           "verdict",
                           "steady",
                           "pinned",
@@ -133,6 +147,18 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
         std::ifstream in(out / "runs" / r.id / "result.json");
         try {
           row.r = json::parse(in);
+          // theta from the calibration table as shipped now: the fits and regimes then quote the angles of
+          // the report's own data/contact-angle-calibration.csv (result.json keeps the value of the table the
+          // run was measured with, here theta_measured); nothing else measured depends on it
+          if (row.r.value("kind", std::string()) != "film" && row.r.contains("ratio") && row.r["ratio"].is_number()) {
+            try {
+              const auto th = io::angle_for_ratio(io::angle_calibration(), row.r.at("ratio").get<double>());
+              if (row.r.contains("theta")) row.r["theta_measured"] = row.r["theta"];
+              row.r["theta"] = th.theta;
+              row.r["u_theta"] = th.u;
+            } catch (const std::invalid_argument&) {  // outside the table: keep what the run recorded
+            }
+          }
         } catch (const std::exception& e) {
           row.status = {RunStage::failed, std::string("result.json unreadable: ") + e.what()};
           --sum.done;
@@ -182,7 +208,7 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
   // Podgorski fits: per plate and wettability over every viscosity, and per viscosity
   std::map<FitKey, std::vector<const Row*>> members;
   for (const auto& row : rows) {
-    if (!row.done()) continue;
+    if (!row.drop()) continue;
     members[{row.plate(), row.d("ratio"), NAN}].push_back(&row);
     members[{row.plate(), row.d("ratio"), row.d("mu")}].push_back(&row);
   }
@@ -256,9 +282,11 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
   std::vector<Pair> pairs;
   for (const auto& w : rows) {
     // both must be drops that moved downhill; steady or not is kept with the pair
-    if (!w.done() || w.plate() != "prewetted" || w.b("pinned") || w.b("spans_cell") || !(w.d("v") > 0.0)) continue;
+    if (!w.drop() || w.surface() != "prewetted" || w.b("pinned") || w.b("spans_cell") || !(w.d("v") > 0.0)) continue;
     for (const auto& d : rows) {
-      if (!d.done() || d.plate() != "dry") continue;
+      if (!d.drop() || d.surface() != "dry" || d.kT() != w.kT()) continue;
+      // a wet group names the dry group it is compared with (sweep file: compare_with); else any dry run
+      if (!w.spec->compare_with.empty() && d.spec->group != w.spec->compare_with) continue;
       if (std::abs(d.d("R") - w.d("R")) > 1e-9 || std::abs(d.d("alpha") - w.d("alpha")) > 1e-9 ||
           std::abs(d.d("mu") - w.d("mu")) > 1e-12 || std::abs(d.d("ratio") - w.d("ratio")) > 1e-9)
         continue;
@@ -286,7 +314,7 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
   };
   std::map<std::pair<std::string, double>, Regime> regimes;
   for (const auto& row : rows) {
-    if (!row.done()) continue;
+    if (!row.drop()) continue;
     auto& g = regimes[{row.plate(), row.d("ratio")}];
     ++g.runs;
     g.theta = row.d("theta");
@@ -295,7 +323,7 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
       continue;
     }
     ++g.shapes[row.s("shape")];
-    if (row.plate() == "dry") g.left_max = std::max(g.left_max, row.d("left_fraction"));
+    if (row.surface() == "dry") g.left_max = std::max(g.left_max, row.d("left_fraction"));
     if (row.d("Re") > g.re_max) {
       g.re_max = row.d("Re");
       g.u_re = row.d("u_Re");
@@ -404,7 +432,9 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
        "- **Dimensionless groups** (eq. 8, 12, 14): Ca = μv/σ, Bo = ρgV^{2/3}/σ, Re = ρvV^{1/3}/μ with σ(s_ff) "
        "from `data/surface-tension-calibration.csv` (the slab of `pfsph verify young-laplace`; its uncertainty "
        "includes the slab-against-drops difference, 4.7 %) and θ(s_sf/s_ff) from "
-       "`data/contact-angle-calibration.csv`; ρ is the body's median density, V the drop's particles over ρ (its "
+       "`data/contact-angle-calibration.csv` as shipped when the report is collected (`theta_measured` in "
+       "result.json: the table's value when the run was measured; θ enters no other measurement); ρ is the body's "
+       "median density, V the drop's particles over ρ (its "
        "uncertainty |ρ − ρ0|/ρ). Uncertainties are propagated to first order.\n"
        "- **Fit** (GSL `gsl_fit_wlinear`): Ca against Bo sin α, per plate and wettability over every viscosity "
        "(the law has no viscosity in it) and per viscosity. Weights 1/u², u the velocity's part of u_Ca only: "
@@ -430,60 +460,123 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
 
   m << "## Prewetted against dry plates\n\n";
   if (pairs.empty()) {
-    m << "No prewetted run that moved downhill has a dry partner (same R, α, μ, wettability) that did.\n\n";
+    m << "No prewetted run that moved downhill has a dry partner (same R, α, μ, wettability and T*, in the group its "
+         "group names by compare_with) that did.\n\n";
   } else {
-    double lo = 1e300, hi = 0.0;
-    m << "Pairs of runs at the same R, α, μ and wettability in which both drops moved downhill. A velocity "
+    m << "Pairs of runs at the same R, α, μ, wettability and temperature (a prewetted group that names a dry group "
+         "by compare_with is paired with that group's runs only) in which both drops moved downhill. A velocity "
          "without a steady interval is the front's over the last quarter of the record (verdict in brackets): "
          "such a ratio compares speeds at the same time after the release, not terminal speeds.\n\n"
-      << "| R | α | μ | s_sf/s_ff | v dry (h/t) | v prewetted (h/t) | ratio |\n|---|---|---|---|---|---|---|\n";
+      << "| prewetted group | T* | film (h) | R | α | μ | s_sf/s_ff | v dry (h/t) | v prewetted (h/t) | ratio |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|\n";
+    // the summary per prewetted group: a film thickness and a temperature (another fluid state) each
+    std::map<std::string, std::vector<const Pair*>> by_group;
     for (const auto& p : pairs) {
-      lo = std::min(lo, p.ratio);
-      hi = std::max(hi, p.ratio);
-      m << "| " << num(p.dry->d("R")) << " | " << num(p.dry->d("alpha")) << " | " << num(p.dry->d("mu")) << " | "
+      by_group[p.wet->spec->group].push_back(&p);
+      m << "| " << p.wet->spec->group << " | " << num(p.wet->kT()) << " | " << num(p.wet->film_mean()) << " | "
+        << num(p.dry->d("R")) << " | " << num(p.dry->d("alpha")) << " | " << num(p.dry->d("mu")) << " | "
         << num(p.dry->d("ratio")) << " | " << pm(p.dry->d("v"), p.dry->d("u_v")) << " (" << p.dry->s("verdict")
         << ") | " << pm(p.wet->d("v"), p.wet->d("u_v")) << " (" << p.wet->s("verdict") << ") | " << pm(p.ratio, p.u)
         << " |\n";
     }
-    double sw = 0.0, swq = 0.0;
-    std::size_t significant = 0, steady = 0;
-    for (const auto& p : pairs) {
-      if (p.u > 0.0) {
-        sw += 1.0 / (p.u * p.u);
-        swq += p.ratio / (p.u * p.u);
+    m << "\n";
+    for (const auto& [group, list] : by_group) {
+      double sw = 0.0, swq = 0.0, lo = 1e300, hi = 0.0;
+      std::size_t significant = 0, steady = 0;
+      for (const Pair* p : list) {
+        lo = std::min(lo, p->ratio);
+        hi = std::max(hi, p->ratio);
+        if (p->u > 0.0) {
+          sw += 1.0 / (p->u * p->u);
+          swq += p->ratio / (p->u * p->u);
+        }
+        if (std::abs(p->ratio - 1.0) > 2.0 * p->u) ++significant;
+        if (p->steady) ++steady;
       }
-      if (std::abs(p.ratio - 1.0) > 2.0 * p.u) ++significant;
-      if (p.steady) ++steady;
+      m << "Group " << group << " (T* = " << num(list.front()->wet->kT()) << ", film "
+        << num(list.front()->wet->film_mean()) << " h): speed ratios " << num(lo) << "–" << num(hi) << " over "
+        << list.size() << " pairs (" << steady << " with both runs steady)";
+      if (sw > 0.0) m << "; weighted mean " << pm(swq / sw, 1.0 / std::sqrt(sw));
+      m << "; " << significant
+        << " of them differ from 1 by more than 2 standard uncertainties (the paper: up to about 3).\n\n";
     }
-    m << "\nSpeed ratios " << num(lo) << "–" << num(hi) << " over " << pairs.size() << " pairs (" << steady
-      << " with both runs steady)";
-    if (sw > 0.0) m << "; weighted mean " << pm(swq / sw, 1.0 / std::sqrt(sw));
-    m << "; " << significant
-      << " of them differ from 1 by more than 2 standard uncertainties (the paper: up to about 3).\n\n";
   }
   {
-    // the prewetting film against the trailing films the dry runs left behind
-    double film = NAN, tmin = INFINITY, tmax = 0.0;
-    std::size_t nf = 0;
+    // drops that did not survive on the film: absorbed (no body left), by group
+    std::map<std::string, std::vector<const Row*>> absorbed;
+    for (const auto& row : rows)
+      if (row.drop() && row.s("verdict") == "absorbed") absorbed[row.spec->group].push_back(&row);
+    for (const auto& [g, list] : absorbed) {
+      m << "Absorbed (the drop spread into the film until fewer than " << kMinBody
+        << " particles stood above the cut; no speed): group " << g << ", " << list.size() << " run(s):";
+      for (const Row* r : list) {
+        const double after = r->d("absorbed_after_release");
+        m << " " << r->spec->id << " at "
+          << (after >= 0.0 ? num(after) + " t after the release"
+                           : std::string("t = ") + num(r->d("absorbed_time")) + " (while settling)")
+          << ", its fluid then a film of " << num(r->d("mean_end")) << " h (holes " << num(r->d("holes_end")) << ");";
+      }
+      m << "\n\n";
+    }
+  }
+  {
+    // the prewetting films (per prewetted group) against the trailing films the dry runs left behind (per
+    // dry plate: a temperature each)
+    std::map<std::string, std::pair<double, double>> films;  // group -> (mean thickness, lattice layers' top)
+    struct Left {
+      double lo = INFINITY, hi = 0.0;
+      std::size_t n = 0;
+    };
+    std::map<std::string, Left> left;
     for (const auto& row : rows) {
-      if (!row.done()) continue;
-      if (row.plate() == "prewetted") film = row.d("film");
-      if (row.plate() == "dry" && row.d("left_fraction") > kFilmFraction) {
-        tmin = std::min(tmin, row.d("left_thickness"));
-        tmax = std::max(tmax, row.d("left_thickness"));
-        ++nf;
+      if (!row.drop()) continue;
+      if (row.surface() == "prewetted") films[row.spec->group] = {row.film_mean(), row.d("film")};
+      if (row.surface() == "dry" && row.d("left_fraction") > kFilmFraction) {
+        auto& l = left[row.plate()];
+        l.lo = std::min(l.lo, row.d("left_thickness"));
+        l.hi = std::max(l.hi, row.d("left_thickness"));
+        ++l.n;
       }
     }
-    if (std::isfinite(film)) {
-      m << "Film thickness: the prewetting film is " << num(film)
-        << " h (whole lattice layers of the film generator). ";
-      if (nf)
-        m << "The trailing films of the " << nf << " dry runs that left one (more than " << num(100 * kFilmFraction)
-          << " % of their fluid) average " << num(tmin) << "–" << num(tmax) << " h over the columns they cover. ";
-      else
-        m << "No dry run left a trailing film to compare with. ";
-      m << "Film stability: `coverage` in results.csv, the fraction of the plate's 0.5 h columns still wet at the "
-           "end.\n\n";
+    if (!films.empty()) {
+      m << "Film thickness (the prewetting film's mean, its volume at n0 over the plate):";
+      for (const auto& [g, f] : films)
+        m << " " << g << " " << num(f.first) << " h"
+          << (std::abs(f.first - f.second) < 1e-3
+                  ? " (whole lattice layers)"
+                  : " (fill = volume; its lattice layers reach " + num(f.second) + " h)")
+          << ";";
+      m << (left.empty() ? " no dry run left a trailing film to compare with."
+                         : " the trailing films of the dry runs that left one (more than " + num(100 * kFilmFraction) +
+                               " % of their fluid), averaged over the columns they cover:");
+      for (const auto& [plate, l] : left)
+        m << " " << plate << " " << num(l.lo) << "–" << num(l.hi) << " h (" << l.n << " runs);";
+      m << " film stability: `coverage` in results.csv, the fraction of the plate's 0.5 h columns still wet at the "
+           "end, and the film checks below.\n\n";
+    }
+  }
+
+  {
+    std::vector<const Row*> films;
+    for (const auto& row : rows)
+      if (row.done() && row.film_check()) films.push_back(&row);
+    if (!films.empty()) {
+      m << "## Film checks\n\n"
+           "The prewetting film alone on the plate, run as the prewetted runs are (settled level, then tilted to α) "
+           "for as many steps: the film the drops are placed on is checked to stay a film. Columns of about 1 h "
+           "across; a **hole** holds less than a quarter of the mean thickness, a **bead** more than three times "
+           "it; the film is **stable** when at most 5 % of its columns are holes and none is a bead (definitions, "
+           "sliding/measure.hpp).\n\n"
+        << "| run | s_sf/s_ff | α | mean thickness (h) | columns | holes start → end | spread start → end | "
+           "thickest column / mean, end | highest particle (h) | steps | verdict |\n"
+        << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+      for (const Row* f : films)
+        m << "| " << f->spec->id << " | " << num(f->d("ratio")) << " | " << num(f->d("alpha")) << " | "
+          << num(f->d("film_mean")) << " | " << num(f->d("columns")) << " | " << num(f->d("holes_start")) << " → "
+          << num(f->d("holes_end")) << " | " << num(f->d("spread_start")) << " → " << num(f->d("spread_end")) << " | "
+          << num(f->d("thickest_end")) << " | " << num(f->d("top_end")) << " | " << num(f->d("steps"), 6) << " | "
+          << f->s("verdict") << " |\n";
+      m << "\n";
     }
   }
 
@@ -500,7 +593,7 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
   for (const auto& [k, g] : regimes) {
     m << "| " << k.first << " | " << num(k.second) << " | " << num(g.theta) << " | " << g.runs << " | " << g.pinned
       << " | " << (g.re_max >= 0 ? pm(g.re_max, g.u_re) : std::string("-")) << " | " << regime_label(g) << " | "
-      << (k.first == "dry" ? num(g.left_max) : std::string("-")) << " | " << g.id_at_max << " |\n";
+      << (k.first.rfind("dry", 0) == 0 ? num(g.left_max) : std::string("-")) << " | " << g.id_at_max << " |\n";
   }
   m << "\n";
   if (plotted) m << "## Trailing films\n\n![Final states for increasing s_sf](" << rel << "films.png)\n\n";
@@ -509,6 +602,7 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
        "excluded |\n"
     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& row : rows) {
+    if (row.film_check()) continue;  // in the film checks' table
     m << "| " << row.spec->id << " | " << to_string(row.status.state) << " | ";
     if (row.done())
       m << row.s("verdict") << " | " << pm(row.d("v"), row.d("u_v")) << " | " << row.s("shape") << " | "

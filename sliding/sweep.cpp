@@ -130,6 +130,19 @@ std::vector<std::string> axis_overrides(const std::string& key, const toml::valu
   return {key + "=" + text};
 }
 
+/// A film check: a scene whose fluid is all film (plates and films only, no drop). Its run has no drop to
+/// track; it is measured by analyse_film at its start and end (docs/reports/prewetted-drops.md).
+bool film_only(const io::Scene& sc) {
+  bool film = false;
+  for (const auto& gen : sc.generators) {
+    if (gen.type == "film")
+      film = true;
+    else if (gen.type != "plate")
+      return false;
+  }
+  return film;
+}
+
 }  // namespace
 
 SweepSpec parse_sweep(const std::string& text, const fs::path& file) {
@@ -180,7 +193,7 @@ SweepSpec parse_sweep(const std::string& text, const fs::path& file) {
   std::set<std::string> ids, names;
   for (const auto& gv : root.at("group").as_array()) {
     if (!gv.is_table()) bad(file, "group", "each [[group]] must be a table");
-    std::string name, base_name;
+    std::string name, base_name, compare_with;
     fs::path base;
     std::vector<std::string> set;
     std::vector<std::pair<std::string, std::vector<toml::value>>> axes;
@@ -190,6 +203,8 @@ SweepSpec parse_sweep(const std::string& text, const fs::path& file) {
       else if (k == "base" && v.is_string()) {
         base_name = v.as_string().str;
         base = dir / base_name;
+      } else if (k == "compare_with" && v.is_string()) {
+        compare_with = v.as_string().str;
       } else if (k == "set" && v.is_array()) {
         for (const auto& e : v.as_array()) {
           if (!e.is_string()) bad(file, "group.set", "expects strings \"key=value\"");
@@ -201,7 +216,8 @@ SweepSpec parse_sweep(const std::string& text, const fs::path& file) {
           axes.emplace_back(ak, std::vector<toml::value>(av.as_array().begin(), av.as_array().end()));
         }
       } else {
-        bad(file, "group." + k, "unknown key or wrong type (name, base: strings; set: array of strings; axes: table)");
+        bad(file, "group." + k,
+            "unknown key or wrong type (name, base, compare_with: strings; set: array of strings; axes: table)");
       }
     }
     if (name.empty()) bad(file, "group.name", "required");
@@ -227,6 +243,8 @@ SweepSpec parse_sweep(const std::string& text, const fs::path& file) {
       r.group = name;
       r.base = base;
       r.base_name = base_name;
+      r.compare_with = compare_with;
+      r.film_check = film_only(scene);
       r.overrides = set;
       r.id = name;
       for (std::size_t a = 0; a < axes.size(); ++a) {
@@ -257,6 +275,9 @@ SweepSpec parse_sweep(const std::string& text, const fs::path& file) {
       if (axes.empty() || a == axes.size() + 1) break;
     }
   }
+  for (const auto& r : s.runs)  // after every group is read: a group may name a later one
+    if (!r.compare_with.empty() && !names.count(r.compare_with))
+      bad(file, "group " + r.group + ": compare_with", "'" + r.compare_with + "' is not a group of this sweep");
   return s;
 }
 
@@ -376,6 +397,7 @@ class Tracker final : public Observer {
         ref_ = r.com;
         front_ = r.front;
         if (r.run && !lap_) set_lap(r.step, r.front, r.rear);
+        if (r.body < kMinBody) absorbed_ = true;
       }
     const bool have_ref = !kept.empty();
     if (!have_ref) {
@@ -392,7 +414,7 @@ class Tracker final : public Observer {
     });
     file_.open(path, std::ios::app);
     if (!have_ref) sample(sim);
-    complete_ = lap_ && front_ >= limit_;
+    complete_ = absorbed_ || (lap_ && front_ >= limit_);
   }
   void on_step(const Simulation& sim) override {
     if (sim.step_index() % every_ == 0) sample(sim);
@@ -403,6 +425,13 @@ class Tracker final : public Observer {
 
  private:
   void sample(const Simulation& sim) {
+    // a drop spread into a film has no body left: the run ends there, measured as absorbed (measure_run)
+    if (const std::size_t n = body_count(sim.particles(), g_); n < kMinBody) {
+      write_row(file_, {sim.step_index(), sim.time(), !sim.settling(), front_, ref_, ref_, n});
+      file_.flush();
+      absorbed_ = complete_ = true;
+      return;
+    }
     const BodySample b = measure_body(sim.particles(), g_, ref_);
     front_ = b.front;
     write_row(file_, {sim.step_index(), sim.time(), !sim.settling(), b.front, b.com, b.rear, b.count});
@@ -426,7 +455,7 @@ class Tracker final : public Observer {
   bool restarted_;
   std::ofstream file_;
   double ref_ = 0.0, front_ = 0.0, limit_ = 0.0;
-  bool lap_ = false, complete_ = false;
+  bool lap_ = false, complete_ = false, absorbed_ = false;
 };
 
 Geometry geometry_of(const io::Scene& sc) {
@@ -443,7 +472,10 @@ Geometry geometry_of(const io::Scene& sc) {
       const double d = io::layer_spacing(
           gen.lattice,
           gen.spacing > 0 ? gen.spacing : io::default_spacing(gen.lattice, sc.run.params.n0, sc.run.params.mass));
-      const int layers = static_cast<int>(std::floor(gen.thickness / d + 0.5));
+      // the film's lattice layers (sites at (k + 1/2) d above the surface): the slab's whole layers, or a
+      // fill = "volume" film's whole layers and its partial top layer; the body cut lies 0.5 h above them
+      const int layers = gen.fill == "volume" ? static_cast<int>(std::ceil(gen.thickness / d - 1e-9))
+                                              : static_cast<int>(std::floor(gen.thickness / d + 0.5));
       g.film = layers * d;
     }
   }
@@ -451,17 +483,134 @@ Geometry geometry_of(const io::Scene& sc) {
   return g;
 }
 
+/// The film's mean thickness as generated (h): its volume at the rest density, N m / n0, over the domain's
+/// x-y area; what a film of fill = "volume" aims at.
+double generated_film(const io::Scene& sc) {
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < sc.generators.size(); ++k)
+    if (sc.generators[k].type == "film") n += sc.generated.at(k);
+  const Vec3 L = sc.run.box.length();
+  return static_cast<double>(n) * sc.run.params.mass / (sc.run.params.n0 * L[0] * L[1]);
+}
+
 struct Timer {
   std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
   double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
 };
 
-/// Measures a finished run and writes result.json and final.csv.
+void write_film(json& j, const char* when, const FilmState& f) {
+  j[std::string("coverage_") + when] = f.coverage;
+  j[std::string("holes_") + when] = f.holes;
+  j[std::string("spread_") + when] = f.spread;
+  j[std::string("thickest_") + when] = f.thickest;
+  j[std::string("top_") + when] = f.top;
+  j[std::string("mean_") + when] = f.mean;
+}
+
+/// Measures a finished film check: the film as generated (the scene's particles built again, their
+/// densities evaluated) and at the end; result.json with kind = "film", verdict stable or dewetted.
+void measure_film(const fs::path& dir, const io::Scene& sc, const Simulation& sim, const Geometry& geo, double seconds,
+                  std::uint64_t steps_this_process, const std::string& started, const std::string& finished) {
+  io::Scene fresh = sc;
+  ParticleSet p0 = io::build_particles(fresh);
+  const auto& prm = sc.run.params;
+  // the film as generated, each particle at the rest density n0 (a mass density: the lattice holds n0 / m
+  // sites per unit volume, model.md §1), so that its columns' volumes are the generated ones
+  for (std::size_t i = 0; i < p0.size(); ++i) p0.rho[i] = prm.n0;
+  const FilmState f0 = analyse_film(p0, geo), f1 = analyse_film(sim.particles(), geo);
+  json j;
+  j["kind"] = "film";
+  j["alpha"] = sim.alpha_deg();
+  j["mu"] = prm.mu;
+  j["g"] = prm.g;
+  j["s_ff"] = prm.s_ff;
+  j["ratio"] = prm.s_sf / prm.s_ff;
+  j["film"] = geo.film;
+  j["film_mean"] = generated_film(sc);
+  j["kT"] = sim.effective_kT();
+  j["fluid_particles"] = f1.fluid;
+  j["columns"] = f1.columns;
+  write_film(j, "start", f0);
+  write_film(j, "end", f1);
+  j["stable"] = f1.stable();
+  j["verdict"] = f1.stable() ? "stable" : "dewetted";
+  j["steps"] = sim.step_index();
+  j["time"] = sim.time();
+  j["seconds"] = seconds;
+  j["steps_this_process"] = steps_this_process;
+  j["started"] = started;
+  j["finished"] = finished;
+  j["measured_by"] = io::build_version();
+  io::write_atomically(dir / "result.json", [&](std::ostream& o) { o << j.dump(1) << "\n"; });
+}
+
+/// Measures a run whose drop was absorbed (its body fell below kMinBody particles, sliding/measure.hpp): no
+/// speed, no footprint; when it happened, the body at the release, and the fluid as a film (analyse_film over
+/// every fluid particle: the prewetting film and the drop spread into it). result.json, verdict "absorbed".
+void measure_absorbed(const fs::path& dir, const io::Scene& sc, const Simulation& sim, const Geometry& geo,
+                      const std::vector<TrackRow>& rows, double seconds, std::uint64_t steps_this_process,
+                      const std::string& started, const std::string& finished) {
+  const auto& prm = sc.run.params;
+  double release = NAN;
+  std::size_t body_release = 0;
+  for (const TrackRow& r : rows)
+    if (r.run) {
+      release = r.time;
+      body_release = r.body;
+      break;
+    }
+  const FilmState f = analyse_film(sim.particles(), geo);
+  json j;
+  j["R"] = 0.0;
+  for (const auto& gen : sc.generators)
+    if (gen.type == "drop") j["R"] = gen.radius;
+  j["alpha"] = sim.alpha_deg();
+  j["mu"] = prm.mu;
+  j["g"] = prm.g;
+  j["s_ff"] = prm.s_ff;
+  j["ratio"] = prm.s_sf / prm.s_ff;
+  j["film"] = geo.film;
+  if (geo.film > 0.0) j["film_mean"] = generated_film(sc);
+  j["kT"] = sim.effective_kT();
+  j["verdict"] = "absorbed";
+  j["steady"] = false;
+  j["pinned"] = false;
+  j["v"] = 0.0;
+  j["u_v"] = 0.0;
+  j["shape"] = "absorbed";
+  j["absorbed_time"] = sim.time();
+  j["absorbed_after_release"] = std::isfinite(release) ? sim.time() - release : -1.0;  // < 0: while settling
+  j["body_release"] = body_release;
+  j["body_end"] = rows.back().body;
+  j["fluid_particles"] = f.fluid;
+  j["coverage"] = f.coverage;
+  write_film(j, "end", f);
+  j["steps"] = sim.step_index();
+  j["time"] = sim.time();
+  j["lap_complete"] = false;
+  j["seconds"] = seconds;
+  j["steps_this_process"] = steps_this_process;
+  j["started"] = started;
+  j["finished"] = finished;
+  j["measured_by"] = io::build_version();
+  io::write_atomically(dir / "result.json", [&](std::ostream& o) { o << j.dump(1) << "\n"; });
+}
+
+/// Measures a finished run and writes result.json and final.csv (a film check: result.json only).
 void measure_run(const fs::path& dir, const io::Scene& sc, const Simulation& sim, const Geometry& geo, double seconds,
                  std::uint64_t steps_this_process, const std::string& started, const std::string& finished) {
+  if (film_only(sc)) {
+    measure_film(dir, sc, sim, geo, seconds, steps_this_process, started, finished);
+    return;
+  }
+  const auto rows = read_track(dir / "track.csv");
+  if (!rows.empty() && rows.back().body < kMinBody) {
+    measure_absorbed(dir, sc, sim, geo, rows, seconds, steps_this_process, started, finished);
+    return;
+  }
   std::vector<double> t, front, com, body;
   double limit = INFINITY;  // from the first row after settling (the release), as the tracker's
-  for (const TrackRow& r : read_track(dir / "track.csv")) {
+  for (const TrackRow& r : rows) {
     if (!r.run) continue;
     if (!t.empty() && front.back() >= limit) break;  // the first lap ended at the previous row
     if (t.empty()) limit = lap_limit(r.rear, geo);
@@ -504,6 +653,8 @@ void measure_run(const fs::path& dir, const io::Scene& sc, const Simulation& sim
   j["s_ff"] = prm.s_ff;
   j["ratio"] = ratio;
   j["film"] = geo.film;
+  if (geo.film > 0.0) j["film_mean"] = generated_film(sc);
+  j["kT"] = sim.effective_kT();  // 0 without noise: a T* = 0 run
   j["drop_particles"] = drop_n;
   j["fluid_particles"] = fp.fluid;
   j["steps"] = sim.step_index();
@@ -694,7 +845,9 @@ RunStage run_one(const SweepSpec& /*s*/, const RunSpec& r, const fs::path& out, 
       io::write_atomically(dir / "started", [&](std::ostream& f) { f << started << "\n"; });
     write_status(dir, RunStage::running, "by " + host_pid() + " since " + started);
     Tracker tracker(dir, geo, std::max<std::uint64_t>(1, scene.output.series_every), restarted);
-    const auto outcome = runs::execute(run, dir, prov, {&tracker}, o.stop);
+    std::vector<Observer*> observers;
+    if (!film_only(scene)) observers.push_back(&tracker);  // a film check has no drop to track
+    const auto outcome = runs::execute(run, dir, prov, observers, o.stop);
     if (outcome == Simulation::Outcome::interrupted) {
       add_cost(dir, timer.seconds());
       write_status(dir, RunStage::interrupted, "at step " + std::to_string(sim.step_index()));
@@ -709,9 +862,15 @@ RunStage run_one(const SweepSpec& /*s*/, const RunSpec& r, const fs::path& out, 
     std::ifstream in(dir / "result.json");
     const json j = json::parse(in);
     std::ostringstream m;
-    m << std::setprecision(4) << "done in " << timer.seconds() << " s: " << j["verdict"].get<std::string>()
-      << ", v = " << j["v"].get<double>() << " h/t, " << j["shape"].get<std::string>()
-      << ", Ca = " << j["Ca"].get<double>();
+    m << std::setprecision(4) << "done in " << timer.seconds() << " s: " << j["verdict"].get<std::string>();
+    if (j["verdict"] == "absorbed")
+      m << " into the film at t = " << j["absorbed_time"].get<double>();
+    else if (j.value("kind", std::string()) == "film")
+      m << ", holes " << j["holes_end"].get<double>() << ", thickest column " << j["thickest_end"].get<double>()
+        << " x the mean";
+    else
+      m << ", v = " << j["v"].get<double>() << " h/t, " << j["shape"].get<std::string>()
+        << ", Ca = " << j["Ca"].get<double>();
     say(m.str());
     return RunStage::done;
   } catch (const std::exception& e) {

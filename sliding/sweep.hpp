@@ -12,7 +12,11 @@
 //            directory), report (a Markdown file written by the collect step, relative to the sweep
 //            file; optional), threads (per run; 0: OMP_NUM_THREADS, else every core), backend
 //   [[group]] name, base (scene file, relative to the sweep file), set (array of "key=value"
-//            overrides for every run of the group), [group.axes] KEY = [values...]
+//            overrides for every run of the group), compare_with (a prewetted group: the dry group whose
+//            runs at the same R, alpha, mu and wettability its runs are compared with; default: every dry
+//            run), [group.axes] KEY = [values...]
+// A group whose base has no drop (plates and films only) is a film check: its runs are measured as films
+// (sliding/measure.hpp analyse_film), not tracked as drops.
 // Axis keys: radius (the base's drop: radius, and its centre raised to keep the gap to the plate),
 // alpha (the base's alpha schedule's final value, else physics.alpha), viscosity, s_sf_ratio, gravity
 // (physics.*), or any dotted scene key as for --set.
@@ -31,6 +35,8 @@ namespace pfsph::sliding {
 struct RunSpec {
   std::string id;              ///< folder name under OUTPUT/runs: group and axis values ("dry-R2-a45-mu0.3-w0.5")
   std::string group;           ///< group name
+  std::string compare_with;    ///< a prewetted group: the dry group its runs are paired with ("": any dry run)
+  bool film_check = false;     ///< the group's base has plates and films only: a film check, not a drop
   std::filesystem::path base;  ///< the base scene (the sweep file's directory / base_name)
   std::string base_name;       ///< as the sweep file writes it (relative to the sweep file)
   std::vector<std::string> overrides;                       ///< --set strings, in order

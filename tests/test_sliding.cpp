@@ -329,6 +329,51 @@ BOOST_AUTO_TEST_CASE(calibration_tables_forward) {
 
 // ---- sweeps on a tiny scene ----
 
+BOOST_AUTO_TEST_CASE(a_film_alone_is_stable_or_dewetted_by_its_columns) {
+  // A one-layer film on a 0.25 h grid over a 20 x 10 h plate (rho 38, mass 1): mean thickness 16 / 38 per h^2,
+  // every 1 h column holds 16 particles: stable, no hole, no bead, spread 0.
+  const auto box = plate_box(20.0, 10.0);
+  const auto film = [&](const std::function<bool(double, double)>& keep) {
+    ParticleSet p;
+    for (double x = 0.125; x < 20.0; x += 0.25)
+      for (double y = 0.125; y < 10.0; y += 0.25)
+        if (keep(x, y)) p.add(Kind::fluid, Vec3(x, y, 0.12));
+    p.resize_fields();
+    for (auto& r : p.rho) r = 38.0;
+    return p;
+  };
+  const FilmState f = analyse_film(film([](double, double) { return true; }), geometry(box));
+  BOOST_TEST(f.columns == 200u);
+  BOOST_TEST(f.mean == 16.0 / 38.0, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(f.coverage == 1.0);
+  BOOST_TEST(f.holes == 0.0);
+  BOOST_TEST(f.spread < 1e-12);
+  BOOST_TEST(f.thickest == 1.0, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(f.stable());
+  // a film with a 4 x 3 h hole: 12 of 200 columns empty (6 %), the rest unchanged: not stable
+  const FilmState h = analyse_film(
+      film([](double x, double y) { return !(x > 8.0 && x < 12.0 && y > 3.0 && y < 6.0); }), geometry(box));
+  BOOST_TEST(h.holes == 0.06, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(h.coverage == 0.94, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(!h.stable());
+  // a hole of 2 x 2 h (2 %) is within the definition
+  BOOST_TEST(
+      analyse_film(film([](double x, double y) { return !(x > 8.0 && x < 10.0 && y > 3.0 && y < 5.0); }), geometry(box))
+          .stable());
+  // the same fluid gathered into a bead: a column holding 4 times the mean, the rest of the film intact
+  ParticleSet b = film([](double, double) { return true; });
+  for (int k = 0; k < 48; ++k) b.add(Kind::fluid, Vec3(5.5, 5.5, 0.32 + 0.05 * k));
+  b.resize_fields();
+  for (auto& r : b.rho) r = 38.0;
+  const FilmState bead = analyse_film(b, geometry(box));
+  BOOST_TEST(bead.thickest > 3.0);
+  BOOST_TEST(bead.top > 2.6);
+  BOOST_TEST(!bead.stable());
+  BOOST_CHECK_THROW(analyse_film(ParticleSet{}, geometry(box)), std::invalid_argument);
+  // body_count: the fluid above the cut (0.5 h over the dry plate); the film is below it, the bead's top above
+  BOOST_TEST(body_count(b, geometry(box)) == 44u);  // the bead at 0.32 + 0.05 k > 0.5 h for k = 4..47
+}
+
 namespace {
 
 struct TinySweep {
@@ -395,6 +440,8 @@ BOOST_AUTO_TEST_CASE(sweep_expansion_ids_and_overrides) {
   BOOST_TEST(refuses("[sweep\n", "not a valid TOML"));
   BOOST_TEST(refuses("[sweep]\nname = \"x\"\n[[group]]\nname = \"a b\"\nbase = \"tiny.toml\"\n", "letters, digits"));
   BOOST_TEST(refuses("[sweep]\nname = \"x;y\"\n" + g, "letters, digits"));
+  BOOST_TEST(refuses("[sweep]\nname = \"x\"\n" + g + "compare_with = \"dry\"\n", "'dry' is not a group"));
+  BOOST_TEST(refuses("[sweep]\nname = \"x\"\n" + g + "compare_with = 3\n", "group.compare_with"));
 }
 
 BOOST_AUTO_TEST_CASE(runs_are_done_once_and_interruptions_resume_to_the_same_result) {
@@ -564,15 +611,76 @@ BOOST_AUTO_TEST_CASE(collect_fits_ratios_and_regimes_from_results) {
   // synthetic results: Ca = 0.05 Bo sin(a) - 0.01 on the dry plate, twice as fast prewetted
   TinySweep t("collect", "alpha = [20.0, 40.0, 60.0, 90.0]");
   SweepSpec s = t.spec;
-  std::vector<RunSpec> wet;
+  // a second dry group twice as fast (dry2): the wet group names "dry" as its comparison (compare_with), so
+  // no pair takes a dry2 run; and one film check (a film alone), which enters no fit, pair or regime
+  std::vector<RunSpec> wet, dry2;
   for (auto r : s.runs) {
+    RunSpec d = r;
+    d.id = "dry2" + r.id.substr(3);
+    d.group = "dry2";
+    dry2.push_back(d);
     r.id = "wet" + r.id.substr(3);
     r.group = "wet";
+    r.compare_with = "dry";
     wet.push_back(r);
   }
   s.runs.insert(s.runs.end(), wet.begin(), wet.end());
+  s.runs.insert(s.runs.end(), dry2.begin(), dry2.end());
+  // a noisy dry and prewetted pair (T* = 1e-3) at 40 deg, the wet one naming no group: it pairs with the noisy
+  // dry run only (the same T*), 3 times as fast; the two are fitted under their own plate name
+  for (const char* g : {"dryhot", "wethot"}) {
+    RunSpec h = s.runs[1];
+    h.id = std::string(g) + "-a40";
+    h.group = g;
+    h.compare_with = "";
+    s.runs.push_back(h);
+  }
+  // a prewetted run whose drop was absorbed into the film: no pair, listed by group
+  RunSpec gone = s.runs[2];
+  gone.id = "wetgone-a60";
+  gone.group = "wetgone";
+  s.runs.push_back(gone);
+  {
+    const nlohmann::json j = {{"R", 2.0},
+                              {"alpha", 60.0},
+                              {"mu", 1.0},
+                              {"ratio", 0.5},
+                              {"film", 0.47},
+                              {"verdict", "absorbed"},
+                              {"steady", false},
+                              {"pinned", false},
+                              {"v", 0.0},
+                              {"u_v", 0.0},
+                              {"shape", "absorbed"},
+                              {"absorbed_time", 150.0},
+                              {"absorbed_after_release", 90.0},
+                              {"mean_end", 0.67},
+                              {"holes_end", 0.0},
+                              {"seconds", 1.0},
+                              {"steps", 100}};
+    const fs::path d = t.out / "runs" / gone.id;
+    fs::create_directories(d);
+    std::ofstream(d / "result.json") << j.dump();
+    std::ofstream(d / "status") << "done\n";
+  }
+  RunSpec film = s.runs.front();
+  film.id = "film-a90";
+  film.group = "film";
+  s.runs.push_back(film);
+  {
+    const nlohmann::json j = {{"kind", "film"},    {"alpha", 90.0},       {"mu", 1.0},           {"ratio", 0.5},
+                              {"film", 0.2336},    {"film_mean", 0.19},   {"columns", 165},      {"holes_start", 0.0},
+                              {"holes_end", 0.01}, {"spread_start", 0.1}, {"spread_end", 0.2},   {"thickest_end", 1.6},
+                              {"top_end", 0.35},   {"stable", true},      {"verdict", "stable"}, {"steps", 100},
+                              {"seconds", 1.0}};
+    const fs::path d = t.out / "runs" / film.id;
+    fs::create_directories(d);
+    std::ofstream(d / "result.json") << j.dump();
+    std::ofstream(d / "status") << "done\n";
+  }
   for (const auto& r : s.runs) {
-    const bool w = r.group == "wet";
+    if (r.group == "film" || r.group == "wetgone") continue;
+    const bool w = r.group == "wet" || r.group == "wethot";
     const double a = std::stod(r.labels.front().second);
     const double bs = 1.2 * std::sin(a * M_PI / 180.0), ca = (w ? 2.0 : 1.0) * (0.05 * bs - 0.01);
     nlohmann::json j = {{"R", 2.0},
@@ -585,7 +693,10 @@ BOOST_AUTO_TEST_CASE(collect_fits_ratios_and_regimes_from_results) {
                         {"verdict", "steady"},
                         {"steady", true},
                         {"pinned", false},
-                        {"v", ca * 0.25},
+                        {"v", ca * (r.group == "dry2"     ? 0.5
+                                    : r.group == "wethot" ? 0.375
+                                                          : 0.25)},
+                        {"kT", r.group.find("hot") != std::string::npos ? 1e-3 : 0.0},
                         {"u_v", 1e-5},
                         {"shape", a > 80 ? "rivulet" : "rounded"},
                         {"Ca", ca},
@@ -607,13 +718,13 @@ BOOST_AUTO_TEST_CASE(collect_fits_ratios_and_regimes_from_results) {
   s.report = t.dir / "report.md";
   std::ostringstream log;
   const SweepSummary sum = collect(s, t.out, "pfsph sweep sweep.toml", "", log);
-  BOOST_TEST(sum.done == 8u);
+  BOOST_TEST(sum.done == 16u);
   std::ifstream fits(t.out / "fits.csv");
   std::string line, all;
   bool found = false;
   while (std::getline(fits, line)) {
     all += line + "\n";
-    if (line.rfind("dry,0.5,", 0) == 0 && line.find(",all,3,1,") != std::string::npos) {
+    if (line.rfind("dry,0.5,", 0) == 0 && line.find(",all,6,2,") != std::string::npos) {
       std::stringstream ss(line);
       std::vector<std::string> f;
       for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
@@ -636,10 +747,12 @@ BOOST_AUTO_TEST_CASE(collect_fits_ratios_and_regimes_from_results) {
     std::vector<std::string> f;
     for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
     BOOST_TEST_REQUIRE(f.size() == 13u);
-    BOOST_TEST(std::stod(f[10]) == 2.0, boost::test_tools::tolerance(1e-9));  // speed_ratio
-    BOOST_TEST(f[12] == "1");                                                 // both steady
+    // speed_ratio: 2 at T* = 0; the hot pair 3 (the wet run twice the Ca at 1.5 times the speed factor)
+    BOOST_TEST(std::stod(f[10]) == (f[1] == "wethot-a40" ? 3.0 : 2.0), boost::test_tools::tolerance(1e-9));
+    if (f[1] == "wethot-a40") BOOST_TEST(f[0] == "dryhot-a40");
+    BOOST_TEST(f[12] == "1");  // both steady
   }
-  BOOST_TEST(pairs == 4u);
+  BOOST_TEST(pairs == 5u);
   std::ifstream reg(t.out / "regimes.csv");
   std::string regs((std::istreambuf_iterator<char>(reg)), std::istreambuf_iterator<char>());
   BOOST_TEST(regs.find("rivulet + trailing film") != std::string::npos);  // the largest Re is the 90 deg rivulet
@@ -648,5 +761,17 @@ BOOST_AUTO_TEST_CASE(collect_fits_ratios_and_regimes_from_results) {
   std::string text((std::istreambuf_iterator<char>(rep)), std::istreambuf_iterator<char>());
   BOOST_TEST(text.find("| dry | 0.5 |") != std::string::npos);
   BOOST_TEST(text.find("| 2 ± ") != std::string::npos);  // the prewetted/dry ratio column
+  BOOST_TEST(text.find("| 1 ± ") == std::string::npos);  // no pair with the dry2 group
+  BOOST_TEST(text.find("## Film checks") != std::string::npos);
+  BOOST_TEST(text.find("group wetgone, 1 run(s): wetgone-a60 at 90 t after the release, its fluid then a film of "
+                       "0.67 h") != std::string::npos,
+             text);
+  BOOST_TEST(text.find("Group wet (T* = 0, film 0.47 h): speed ratios 2–2 over 4 pairs") != std::string::npos, text);
+  BOOST_TEST(text.find("Group wethot (T* = 0.001, film 0.47 h): speed ratios 3–3 over 1 pairs") != std::string::npos);
+  BOOST_TEST(text.find("| dry T*=0.001 | 0.5 |") != std::string::npos);  // fitted apart (a regime row)
+  BOOST_TEST(text.find("| film-a90 | 0.5 | 90 | 0.19 | 165 | 0 → 0.01 |") != std::string::npos, text);
+  std::ifstream res(t.out / "results.csv");
+  std::string rtext((std::istreambuf_iterator<char>(res)), std::istreambuf_iterator<char>());
+  BOOST_TEST(rtext.find("film-a90,film,done,film check,") != std::string::npos);
   BOOST_TEST(fs::exists(t.out / "residuals.csv"));
 }

@@ -28,12 +28,26 @@ def num(r, k):
         return math.nan
 
 
+def plate_of(r):
+    """As sliding/report.cpp's Row::plate(): the surface and, with noise, the temperature."""
+    surface = "prewetted" if num(r, "film") > 0 else "dry"
+    kT = num(r, "kT")
+    return f"{surface} T*={kT:.3g}" if kT > 0 else surface
+
+
+PLATE_COLOURS = ["tab:blue", "tab:red", "tab:cyan", "tab:orange", "tab:green", "tab:purple"]
+
+
 def main(out, assets):
     os.makedirs(assets, exist_ok=True)
-    res = [r for r in rows(os.path.join(out, "results.csv")) if r["status"] == "done"]
+    # drops only: a film check (a film alone on the plate) has no speed or shape
+    res = [r for r in rows(os.path.join(out, "results.csv")) if r["status"] == "done" and r["excluded"] != "film check"]
     fits = rows(os.path.join(out, "fits.csv"))
     regimes = rows(os.path.join(out, "regimes.csv"))
     ratios = sorted({num(r, "ratio") for r in res})
+    # T* = 0 first (dry blue, prewetted red, as before), then the noisy plates
+    plates = sorted({plate_of(r) for r in res}, key=lambda p: (" T*=" in p, p.startswith("prewetted"), p))
+    plate_colours = list(zip(plates, PLATE_COLOURS * 2))
     mus = sorted({num(r, "mu") for r in res})
     markers = "osD^v"
 
@@ -45,8 +59,10 @@ def main(out, assets):
     for k, ratio in enumerate(ratios):
         ax = axes[k // cols][k % cols]
         theta = next((num(r, "theta") for r in res if num(r, "ratio") == ratio), math.nan)
-        for plate, colour in (("dry", "tab:blue"), ("prewetted", "tab:red")):
-            sel = [r for r in res if num(r, "ratio") == ratio and (num(r, "film") > 0) == (plate == "prewetted")]
+        for plate, colour in plate_colours:
+            sel = [r for r in res if num(r, "ratio") == ratio and plate_of(r) == plate]
+            if not sel:
+                continue
             for m, mu in enumerate(mus):
                 for used in (True, False):
                     pts = [r for r in sel if num(r, "mu") == mu and (r["excluded"] == "") == used]
@@ -77,7 +93,7 @@ def main(out, assets):
     # flow-regime map: maximum Re per wettability, dry and prewetted, marker = regime at that Re
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     shape_marker = {"rounded": "o", "cornered": "^", "rivulet": "s", "pinned": "x"}
-    for plate, colour in (("dry", "tab:blue"), ("prewetted", "tab:red")):
+    for plate, colour in plate_colours:
         sel = [g for g in regimes if g["plate"] == plate]
         sel.sort(key=lambda g: float(g["ratio"]))
         if not sel:
@@ -119,7 +135,7 @@ def main(out, assets):
                     ax.scatter([float(q["dy"]) for q in p], [float(q["dx"]) for q in p], s=2, c=colour[part],
                                label=label)
                 ax.set_aspect("equal")
-                ax.set_title(f"s_sf/s_ff = {num(r, 'ratio'):g}\n{r['shape']}, film {100 * num(r, 'left_fraction'):.1f} %",
+                ax.set_title(f"{plate_of(r)}, s_sf/s_ff = {num(r, 'ratio'):g}\n{r['shape']}, film {100 * num(r, 'left_fraction'):.1f} %",
                              fontsize=8)
                 ax.set_xlabel("y - y_c (h)")
                 ax.set_ylabel("downhill x - x_c (h)")
