@@ -498,6 +498,43 @@ struct Timer {
   double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
 };
 
+/// The parameters every result.json holds: the final inclination (a schedule may have tilted the plate), mu,
+/// g, s_ff, the wettability s_sf/s_ff, the film (its lattice layers' top and, with one, its generated mean
+/// thickness) and the noise's kT (0 without noise: a T* = 0 run).
+json run_parameters(const io::Scene& sc, const Simulation& sim, const Geometry& geo) {
+  const auto& prm = sc.run.params;
+  json j;
+  j["alpha"] = sim.alpha_deg();
+  j["mu"] = prm.mu;
+  j["g"] = prm.g;
+  j["s_ff"] = prm.s_ff;
+  j["ratio"] = prm.s_sf / prm.s_ff;
+  j["film"] = geo.film;
+  if (geo.film > 0.0) j["film_mean"] = generated_film(sc);
+  j["kT"] = sim.effective_kT();
+  return j;
+}
+
+/// What a run cost and when it ran (UTC), for result.json.
+struct Cost {
+  double seconds = 0.0;
+  std::uint64_t steps_this_process = 0;
+  std::string started, finished;  ///< when the run first started, when its last step ran
+};
+
+/// Writes result.json: `j` with the step, time, cost and provenance (the build that measured it: run.toml
+/// has the run's own) appended.
+void write_result(const fs::path& dir, json j, const Simulation& sim, const Cost& c) {
+  j["steps"] = sim.step_index();
+  j["time"] = sim.time();
+  j["seconds"] = c.seconds;
+  j["steps_this_process"] = c.steps_this_process;
+  j["started"] = c.started;
+  j["finished"] = c.finished;
+  j["measured_by"] = io::build_version();
+  io::write_atomically(dir / "result.json", [&](std::ostream& o) { o << j.dump(1) << "\n"; });
+}
+
 void write_film(json& j, const char* when, const FilmState& f) {
   j[std::string("coverage_") + when] = f.coverage;
   j[std::string("holes_") + when] = f.holes;
@@ -518,30 +555,15 @@ void measure_film(const fs::path& dir, const io::Scene& sc, const Simulation& si
   // sites per unit volume, model.md §1), so that its columns' volumes are the generated ones
   for (std::size_t i = 0; i < p0.size(); ++i) p0.rho[i] = prm.n0;
   const FilmState f0 = analyse_film(p0, geo), f1 = analyse_film(sim.particles(), geo);
-  json j;
+  json j = run_parameters(sc, sim, geo);
   j["kind"] = "film";
-  j["alpha"] = sim.alpha_deg();
-  j["mu"] = prm.mu;
-  j["g"] = prm.g;
-  j["s_ff"] = prm.s_ff;
-  j["ratio"] = prm.s_sf / prm.s_ff;
-  j["film"] = geo.film;
-  j["film_mean"] = generated_film(sc);
-  j["kT"] = sim.effective_kT();
   j["fluid_particles"] = f1.fluid;
   j["columns"] = f1.columns;
   write_film(j, "start", f0);
   write_film(j, "end", f1);
   j["stable"] = f1.stable();
   j["verdict"] = f1.stable() ? "stable" : "dewetted";
-  j["steps"] = sim.step_index();
-  j["time"] = sim.time();
-  j["seconds"] = seconds;
-  j["steps_this_process"] = steps_this_process;
-  j["started"] = started;
-  j["finished"] = finished;
-  j["measured_by"] = io::build_version();
-  io::write_atomically(dir / "result.json", [&](std::ostream& o) { o << j.dump(1) << "\n"; });
+  write_result(dir, j, sim, {seconds, steps_this_process, started, finished});
 }
 
 /// Measures a run whose drop was absorbed (its body fell below kMinBody particles, sliding/measure.hpp): no
@@ -550,7 +572,6 @@ void measure_film(const fs::path& dir, const io::Scene& sc, const Simulation& si
 void measure_absorbed(const fs::path& dir, const io::Scene& sc, const Simulation& sim, const Geometry& geo,
                       const std::vector<TrackRow>& rows, double seconds, std::uint64_t steps_this_process,
                       const std::string& started, const std::string& finished) {
-  const auto& prm = sc.run.params;
   double release = NAN;
   std::size_t body_release = 0;
   for (const TrackRow& r : rows)
@@ -560,18 +581,10 @@ void measure_absorbed(const fs::path& dir, const io::Scene& sc, const Simulation
       break;
     }
   const FilmState f = analyse_film(sim.particles(), geo);
-  json j;
+  json j = run_parameters(sc, sim, geo);
   j["R"] = 0.0;
   for (const auto& gen : sc.generators)
     if (gen.type == "drop") j["R"] = gen.radius;
-  j["alpha"] = sim.alpha_deg();
-  j["mu"] = prm.mu;
-  j["g"] = prm.g;
-  j["s_ff"] = prm.s_ff;
-  j["ratio"] = prm.s_sf / prm.s_ff;
-  j["film"] = geo.film;
-  if (geo.film > 0.0) j["film_mean"] = generated_film(sc);
-  j["kT"] = sim.effective_kT();
   j["verdict"] = "absorbed";
   j["steady"] = false;
   j["pinned"] = false;
@@ -585,15 +598,8 @@ void measure_absorbed(const fs::path& dir, const io::Scene& sc, const Simulation
   j["fluid_particles"] = f.fluid;
   j["coverage"] = f.coverage;
   write_film(j, "end", f);
-  j["steps"] = sim.step_index();
-  j["time"] = sim.time();
   j["lap_complete"] = false;
-  j["seconds"] = seconds;
-  j["steps_this_process"] = steps_this_process;
-  j["started"] = started;
-  j["finished"] = finished;
-  j["measured_by"] = io::build_version();
-  io::write_atomically(dir / "result.json", [&](std::ostream& o) { o << j.dump(1) << "\n"; });
+  write_result(dir, j, sim, {seconds, steps_this_process, started, finished});
 }
 
 /// Measures a finished run and writes result.json and final.csv (a film check: result.json only).
@@ -645,20 +651,10 @@ void measure_run(const fs::path& dir, const io::Scene& sc, const Simulation& sim
   const double v = fit.pinned ? 0.0 : fit.v;
   const double u_v = fit.pinned ? 0.0 : fit.u_v;
   const Groups gr = groups(prm.mu, {v, u_v}, {sigma.sigma, sigma.u}, rho, prm.g, {V, u_V}, alpha);
-  json j;
+  json j = run_parameters(sc, sim, geo);
   j["R"] = R;
-  j["alpha"] = alpha;
-  j["mu"] = prm.mu;
-  j["g"] = prm.g;
-  j["s_ff"] = prm.s_ff;
-  j["ratio"] = ratio;
-  j["film"] = geo.film;
-  if (geo.film > 0.0) j["film_mean"] = generated_film(sc);
-  j["kT"] = sim.effective_kT();  // 0 without noise: a T* = 0 run
   j["drop_particles"] = drop_n;
   j["fluid_particles"] = fp.fluid;
-  j["steps"] = sim.step_index();
-  j["time"] = sim.time();
   j["settle_end"] = sim.settle_end_time();
   j["lap_complete"] = sim.step_index() < sim.total_steps();
   // A drop whose body still shrinks by more than 10 % across the second half of its steady interval
@@ -719,12 +715,7 @@ void measure_run(const fs::path& dir, const io::Scene& sc, const Simulation& sim
   j["u_Bo_sin"] = gr.Bo_sin.u;
   j["Re"] = gr.Re.value;
   j["u_Re"] = gr.Re.u;
-  j["seconds"] = seconds;
-  j["steps_this_process"] = steps_this_process;
-  j["started"] = started;                  // UTC, when the run first started
-  j["finished"] = finished;                // UTC, when its last step ran
-  j["measured_by"] = io::build_version();  // the run itself: run.toml's provenance
-  io::write_atomically(dir / "result.json", [&](std::ostream& o) { o << j.dump(1) << "\n"; });
+  write_result(dir, j, sim, {seconds, steps_this_process, started, finished});
   // the final state for the film pictures: offsets from the body's centre, height above the plate
   io::write_atomically(dir / "final.csv", [&](std::ostream& o) {
     o << "dx,dy,z,part\n" << std::setprecision(6);
