@@ -32,12 +32,12 @@ struct GeneratorSpec {
   double spacing = 0.0;                       ///< lattice constant (fcc cube side or sc spacing); 0 = from n0/mass
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  ///< block/film/plate extent (plate, film: x-y only)
   Vec3 centre = Vec3::Zero();                 ///< drop: the sphere's centre; cap: x-y of its base's centre (z unused)
-  double radius = 0.0;         ///< drop: the sphere's radius; cap: the radius of the sphere of the cap's volume
-  double angle = 0.0;          ///< cap: its contact angle (degrees)
-  double surface = 0.0;        ///< plate: height of the wall surface; film, cap: the surface it lies on
-  std::string side = "below";  ///< plate: solid below or above the surface
-  int layers = 0;              ///< plate: solid layers (0 = enough for >= 4 layers and >= h)
-  double thickness = 0.0;      ///< film: the slab's height (fill = layers) or its mean thickness (fill = volume)
+  double radius = 0.0;          ///< drop: the sphere's radius; cap: the radius of the sphere of the cap's volume
+  double angle = 0.0;           ///< cap: its contact angle (degrees)
+  double surface = 0.0;         ///< plate: height of the wall surface; film, cap: the surface it lies on
+  std::string side = "below";   ///< plate: solid below or above the surface
+  int layers = 0;               ///< plate: solid layers (0 = enough for >= 4 layers and >= h)
+  double thickness = 0.0;       ///< film: the slab's height (fill = layers) or its mean thickness (fill = volume)
   std::string fill = "layers";  ///< film: whole lattice layers in the slab, or a volume (a partial top layer)
   Vec3 velocity = Vec3::Zero();
   std::string file;  ///< csv
