@@ -11,6 +11,7 @@
 #include <type_traits>
 
 #include "io/csv.hpp"
+#include "io/film.hpp"
 #include "io/scene.hpp"
 
 namespace pfsph::io {
@@ -24,6 +25,23 @@ double layer_spacing(Lattice l, double a) { return l == Lattice::fcc ? 0.5 * a :
 
 // ---------------------------------------------------------------------------------------------
 // Particle generators
+
+FilmLayers film_layers(double thickness, double layer, const std::string& fill) {
+  const double n = thickness / layer;
+  if (!(n <= 1e6))  // before the int cast; a million layers are far beyond the particle limit anyway
+    throw SceneError("particles (film): thickness " + std::to_string(thickness) + " h is " + std::to_string(n) +
+                     " lattice layers, beyond 10^6");
+  FilmLayers f;
+  if (fill != "volume") {  // the sites with (k + 1/2) d < thickness
+    f.full = f.slab = std::max(0, static_cast<int>(std::ceil(n - 0.5)));
+    return f;
+  }
+  f.full = static_cast<int>(std::floor(n + 1e-9));
+  f.part = std::max(0.0, n - f.full);
+  if (f.part < 1e-9) f.part = 0.0;
+  f.slab = f.full + (f.part > 0.0 ? 1 : 0);
+  return f;
+}
 
 namespace {
 
@@ -121,24 +139,8 @@ void check_commensurate(Scene& s, const GeneratorSpec& g, const Vec3& lo, const 
   }
 }
 
-/// A film of fill = "volume": its mean thickness (its volume at the rest density over its area) g.thickness is `full`
-/// whole lattice layers (each layer holds a layer spacing's worth of volume: fcc (100) layers 2/a^2 sites at a/2 apart,
-/// sc 1/a^2 at a) and a fraction `part` of the next layer's sites; `slab` layers are generated in all.
-struct FilmLayers {
-  int full = 0, slab = 0;
-  double part = 0.0;
-};
 FilmLayers film_layers(const GeneratorSpec& g) {
-  const double n = g.thickness / layer_spacing(g.lattice, g.spacing);
-  if (!(n <= 1e6))  // before the int cast; a million layers are far beyond the particle limit anyway
-    throw SceneError("particles (film): thickness " + std::to_string(g.thickness) + " h is " + std::to_string(n) +
-                     " lattice layers, beyond 10^6");
-  FilmLayers f;
-  f.full = static_cast<int>(std::floor(n + 1e-9));
-  f.part = std::max(0.0, n - f.full);
-  if (f.part < 1e-9) f.part = 0.0;
-  f.slab = f.full + (f.part > 0.0 ? 1 : 0);
-  return f;
+  return io::film_layers(g.thickness, layer_spacing(g.lattice, g.spacing), g.fill);
 }
 
 /// The rank key of the site `p` of a fill = "volume" film's partial top layer: frac(i a1 + j a2), (i, j) the

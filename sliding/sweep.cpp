@@ -20,6 +20,7 @@
 #include "core/simulation.hpp"
 #include "io/atomic_file.hpp"
 #include "io/calibration.hpp"
+#include "io/film.hpp"
 #include "io/run_folder.hpp"
 #include "io/run_output.hpp"
 #include "io/scene.hpp"
@@ -472,11 +473,7 @@ Geometry geometry_of(const io::Scene& sc) {
       const double d = io::layer_spacing(
           gen.lattice,
           gen.spacing > 0 ? gen.spacing : io::default_spacing(gen.lattice, sc.run.params.n0, sc.run.params.mass));
-      // the film's lattice layers (sites at (k + 1/2) d above the surface): the slab's whole layers, or a
-      // fill = "volume" film's whole layers and its partial top layer; the body cut lies 0.5 h above them
-      const int layers = gen.fill == "volume" ? static_cast<int>(std::ceil(gen.thickness / d - 1e-9))
-                                              : static_cast<int>(std::floor(gen.thickness / d + 0.5));
-      g.film = layers * d;
+      g.film = io::film_layers(gen.thickness, d, gen.fill).slab * d;  // the body cut lies 0.5 h above it
     }
   }
   if (!plate) throw std::invalid_argument(sc.file.string() + ": a sliding-drop run needs a plate generator");
