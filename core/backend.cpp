@@ -25,6 +25,7 @@ void ForceOutput::resize(std::size_t n) {
   a.assign(n, Vec3::Zero());
   virial.assign(n, Vec3::Zero());
   epot.assign(n, 0.0);
+  a_wall.assign(n, Vec3::Zero());
   pairs = 0;
   solid_pairs = 0;
   has_diagnostics = false;

@@ -4,7 +4,8 @@
 // ids, kinds), the box, the step's pair context (model/pair.hpp) and the set of enabled effects, and
 // returns per particle: density (eq. 4), pressure (eq. 5), acceleration (eq. 1), the virial sums
 // sum_j r_ij (x) f_ij (diagonal; model.md §10: the virial pressure and the slab stress) and the
-// interaction-potential energy. Solids get zero acceleration (they move only by prescription).
+// interaction-potential energy, and (diagnostics) the part of each fluid acceleration its solid
+// neighbours give. Solids get zero acceleration (they move only by prescription).
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -46,8 +47,12 @@ void check_wall_input(const ForceInput& in);
 struct ForceOutput {
   std::vector<double> rho, P;
   std::vector<Vec3> a;
-  std::vector<Vec3> virial;       ///< per fluid particle: sum_j (r_ij)_k (f_ij)_k, k = x, y, z (f = m dv/dt)
-  std::vector<double> epot;       ///< per fluid particle: its share of the pair potential energy
+  std::vector<Vec3> virial;  ///< per fluid particle: sum_j (r_ij)_k (f_ij)_k, k = x, y, z (f = m dv/dt)
+  std::vector<double> epot;  ///< per fluid particle: its share of the pair potential energy
+  /// per fluid particle: the sum of its fluid-solid pair terms of eq. (1) (pressure, viscosity, adhesion,
+  /// noise; h/t^2), the walls' pull on it (core/wall_force.hpp); zero for solids. A diagnostic: filled with
+  /// the virial, and the wall_repulsion backstop (a body force, model/body_force.hpp) is not in it.
+  std::vector<Vec3> a_wall;
   std::uint64_t pairs = 0;        ///< ordered pairs within h (fluid-fluid twice, fluid-solid once)
   std::uint64_t solid_pairs = 0;  ///< of which fluid-solid
   bool has_diagnostics = false;   ///< virial and epot hold this pass's values

@@ -150,6 +150,7 @@ void Simulation::ensure_diagnostics() const {
   backend_->compute(in, full);
   forces_.virial = std::move(full.virial);
   forces_.epot = std::move(full.epot);
+  forces_.a_wall = std::move(full.a_wall);
   forces_.has_diagnostics = true;
 }
 

@@ -97,6 +97,14 @@ struct BodyForce {
       : gravity(g), kolmogorov(amplitude), z0(lo_z), wavenumber(2.0 * std::numbers::pi / length_z) {}
 };
 
+/// The backstop's acceleration a_z at x (wall_repulsion = plane; 0 without plates): sum over plates of
+/// n (K/m) p. Part of body_acceleration, and the walls' own push in core/wall_force.hpp.
+inline double plate_acceleration(const BodyForce& b, const Vec3& x) {
+  double az = 0.0;
+  for (const auto& w : b.plates) az += w.normal * b.plate_stiffness * plate_penetration(w, x, b.period_z);
+  return az;
+}
+
 /// The body acceleration of a fluid particle at x: the sum of the enabled body forces. `Effects` is
 /// an EffectSet or a StaticEffects<> type (model/effects.hpp); a disabled force is not evaluated.
 template <class Effects>
@@ -104,7 +112,7 @@ inline Vec3 body_acceleration(const Effects& e, const BodyForce& b, const Vec3& 
   Vec3 a = Vec3::Zero();
   if (e.gravity()) a += b.gravity;
   if (e.kolmogorov()) a.x() += b.kolmogorov * std::sin(b.wavenumber * (x.z() - b.z0));
-  for (const auto& w : b.plates) a.z() += w.normal * b.plate_stiffness * plate_penetration(w, x, b.period_z);
+  if (!b.plates.empty()) a.z() += plate_acceleration(b, x);
   return a;
 }
 

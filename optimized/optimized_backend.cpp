@@ -76,7 +76,7 @@ std::size_t OptimizedBackend::bytes() const {
   return finder_.bytes() + (fluid_.capacity() + solid_.capacity()) * sizeof(Neighbour) +
          (fluid_x_.capacity() + solid_x_.capacity()) * sizeof(Position) + acc_.capacity() * sizeof(Accumulator) +
          (P_.capacity() + rho_.capacity() + solid_depth_.capacity()) * sizeof(double) +
-         (fluid_id_.capacity() + solid_id_.capacity()) * sizeof(std::uint32_t);
+         wall_acc_.capacity() * sizeof(Vec3) + (fluid_id_.capacity() + solid_id_.capacity()) * sizeof(std::uint32_t);
 }
 
 void OptimizedBackend::density_pass(const ForceInput& in) {
@@ -278,6 +278,7 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
   const OptimizedBackend::Neighbour* F = fluid_.data();
   const OptimizedBackend::Neighbour* S = solid_.data();
   Accumulator* acc = acc_.data();
+  Vec3* wall = wall_acc_.data();  // sized nf when Diagnostics
   constexpr bool any_solid_term = (Mask & model::fluid_solid_term_mask) != 0;
   // The pair's wall friction factor matters to the viscous and noise terms only; with wall_velocity =
   // morris the solid lists run a loop that computes it per pair from the solids' depths (solid_depth_),
@@ -408,6 +409,13 @@ void OptimizedBackend::force_pass(const ForceInput& in) {
                   opt::scatter_subtract3(reinterpret_cast<double*>(acc), L + k0, std::min(B, len - k0), fxs + k0,
                                          fys + k0, fzs + k0);
             }
+            if constexpr (js && Diagnostics) {
+              // ForceOutput::a_wall: i's solid-list terms, serially in list order (padding entries are 0;
+              // only the thread that owns i writes its slot)
+              Vec3 w = Vec3::Zero();
+              for (std::size_t k = 0; k < len; ++k) w += Vec3(fxs[k], fys[k], fzs[k]);
+              wall[i] = w;
+            }
             if constexpr (!js && Diagnostics) {
               // Fluid j gets -f (Newton's third law, exact: every pair term is antisymmetric), the
               // same virial r_ij (x) m f_ij, and the other half of the pair energy; serial, in list
@@ -526,6 +534,7 @@ void OptimizedBackend::compute(const ForceInput& in, ForceOutput& out) {
     fluid_[s].pf = model::pressure_factor(P_[s], rho);
     acc_[s] = Accumulator{};  // what the force pass sums into
   }
+  if (in.diagnostics) wall_acc_.assign(nf, Vec3::Zero());  // each slot's solid-list sum (ForceOutput::a_wall)
   const bool summed = in.pair.wall_pressure == model::WallPressure::summed;
   if (summed) solid_density(in);
 
@@ -541,13 +550,13 @@ void OptimizedBackend::compute(const ForceInput& in, ForceOutput& out) {
   (this->*table[2 * last_mask_ + (in.diagnostics ? 1 : 0)])(in);
   const double t4 = omp_get_wtime();
 
-  if (out.rho.size() != n || out.epot.size() != n) {
+  if (out.rho.size() != n || out.epot.size() != n || out.a_wall.size() != n) {
     out.resize(n);
   } else {
     for (std::size_t s = 0; s < ns; ++s) {  // fluid entries are all overwritten below
       const std::size_t k = si[s];
       out.rho[k] = out.P[k] = out.epot[k] = 0.0;
-      out.a[k] = out.virial[k] = Vec3::Zero();
+      out.a[k] = out.virial[k] = out.a_wall[k] = Vec3::Zero();
     }
   }
   if (summed)
@@ -567,6 +576,7 @@ void OptimizedBackend::compute(const ForceInput& in, ForceOutput& out) {
     out.a[k] = Vec3(a.ax, a.ay, a.az) + model::body_acceleration(in.effects, in.body, in.x[k]);
     out.virial[k] = Vec3(a.vxx, a.vyy, a.vzz);
     out.epot[k] = a.epot;
+    out.a_wall[k] = in.diagnostics ? wall_acc_[s] : Vec3::Zero();
   }
   const double t5 = omp_get_wtime();
   timings_.lists += t1 - t0;

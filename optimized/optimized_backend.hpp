@@ -74,6 +74,7 @@ class OptimizedBackend final : public Backend {
   std::vector<std::uint32_t> fluid_id_, solid_id_;
   std::vector<Accumulator> acc_;
   std::vector<double> P_, rho_;                   // pressure, density of each sorted fluid slot
+  std::vector<Vec3> wall_acc_;                    // diagnostics: each fluid slot's solid-list sum (a_wall)
   std::vector<double> solid_rho_, solid_static_;  // summed walls: density; its solid-solid part
   std::vector<double> solid_depth_;               // wall_velocity = morris: each solid slot's signed depth
   std::uint64_t static_builds_ = ~0ull;           // finder build the static part belongs to

@@ -44,6 +44,7 @@ void ReferenceBackend::compute(const ForceInput& in, ForceOutput& out) {
     const model::PairSide si{in.v[i], out.rho[i], out.P[i], in.id[i]};
     Vec3 acc = Vec3::Zero();
     Vec3 vir = Vec3::Zero();
+    Vec3 wall = Vec3::Zero();
     double epot = 0.0;
     for (std::size_t j = 0; j < n; ++j) {
       if (j == i) continue;
@@ -56,6 +57,7 @@ void ReferenceBackend::compute(const ForceInput& in, ForceOutput& out) {
       const model::PairSide sj{in.v[j], out.rho[j], out.P[j], in.id[j], depth};
       const Vec3 aij = model::pair_acceleration(in.effects, in.pair, rij, r, si, sj, j_solid);
       acc += aij;
+      if (j_solid) wall += aij;
       vir += rij.cwiseProduct(m * aij);
       // A fluid-fluid pair is visited from both sides: each keeps half of its energy.
       epot += (j_solid ? 1.0 : 0.5) * model::pair_potential(in.effects, in.pair, r, j_solid);
@@ -66,6 +68,7 @@ void ReferenceBackend::compute(const ForceInput& in, ForceOutput& out) {
     out.a[i] = acc;
     out.virial[i] = vir;
     out.epot[i] = epot;
+    out.a_wall[i] = wall;
   }
   out.has_diagnostics = true;  // the reference always computes them
 }

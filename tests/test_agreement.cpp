@@ -1,5 +1,5 @@
 // The optimised backend against the reference (both from one test body): neighbour finding against
-// brute force, densities/pressures/accelerations/virials/energies for every effect combination with
+// brute force, densities/pressures/accelerations/virials/energies/wall parts (a_wall) for every effect combination with
 // and without walls and periodic axes, 200-step trajectories, bit-identical results for 1, 2 and 4
 // threads, and disabled effects (not dispatched, and contributing exactly nothing).
 //
@@ -340,6 +340,7 @@ Compared compare_state(const Case& cs, model::EffectSet eff, OptimizedBackend& o
   for (std::size_t i = 0; i < cs.p.size(); ++i) {
     if (!cs.p.is_fluid(i)) {
       BOOST_TEST_REQUIRE(oo.a[i].isZero(0.0));
+      BOOST_TEST_REQUIRE(oo.a_wall[i].isZero(0.0));
       // summed walls: the same density and pressure; otherwise none
       BOOST_TEST_REQUIRE(std::abs(oo.rho[i] - ro.rho[i]) <= kTol * ro.rho[i] + 1e-300);
       BOOST_TEST_REQUIRE(std::abs(oo.P[i] - ro.P[i]) <= kTol * (std::abs(ro.P[i]) + ro.rho[i]) + 1e-300);
@@ -352,12 +353,14 @@ Compared compare_state(const Case& cs, model::EffectSet eff, OptimizedBackend& o
     r.worst_a = std::max(r.worst_a, da / ta);
     r.worst_rho = std::max(r.worst_rho, std::abs(oo.rho[i] - ro.rho[i]) / trho);
     if (da > ta || std::abs(oo.rho[i] - ro.rho[i]) > trho || std::abs(oo.P[i] - ro.P[i]) > tP ||
-        (oo.virial[i] - ro.virial[i]).cwiseAbs().maxCoeff() > tv || std::abs(oo.epot[i] - ro.epot[i]) > te) {
+        (oo.virial[i] - ro.virial[i]).cwiseAbs().maxCoeff() > tv || std::abs(oo.epot[i] - ro.epot[i]) > te ||
+        (oo.a_wall[i] - ro.a_wall[i]).cwiseAbs().maxCoeff() > ta) {
       BOOST_ERROR(cs.name << ", effects " << eff.to_string() << ": particle " << cs.p.id[i] << " differs: a "
                           << oo.a[i].transpose() << " vs " << ro.a[i].transpose() << " (tol " << ta << "), rho "
                           << oo.rho[i] << " vs " << ro.rho[i] << ", P " << oo.P[i] << " vs " << ro.P[i] << ", virial "
                           << oo.virial[i].transpose() << " vs " << ro.virial[i].transpose() << ", epot " << oo.epot[i]
-                          << " vs " << ro.epot[i]);
+                          << " vs " << ro.epot[i] << ", a_wall " << oo.a_wall[i].transpose() << " vs "
+                          << ro.a_wall[i].transpose());
       return r;
     }
   }
