@@ -67,8 +67,8 @@ target_link_libraries(pfsph_model PUBLIC Eigen3::Eigen GSL::gsl PRIVATE pfsph_wa
 
 # core/: particles, backend interface, time loop, guards, observables.
 add_library(pfsph_core STATIC core/particles.cpp core/backend.cpp core/run_config.cpp core/timestep.cpp
-                              core/observables.cpp core/drop_shape.cpp core/contact_line.cpp core/simulation.cpp
-                              core/structure.cpp)
+                              core/observables.cpp core/drop_shape.cpp core/contact_line.cpp core/wall_force.cpp
+                              core/simulation.cpp core/structure.cpp)
 target_link_libraries(pfsph_core PUBLIC pfsph_model OpenMP::OpenMP_CXX PRIVATE pfsph_warnings)
 
 # reference/: the all-pairs serial backend.

@@ -34,6 +34,8 @@ pfsph_test(test_observables LABEL unit SOURCES test_observables.cpp)
 pfsph_test(test_structure LABEL unit SOURCES test_structure.cpp)
 # local contact angles (core/contact_line.hpp) on synthetic lattice drops of known local angle
 pfsph_test(test_contact_line LABEL unit SOURCES test_contact_line.cpp)
+# the walls' force on a drop (core/wall_force.hpp): bookkeeping on both backends, the contact-line split
+pfsph_test(test_wall_force LABEL unit SOURCES test_wall_force.cpp)
 pfsph_test(test_io LABEL unit SOURCES test_io.cpp)
 pfsph_test(test_cli LABEL cli SOURCES test_cli.cpp)
 pfsph_test(test_hostile LABEL cli SOURCES test_hostile.cpp)
