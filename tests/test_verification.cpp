@@ -4,6 +4,7 @@
 #define BOOST_TEST_MODULE verification
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -313,15 +314,46 @@ BOOST_AUTO_TEST_CASE(critical_angle_checker) {
   BOOST_TEST(elsherbini_jacobi(0.0) == 0.97);
   BOOST_TEST(elsherbini_jacobi(3.0) == 0.09 - 0.465 + 0.97, boost::test_tools::tolerance(1e-14));
   const double b = 1.2, q = elsherbini_jacobi(b);
-  std::vector<OnsetPoint> good{{2, 0.5, 0, 20, b, 100, 100 * q, 0.01}};
-  BOOST_TEST(all_pass(evaluate_critical_angle(good, 0.1, true)));
-  std::vector<OnsetPoint> off{{2, 0.5, 0, 20, b, 100, 100 * (q - 0.3), 0.01}};
-  BOOST_TEST(!all_pass(evaluate_critical_angle(off, 0.1, true)));
-  BOOST_TEST(all_pass(evaluate_critical_angle(off, 0.1, false)));  // the mechanism alone holds
+  // a point held at rest (hold 1.01 +- 0.01, drift 0), whose local angles follow eq. 10
+  auto point = [&](double ta, double tr, double local_ratio) {
+    OnsetPoint o{2, 0.5, 0, 20, b, ta, tr, 0.01};
+    o.theta_a_local = 100;
+    o.theta_r_local = 100 * local_ratio;
+    o.ratio_local_err = 0.01;
+    o.hold = 1.01;
+    o.hold_err = 0.01;
+    return o;
+  };
+  auto named = [](const std::vector<Check>& c, const std::string& word) {
+    return std::count_if(c.begin(), c.end(),
+                         [&](const Check& k) { return k.quantity.find(word) != std::string::npos; });
+  };
+  std::vector<OnsetPoint> good{point(100, 100 * q, q)};
+  const auto gc = evaluate_critical_angle(good, 0.05, true);
+  BOOST_TEST(all_pass(gc));
+  BOOST_TEST(named(gc, "ElSherbini") == 1);  // one per state (issue 17's contract)
+  BOOST_TEST(named(gc, "force") == 1);
+  // the local angles decide the fit: 0.1 off with errors 0.01 fails the 0.05 + 3 x 0.01; 0.07 passes
+  std::vector<OnsetPoint> off{point(100, 100 * q, q - 0.1)};
+  BOOST_TEST(!all_pass(evaluate_critical_angle(off, 0.05, true)));
+  BOOST_TEST(all_pass(evaluate_critical_angle(off, 0.05, false)));  // the mechanism and the balance alone hold
+  off[0] = point(100, 100 * q, q - 0.07);
+  BOOST_TEST(all_pass(evaluate_critical_angle(off, 0.05, true)));
+  std::vector<OnsetPoint> unmeasured{point(100, 100 * q, q)};
+  unmeasured[0].theta_a_local = std::nan("");
+  BOOST_TEST(!all_pass(evaluate_critical_angle(unmeasured, 0.05, true)));
+  // the force balance: 10 % short of the weight with an error of 0.01 fails; a drift allowance of 0.1 covers it
+  std::vector<OnsetPoint> short_hold{point(100, 100 * q, q)};
+  short_hold[0].hold = 0.9;
+  BOOST_TEST(!all_pass(evaluate_critical_angle(short_hold, 0.05, false)));
+  short_hold[0].hold_drift = 0.1;
+  BOOST_TEST(all_pass(evaluate_critical_angle(short_hold, 0.05, false)));
+  short_hold[0].hold = std::nan("");  // not measured is not a pass
+  BOOST_TEST(!all_pass(evaluate_critical_angle(short_hold, 0.05, false)));
   std::vector<OnsetPoint> none{{2, 0.5, 0, std::nan(""), 0, 0, 0, 0}};
-  BOOST_TEST(!all_pass(evaluate_critical_angle(none, 0.1, false)));
-  std::vector<OnsetPoint> inverted{{2, 0.5, 0, 20, b, 90, 100, 0.01}};  // rear steeper than front
-  BOOST_TEST(!all_pass(evaluate_critical_angle(inverted, 0.1, false)));
+  BOOST_TEST(!all_pass(evaluate_critical_angle(none, 0.05, false)));
+  std::vector<OnsetPoint> inverted{point(90, 100, q)};  // rear steeper than front
+  BOOST_TEST(!all_pass(evaluate_critical_angle(inverted, 0.05, false)));
 }
 
 BOOST_AUTO_TEST_CASE(contact_angle_calibration_table_and_scene_key) {

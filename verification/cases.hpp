@@ -1,6 +1,7 @@
 // The cases' entry points and the pure evaluation functions behind their gates (tested on made-up
 // measurements in tests/test_verification.cpp, so a checker is shown to fail on a wrong answer).
 #pragma once
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -147,10 +148,19 @@ double elsherbini_jacobi(double bo_prime);
 struct OnsetPoint {
   double radius = 0, ratio = 0, kT = 0;
   double alpha = 0;  ///< onset inclination, degrees (NaN: no onset up to the last inclination)
-  double bo_prime = 0, theta_a = 0, theta_r = 0, ratio_err = 0;
+  double bo_prime = 0, theta_a = 0, theta_r = 0, ratio_err = 0;  ///< half-dome sphere fits (core/drop_shape.hpp)
+  /// local angles at the front and rear sectors (core/contact_line.hpp); NaN: not measured
+  double theta_a_local = std::nan(""), theta_r_local = std::nan(""), ratio_local_err = std::nan("");
+  /// The walls' hold at the critical state (core/wall_force.hpp): -F_walls . downhill / (M g sin alpha), its
+  /// standard error, and the drift allowance |M dV/dt| / (M g sin alpha); NaN: not measured
+  double hold = std::nan(""), hold_err = 0, hold_drift = 0;
+  double line_share = std::nan(""), line_share_err = 0;  ///< the hold's share within 1 h of the contact line
+  /// Furmidge's k sigma w (cos theta_R - cos theta_A) / (M g sin alpha), local and half-dome angles; w (h)
+  double furmidge_local = std::nan(""), furmidge_dome = std::nan(""), width = std::nan("");
 };
 /// `scatter`: the tolerance on theta_R/theta_A about the fit (the experiments' scatter, stated);
-/// `compare_fit`: gate the fit (full mode) or only the mechanism (onset, theta_R <= theta_A).
+/// `compare_fit`: gate the fit with the local angles (full mode) or only the mechanism (onset, theta_R <=
+/// theta_A) and the force balance (both modes).
 std::vector<Check> evaluate_critical_angle(const std::vector<OnsetPoint>& points, double scatter, bool compare_fit);
 
 }  // namespace pfsph::verify

@@ -1,8 +1,13 @@
 // Case critical-angle (paper IV and VI Fig. 10; model.md §10, §11): drops on a plate whose
 // inclination rises by 1 degree every 500 steps (g: see protocol()), after a damped placement at
 // alpha = 0 (as scenes/critical-angle.toml). At the onset of motion the advancing and receding
-// angles theta_A, theta_R (sphere fits to the front and rear of the surface near the contact line)
-// give theta_R/theta_A, compared with the ElSherbini-Jacobi fit 0.01 Bo'^2 - 0.155 Bo' + 0.97.
+// angles theta_A, theta_R give theta_R/theta_A, compared with the ElSherbini-Jacobi fit
+// 0.01 Bo'^2 - 0.155 Bo' + 0.97 (eq. 10). Two measures (issue 17): sphere fits to the front and rear
+// half-domes (core/drop_shape.hpp; the mechanism check and a report) and the local angles at the front
+// and rear of the contact line (core/contact_line.hpp; the gate of the full mode, within 0.05 plus 3
+// standard errors). And what holds the drop (core/wall_force.hpp): the walls' force on it, every 50
+// steps, must hold the weight's downhill component at rest (the gated force balance), and its share
+// within 1 h of the contact line and Furmidge's k sigma w (cos theta_R - cos theta_A) are reported.
 //
 // Onset: the first inclination during whose 500 steps the drop's centre of mass moves downhill by
 // more than half a mean particle spacing (0.147 h): a displacement that lattice-scale rearrangement
@@ -15,8 +20,10 @@
 #include <numbers>
 #include <sstream>
 
+#include "core/contact_line.hpp"
 #include "core/drop_shape.hpp"
 #include "core/observables.hpp"
+#include "core/wall_force.hpp"
 #include "model/params.hpp"
 #include "suite/runner.hpp"
 #include "suite/scene_text.hpp"
@@ -74,8 +81,53 @@ std::string scene(double R, double ratio, double kT, const Protocol& p) {
 
 struct Step {
   double alpha = 0, dx = 0;
-  std::vector<double> ta, tr;
+  double v_start = 0, v_end = 0;          // the fluid's mean downhill velocity at the inclination's first and last step
+  std::vector<double> ta, tr;             // half-dome sphere fits
+  std::vector<double> la, lr;             // local angles at the front and rear sectors (NaN: not measured)
+  std::vector<double> hold, line, width;  // -F_walls . downhill (total, contact-line part), footprint width
 };
+
+double mean_downhill_velocity(const ParticleSet& p) {
+  double v = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.is_fluid(i)) v += p.v[i].x(), ++n;
+  return v / static_cast<double>(n);
+}
+
+/// Mean and block error of the finite entries (NaN mean when fewer than `blocks` are finite).
+BlockMean finite_mean(const std::vector<double>& x, std::size_t blocks) {
+  std::vector<double> f;
+  for (double v : x)
+    if (std::isfinite(v)) f.push_back(v);
+  if (f.size() < blocks) return {std::nan(""), std::nan("")};
+  return block_mean(f, blocks);
+}
+
+/// The force balance and the local angles of the critical inclination `c` (issue 17 item 2), into `o`:
+/// the walls' hold -F . e_downhill in units of M g sin(alpha) (5 blocks of 2 frames, 100 steps each), the
+/// drift allowance |dV/dt| / (g sin alpha) from the fluid's mean velocity at the inclination's ends, the
+/// share held within 1 h of the contact line, and Furmidge's k sigma w (cos theta_R - cos theta_A) for the
+/// local and the half-dome angles, in the same units.
+void critical_forces(const Step& c, OnsetPoint& o, double M, double g, double sigma, double dt) {
+  const double weight = M * g * std::sin(c.alpha * std::numbers::pi / 180.0);
+  if (!(weight > 0.0)) return;  // alpha = 0: nothing to hold
+  const BlockMean hold = finite_mean(c.hold, 5), line = finite_mean(c.line, 5), width = finite_mean(c.width, 2);
+  o.hold = hold.mean / weight;
+  o.hold_err = hold.error / weight;
+  const double T = static_cast<double>(kPerDegree) * dt;  // v_start at its first step, v_end at the next one's
+  o.hold_drift = std::abs(c.v_end - c.v_start) / T * M / weight;
+  o.line_share = line.mean / hold.mean;
+  o.line_share_err = line.error / std::abs(hold.mean);
+  const BlockMean LA = finite_mean(c.la, 2), LR = finite_mean(c.lr, 2);
+  o.theta_a_local = LA.mean;
+  o.theta_r_local = LR.mean;
+  const double q = LR.mean / LA.mean;
+  o.ratio_local_err = q * std::hypot(LA.error / LA.mean, LR.error / LR.mean);
+  o.furmidge_local = furmidge_retention(sigma, width.mean, LR.mean, LA.mean) / weight;
+  o.furmidge_dome = furmidge_retention(sigma, width.mean, o.theta_r, o.theta_a) / weight;
+  o.width = width.mean;
+}
 
 OnsetPoint run_point(const Context& ctx, double R, double ratio, double kT, double sigma, const Protocol& p,
                      Table& series) {
@@ -87,6 +139,12 @@ OnsetPoint run_point(const Context& ctx, double R, double ratio, double kT, doub
   ContactAngleOptions front, rear;
   front.part = DropPart::front;
   rear.part = DropPart::rear;
+  LocalAngleOptions local;  // core/contact_line.hpp's defaults; the plate's surface at z = 0, downhill +x
+  local.h = sim.config().params.h;
+  local.kernel = sim.config().params.kernel_constant;
+  local.band_shift = 0.0;  // the main band only: the frames' scatter is the uncertainty used here
+  WallForceOptions wall;   // core/wall_force.hpp's defaults: the contact-line part within 1 h of the line
+  wall.mass = run.mass();
   OnsetPoint o;
   o.radius = R;
   o.ratio = ratio;
@@ -108,10 +166,22 @@ OnsetPoint run_point(const Context& ctx, double R, double ratio, double kT, doub
     const Observables ob = sim.observe();
     const DropShape f = sessile_drop_shape(sim.particles(), sim.config().box, run.mass(), front);
     const DropShape b = sessile_drop_shape(sim.particles(), sim.config().box, run.mass(), rear);
-    series.add({R, ratio, kT, sim.time(), sim.alpha_deg(), ob.com[0], ob.front, f.theta_fit, b.theta_fit});
+    double la = std::nan(""), lr = std::nan("");
+    try {
+      const LocalAngles l = local_contact_angles(sim.particles(), sim.config().box, run.mass(), local);
+      la = l.theta_front;
+      lr = l.theta_rear;
+    } catch (const std::invalid_argument&) {  // NaN: a frame the local measure cannot read (counted below)
+    }
+    const WallForce wf =
+        wall_force_on_drop(sim.particles(), sim.forces().a_wall, sim.body_force(), sim.config().box, wall);
+    const double vx = mean_downhill_velocity(sim.particles());
+    series.add({R, ratio, kT, sim.time(), sim.alpha_deg(), ob.com[0], ob.front, f.theta_fit, b.theta_fit, la, lr,
+                -wf.total.downhill, -wf.contact_line.downhill, wf.width});
     if (k % kPerDegree == 0) {
       if (k > 0) {  // the inclination that just ended
         cur.dx = ob.com[0] - x_start;
+        cur.v_end = vx;
         if (cur.dx > threshold) {
           // the critical state: the last inclination at which the drop held (or, if it moved at
           // the very first one, that inclination itself)
@@ -123,6 +193,7 @@ OnsetPoint run_point(const Context& ctx, double R, double ratio, double kT, doub
           const double q = Rr.mean / A.mean;
           o.ratio_err = q * std::hypot(A.error / A.mean, Rr.error / Rr.mean);
           o.bo_prime = 39.2 * p.g * 4.0 * Req * Req * std::sin(o.alpha * std::numbers::pi / 180.0) / sigma;
+          critical_forces(c, o, run.mass() * static_cast<double>(nfluid), p.g, sigma, sim.dt());
           break;
         }
         prev = cur;
@@ -130,10 +201,16 @@ OnsetPoint run_point(const Context& ctx, double R, double ratio, double kT, doub
       }
       cur = Step{};
       cur.alpha = sim.alpha_deg();
+      cur.v_start = vx;
       x_start = ob.com[0];
     }
     cur.ta.push_back(f.theta_fit);
     cur.tr.push_back(b.theta_fit);
+    cur.la.push_back(la);
+    cur.lr.push_back(lr);
+    cur.hold.push_back(-wf.total.downhill);
+    cur.line.push_back(-wf.contact_line.downhill);
+    cur.width.push_back(wf.width);
   }
   ctx.say("  critical angle R = " + fmt(R) + ", s_sf/s_ff = " + fmt(ratio) + (kT > 0 ? ", noise" : "") +
           ": onset after alpha = " + fmt(o.alpha) + " deg, theta_A = " + fmt(o.theta_a) +
@@ -158,12 +235,21 @@ std::vector<Check> evaluate_critical_angle(const std::vector<OnsetPoint>& pts, d
     // the mechanism: a drop held against gravity has its front at least as steep as its rear
     c.push_back(make_check("θ_R/θ_A at the critical state" + at, q, qe, 1.0, 3.0 * qe, Relation::at_most,
                            "a drop held on an incline has θ_R <= θ_A (3 standard errors)"));
+    // the bookkeeping: a drop that holds is held by the walls with its weight's downhill component
+    if (o.alpha > 0.0)
+      c.push_back(make_check("wall force balance at rest: -F_walls·downhill / (M g sin α) at the critical state" + at,
+                             o.hold, o.hold_err, 1.0, 3.0 * o.hold_err + o.hold_drift, Relation::within,
+                             "the walls' force on the drop (core/wall_force.hpp) holds its weight's downhill "
+                             "component: within 3 standard errors of the frames' mean plus the drift allowance "
+                             "|M dV/dt| from the fluid's velocity at the inclination's ends"));
     if (!compare_fit) continue;
-    c.push_back(make_check("θ_R/θ_A minus ElSherbini-Jacobi at Bo' = " + fmt(o.bo_prime) + at,
-                           q - elsherbini_jacobi(o.bo_prime), o.ratio_err, 0.0, scatter + 3.0 * o.ratio_err,
-                           Relation::within,
-                           "eq. 10 with the laboratory data's scatter about the fit (stated: 0.1 in θ_R/θ_A, the "
-                           "spread of ElSherbini-Jacobi's data about their curve) plus 3 standard errors"));
+    const double ql = o.theta_r_local / o.theta_a_local;
+    c.push_back(make_check("θ_R/θ_A (local angles) minus ElSherbini-Jacobi at Bo' = " + fmt(o.bo_prime) + at,
+                           ql - elsherbini_jacobi(o.bo_prime), o.ratio_local_err, 0.0,
+                           scatter + 3.0 * o.ratio_local_err, Relation::within,
+                           "eq. 10 within the stated " + fmt(scatter) +
+                               " (issue 17's gate) plus 3 standard errors of the frames; the local front and rear "
+                               "angles of core/contact_line.hpp (NaN: not measured)"));
   }
   return c;
 }
@@ -172,27 +258,60 @@ CaseResult run_critical_angle(const Context& ctx) {
   CaseResult r = start_case(ctx, "critical-angle");
   const Protocol p = protocol(ctx.quick);
   const BlockMean sigma = slab_sigma(ctx, kSff);
-  Table series{{"R", "ratio", "kT", "time", "alpha", "com_x", "front", "theta_A", "theta_R"}, {}};
+  Table series{{"R", "ratio", "kT", "time", "alpha", "com_x", "front", "theta_A", "theta_R", "theta_A_local",
+                "theta_R_local", "hold", "hold_line", "width"},
+               {}};
   std::vector<OnsetPoint> pts;
   for (double q : p.ratios)
     for (double R : p.radii) pts.push_back(run_point(ctx, R, q, 0.0, sigma.mean, p, series));
   for (double R : p.noise_radii) pts.push_back(run_point(ctx, R, p.noise_ratio, p.kT, sigma.mean, p, series));
   series.write(ctx, r, "critical-angle-series.csv", "after settling, every 50 steps");
-  Table tab{{"R", "ratio", "kT", "alpha", "bo_prime", "theta_A", "theta_R", "ratio_RA", "ratio_err", "fit"}, {}};
+  Table tab{
+      {"R",        "ratio",     "kT",         "alpha",         "bo_prime",       "theta_A",        "theta_R",
+       "ratio_RA", "ratio_err", "fit",        "theta_A_local", "theta_R_local",  "ratio_RA_local", "ratio_local_err",
+       "hold",     "hold_err",  "hold_drift", "line_share",    "line_share_err", "furmidge_local", "furmidge_dome",
+       "width"},
+      {}};
   for (const auto& o : pts)
-    tab.add({o.radius, o.ratio, o.kT, o.alpha, o.bo_prime, o.theta_a, o.theta_r, o.theta_r / o.theta_a, o.ratio_err,
-             elsherbini_jacobi(o.bo_prime)});
+    tab.add({o.radius,
+             o.ratio,
+             o.kT,
+             o.alpha,
+             o.bo_prime,
+             o.theta_a,
+             o.theta_r,
+             o.theta_r / o.theta_a,
+             o.ratio_err,
+             elsherbini_jacobi(o.bo_prime),
+             o.theta_a_local,
+             o.theta_r_local,
+             o.theta_r_local / o.theta_a_local,
+             o.ratio_local_err,
+             o.hold,
+             o.hold_err,
+             o.hold_drift,
+             o.line_share,
+             o.line_share_err,
+             o.furmidge_local,
+             o.furmidge_dome,
+             o.width});
   tab.write(ctx, r, "critical-angle-points.csv", "critical states (the inclination before the onset)");
   // the quick mode checks the mechanism (onset, theta_R <= theta_A); the comparison with the
   // laboratory fit is a curve-shape gate of the full mode
-  r.checks = evaluate_critical_angle(pts, 0.1, !ctx.quick);
+  r.checks = evaluate_critical_angle(pts, 0.05, !ctx.quick);
   r.reports.push_back({"σ used in Bo' (slab, s_ff = " + fmt(kSff) + ") [m/t^2]", sigma.mean, sigma.error, ""});
   for (const auto& o : pts)
-    if (!std::isnan(o.alpha))
-      r.reports.push_back({"residual θ_R/θ_A - fit at R = " + fmt(o.radius) + ", s_sf/s_ff = " + fmt(o.ratio) +
-                               (o.kT > 0 ? ", T* = 3e-6" : ""),
+    if (!std::isnan(o.alpha)) {
+      const std::string at =
+          " at R = " + fmt(o.radius) + ", s_sf/s_ff = " + fmt(o.ratio) + (o.kT > 0 ? ", T* = 3e-6" : "");
+      r.reports.push_back({"residual θ_R/θ_A (half-dome fits) - fit" + at,
                            o.theta_r / o.theta_a - elsherbini_jacobi(o.bo_prime), o.ratio_err,
                            "onset after α = " + fmt(o.alpha) + "°"});
+      r.reports.push_back({"share of the hold within 1 h of the contact line" + at, o.line_share, o.line_share_err,
+                           "the rest under the base's interior"});
+      r.reports.push_back({"Furmidge k σ w (cos θ_R - cos θ_A) / (M g sin α), local angles" + at, o.furmidge_local,
+                           std::nan(""), "w = " + fmt(o.width) + " h; half-dome angles: " + fmt(o.furmidge_dome)});
+    }
   r.notes.push_back(
       "Protocol: placement at alpha = 0 (" + std::to_string(p.settle) +
       " damped steps, g from 3x down and s_sf up from 0.35 s_ff, as contact-angle), then +1 degree every 500 steps; "
@@ -203,6 +322,13 @@ CaseResult run_critical_angle(const Context& ctx) {
       std::string(kWallPressure) +
       "; onset "
       "when the centre of mass moves > 0.147 h downhill within one inclination.");
+  r.notes.push_back(
+      "Local angles (core/contact_line.hpp, the main band [0.5, 1.5] h): the front (phi = 0, downhill) and rear "
+      "sectors every 50 steps; on lattice hemispheres they read 8 degrees low at R = 2.5 h and within 1.5 at 3-4 h. "
+      "The walls' force (core/wall_force.hpp): the fluid-solid pair terms and the backstop summed over the drop "
+      "every 50 steps, its downhill component split at 1 h from the contact line (the footprint's outline); the "
+      "hold is its uphill total in units of the weight's downhill component M g sin(alpha), 1 for a drop at rest. "
+      "Furmidge: k = 24/pi^3, w the footprint's width across the slope.");
   return r;
 }
 
