@@ -41,6 +41,10 @@ struct Protocol {
   double noise_ratio, kT, alpha_max;
   std::uint64_t settle;
   double g;
+  /// the liquid (issue 17 item 3): the fluid-state case's liquid window, T* = 1e-3, where dry drops slide
+  /// steadily (docs/reports/prewetted-drops.md), with the backstop that noisy drops on plates need there
+  std::vector<double> liquid_radii = {}, liquid_ratios = {};
+  double liquid_kT = 1e-3;
 };
 
 Protocol protocol(bool quick) {
@@ -50,7 +54,7 @@ Protocol protocol(bool quick) {
   // g = 8e-4 (4.9x): Bo' up to 1.4-4.3 at 45 degrees over R = 2-3.5 h, the fit's range, at a cost
   // this machine allows (the paper's radii up to 5.85 h would be ~10x the particles).
   if (quick) return {{3.0}, {0.5}, {}, 0.5, 3e-6, 45.0, 2500, kCriticalAngleGravity};
-  return {{2.0, 2.5, 3.0, 3.5}, {0.5, 0.7}, {2.5}, 0.5, 3e-6, 60.0, 2500, kCriticalAngleGravity};
+  return {{2.0, 2.5, 3.0, 3.5}, {0.5, 0.7}, {2.5}, 0.5, 3e-6, 60.0, 2500, kCriticalAngleGravity, {3.0}, {0.5, 0.7}};
 }
 
 std::string scene(double R, double ratio, double kT, const Protocol& p) {
@@ -70,6 +74,9 @@ std::string scene(double R, double ratio, double kT, const Protocol& p) {
   s.set("s_ff", kSff).set("s_sf", ssf).set("viscosity", 0.1).set("gravity", p.g).set("alpha", 0.0);
   s.set_string("wall_pressure", kWallPressure);
   if (kT > 0) s.set("kT", kT);
+  // the plates' backstop (docs/paper-departures.md E10) in the liquid: without it noisy drops at T* = 1e-3
+  // lost a particle into the plate in all ten runs of the prewetted sweep's first batch
+  if (kT >= p.liquid_kT) s.set_string("wall_repulsion", "plane");
   s.settle = p.settle;
   s.damping = 0.002;
   s.steps = tilt_steps;
@@ -212,7 +219,7 @@ OnsetPoint run_point(const Context& ctx, double R, double ratio, double kT, doub
     cur.line.push_back(-wf.contact_line.downhill);
     cur.width.push_back(wf.width);
   }
-  ctx.say("  critical angle R = " + fmt(R) + ", s_sf/s_ff = " + fmt(ratio) + (kT > 0 ? ", noise" : "") +
+  ctx.say("  critical angle R = " + fmt(R) + ", s_sf/s_ff = " + fmt(ratio) + (kT > 0 ? ", T* = " + fmt(kT) : "") +
           ": onset after alpha = " + fmt(o.alpha) + " deg, theta_A = " + fmt(o.theta_a) +
           ", theta_R = " + fmt(o.theta_r) + ", Bo' = " + fmt(o.bo_prime));
   return o;
@@ -225,7 +232,8 @@ double elsherbini_jacobi(double b) { return 0.01 * b * b - 0.155 * b + 0.97; }
 std::vector<Check> evaluate_critical_angle(const std::vector<OnsetPoint>& pts, double scatter, bool compare_fit) {
   std::vector<Check> c;
   for (const auto& o : pts) {
-    const std::string at = " at R = " + fmt(o.radius) + ", s_sf/s_ff = " + fmt(o.ratio) + (o.kT > 0 ? ", noise" : "");
+    const std::string at =
+        " at R = " + fmt(o.radius) + ", s_sf/s_ff = " + fmt(o.ratio) + (o.kT > 0 ? ", T* = " + fmt(o.kT) : "");
     c.push_back(make_check("onset found (the critical inclination, deg; NaN: none)" + at, o.alpha, 0.0, 90.0, 90.0,
                            Relation::at_most,
                            "a presence check: the drop must depin before the last inclination of the run"));
@@ -265,6 +273,8 @@ CaseResult run_critical_angle(const Context& ctx) {
   for (double q : p.ratios)
     for (double R : p.radii) pts.push_back(run_point(ctx, R, q, 0.0, sigma.mean, p, series));
   for (double R : p.noise_radii) pts.push_back(run_point(ctx, R, p.noise_ratio, p.kT, sigma.mean, p, series));
+  for (double q : p.liquid_ratios)
+    for (double R : p.liquid_radii) pts.push_back(run_point(ctx, R, q, p.liquid_kT, sigma.mean, p, series));
   series.write(ctx, r, "critical-angle-series.csv", "after settling, every 50 steps");
   Table tab{
       {"R",        "ratio",     "kT",         "alpha",         "bo_prime",       "theta_A",        "theta_R",
@@ -303,7 +313,7 @@ CaseResult run_critical_angle(const Context& ctx) {
   for (const auto& o : pts)
     if (!std::isnan(o.alpha)) {
       const std::string at =
-          " at R = " + fmt(o.radius) + ", s_sf/s_ff = " + fmt(o.ratio) + (o.kT > 0 ? ", T* = 3e-6" : "");
+          " at R = " + fmt(o.radius) + ", s_sf/s_ff = " + fmt(o.ratio) + (o.kT > 0 ? ", T* = " + fmt(o.kT) : "");
       r.reports.push_back({"residual θ_R/θ_A (half-dome fits) - fit" + at,
                            o.theta_r / o.theta_a - elsherbini_jacobi(o.bo_prime), o.ratio_err,
                            "onset after α = " + fmt(o.alpha) + "°"});
