@@ -13,6 +13,7 @@
 #include "io/csv.hpp"
 #include "io/film.hpp"
 #include "io/scene.hpp"
+#include "model/noise.hpp"
 
 namespace pfsph::io {
 
@@ -156,6 +157,18 @@ double partial_layer_key(const Vec3& p, const Vec3& origin, double step) {
   return u - std::floor(u);
 }
 
+/// A plate's jitter (particles.plate.jitter): site `site` of generator `gi` moved by a uniform vector in
+/// [-j d, j d]^3, d the nearest-neighbour distance, drawn from Philox4x32-10 (model/noise.hpp) with the
+/// counter (site, generator, 0, "wall") and the scene seed as key: the same wall whatever builds it.
+Vec3 site_jitter(std::uint64_t seed, std::size_t gi, std::uint32_t site, const GeneratorSpec& g) {
+  const double d = g.lattice == Lattice::fcc ? g.spacing / std::numbers::sqrt2 : g.spacing;
+  const model::Words4 w =
+      model::philox4x32_10({site, static_cast<std::uint32_t>(gi), 0u, 0x77616c6cu}, static_cast<std::uint32_t>(seed),
+                           static_cast<std::uint32_t>(seed >> 32));
+  auto u = [](std::uint32_t x) { return (static_cast<double>(x) + 0.5) * 0x1p-32; };  // (0, 1)
+  return g.jitter * d * Vec3(2.0 * u(w.w0) - 1.0, 2.0 * u(w.w1) - 1.0, 2.0 * u(w.w2) - 1.0);
+}
+
 /// A plate's or film's slab: its extent in z and the origin of its lattice.
 struct Slab {
   Vec3 lo, hi, origin;
@@ -283,11 +296,17 @@ void generate(const Scene& s, std::size_t gi, std::size_t room, Emit&& emit) {
     for (std::size_t k = 0; k < keep; ++k) emit(g.kind, partial[k].second, g.velocity);
   } else if (g.type == "plate" || g.type == "film") {
     const Slab b = slab(g);
-    if constexpr (counting)
+    if constexpr (counting) {
       emit.n += count_block(g.lattice, g.spacing, b.lo, b.hi, b.origin, room, what);
-    else
+    } else if (g.type == "plate" && g.jitter > 0.0) {
+      std::uint32_t site = 0;
+      fill_block(
+          g.lattice, g.spacing, b.lo, b.hi, b.origin,
+          [&](const Vec3& x) { emit(g.kind, x + site_jitter(s.run.seed, gi, site++, g), g.velocity); }, room, what);
+    } else {
       fill_block(
           g.lattice, g.spacing, b.lo, b.hi, b.origin, [&](const Vec3& x) { emit(g.kind, x, g.velocity); }, room, what);
+    }
   } else {  // csv
     const auto rows = read_particles_csv(g.file);
     check_sites(static_cast<double>(rows.size()), room, what);

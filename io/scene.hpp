@@ -37,6 +37,7 @@ struct GeneratorSpec {
   double surface = 0.0;         ///< plate: height of the wall surface; film, cap: the surface it lies on
   std::string side = "below";   ///< plate: solid below or above the surface
   int layers = 0;               ///< plate: solid layers (0 = enough for >= 4 layers and >= h)
+  double jitter = 0.0;          ///< plate: each site displaced by up to this fraction of the nearest-neighbour distance
   double thickness = 0.0;       ///< film: the slab's height (fill = layers) or its mean thickness (fill = volume)
   std::string fill = "layers";  ///< film: whole lattice layers in the slab, or a volume (a partial top layer)
   Vec3 velocity = Vec3::Zero();

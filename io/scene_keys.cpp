@@ -859,6 +859,15 @@ const std::vector<KeyRow>& key_rows() {
       xy_key("particles.plate", "hi", "x-y upper corner.", &GeneratorSpec::hi, &model::Box::hi, xy_above_lo),
       velocity_key("particles.plate", 6, "model.md §8", "Prescribed wall velocity (rigid translation)."),
       entry<GeneratorSpec, double>(
+          {"particles.plate", "jitter", "-", "issue 17 item 3",
+           "Each solid site displaced by a uniform random vector in [-j d, j d]^3, d the lattice's nearest-neighbour "
+           "distance (fcc: spacing / sqrt 2), from the counter-based generator keyed by the scene seed, the "
+           "generator and the site (the same wall for every thread count and run): a rough wall without the "
+           "lattice's commensurability with the fluid. 0 <= j <= 0.3, so that two sites stay at least 0.4 d apart "
+           "along their bond; the surface height is unchanged."},
+          6, {GeneratorSpec{}.jitter}, PFSPH_AT(jitter),
+          [](const double& j, const GeneratorSpec&) { return j >= 0.0 && j <= 0.3 ? "" : "must lie in [0, 0.3]"; }),
+      entry<GeneratorSpec, double>(
           {"particles.film", "surface", "h", "model.md §8", "Height of the wall surface the film lies on."}, 2, {},
           PFSPH_AT(surface)),
       entry<GeneratorSpec, double>(

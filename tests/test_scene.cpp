@@ -781,3 +781,54 @@ BOOST_AUTO_TEST_CASE(memory_estimate_covers_the_measured_peaks) {
   // denser lattices have longer neighbour lists
   BOOST_TEST(memory_bytes(1000, BackendKind::optimized, 2 * 39.2) > memory_bytes(1000, BackendKind::optimized, 39.2));
 }
+
+BOOST_AUTO_TEST_CASE(a_jittered_plate_moves_each_site_by_at_most_its_share_the_same_way_every_build) {
+  // particles.plate.jitter = j: every solid site within j d per axis of its lattice site (d = a / sqrt 2 on fcc),
+  // the displacements centred (mean of a uniform on [-j d, j d]: 0, standard error j d / sqrt(3 N)) and spread
+  // over the whole range (the largest |dx| beyond 0.9 j d for N ~ 1000), the same wall for the same seed, another
+  // for another seed, j = 0 the lattice itself, j beyond 0.3 refused by name
+  const double a = 0.4672951871697985, d = a / std::numbers::sqrt2, L = 8 * a;
+  auto plate = [&](const std::string& extra) {
+    std::ostringstream s;
+    s << std::setprecision(17) << "[scene]\nseed = 5\n[domain]\nlo = [0, 0, -1.5]\nhi = [" << L << ", " << L
+      << ", 4]\nperiodic = [true, true, false]\n[physics]\neffects = [\"pressure\"]\n[run]\nsteps = 1\n"
+      << "[[particles]]\ntype = \"plate\"\nsurface = 0.0\n"
+      << extra;
+    Scene sc = parse_scene(s.str(), "plate.toml");
+    return build_particles(sc);
+  };
+  const ParticleSet lattice = plate(""), j1 = plate("jitter = 0.2\n"), j2 = plate("jitter = 0.2\n");
+  BOOST_TEST_REQUIRE(j1.size() == lattice.size());
+  BOOST_TEST(lattice.size() > 500u);
+  Vec3 mean = Vec3::Zero();
+  double largest = 0.0;
+  for (std::size_t i = 0; i < lattice.size(); ++i) {
+    const Vec3 dx = j1.x[i] - lattice.x[i];
+    BOOST_TEST(dx.cwiseAbs().maxCoeff() <= 0.2 * d + 1e-12);
+    BOOST_TEST(j1.x[i] == j2.x[i]);
+    mean += dx;
+    largest = std::max(largest, dx.cwiseAbs().maxCoeff());
+  }
+  mean /= static_cast<double>(lattice.size());
+  BOOST_TEST(mean.cwiseAbs().maxCoeff() <= 4.0 * 0.2 * d / std::sqrt(3.0 * static_cast<double>(lattice.size())));
+  BOOST_TEST(largest > 0.9 * 0.2 * d);
+  const ParticleSet j3 = [&] {
+    std::ostringstream s;
+    s << std::setprecision(17) << "[scene]\nseed = 6\n[domain]\nlo = [0, 0, -1.5]\nhi = [" << L << ", " << L
+      << ", 4]\nperiodic = [true, true, false]\n[physics]\neffects = [\"pressure\"]\n[run]\nsteps = 1\n"
+      << "[[particles]]\ntype = \"plate\"\nsurface = 0.0\njitter = 0.2\n";
+    Scene sc = parse_scene(s.str(), "plate.toml");
+    return build_particles(sc);
+  }();
+  std::size_t same = 0;
+  for (std::size_t i = 0; i < lattice.size(); ++i) same += j3.x[i] == j1.x[i];
+  BOOST_TEST(same == 0u);
+  const ParticleSet zero = plate("jitter = 0\n");
+  for (std::size_t i = 0; i < lattice.size(); ++i) BOOST_TEST(zero.x[i] == lattice.x[i]);
+  try {
+    plate("jitter = 0.4\n");
+    BOOST_ERROR("jitter = 0.4 accepted");
+  } catch (const SceneError& e) {
+    BOOST_TEST(std::string(e.what()).find("jitter") != std::string::npos, e.what());
+  }
+}
