@@ -124,31 +124,55 @@ def diffusion(folder, ax):
 def critical_angle(folder, ax):
     p = table(folder, "critical-angle-points.csv")
     b = [i / 50 * 3.0 for i in range(51)]
-    ax[0].plot(b, [0.01 * v * v - 0.155 * v + 0.97 for v in b], "k-", label="ElSherbini–Jacobi fit")
-    ax[0].fill_between(b, [0.01 * v * v - 0.155 * v + 0.87 for v in b], [0.01 * v * v - 0.155 * v + 1.07 for v in b],
-                       color="grey", alpha=0.15, label="±0.1 (gate)")
-    for noise in (0.0, 1.0):
-        idx = [i for i in range(len(p["R"])) if (p["kT"][i] > 0) == bool(noise) and not math.isnan(p["alpha"][i])]
-        if idx:
-            ax[0].errorbar([p["bo_prime"][i] for i in idx], [p["ratio_RA"][i] for i in idx],
-                           yerr=[p["ratio_err"][i] for i in idx], fmt="s" if noise else "o",
-                           label="with noise T* = 3e-6" if noise else "no noise")
+    ax[0].plot(b, [0.01 * v * v - 0.155 * v + 0.97 for v in b], "k-", label="ElSherbini–Jacobi fit (eq. 10)")
+    ax[0].fill_between(b, [0.01 * v * v - 0.155 * v + 0.92 for v in b], [0.01 * v * v - 0.155 * v + 1.02 for v in b],
+                       color="grey", alpha=0.15, label="±0.05 (gate)")
+    n = len(p["R"])
+    held = [i for i in range(n) if not math.isnan(p["alpha"][i])]
+
+    def kind(i):
+        if p["wall_jitter"][i] > 0 or p["wall_spacing"][i] != 1:
+            return "other walls"
+        if p["kT"][i] >= 1e-4:
+            return "liquid T* = 1e-3"
+        return "noise T* = 3e-6" if p["kT"][i] > 0 else "T* = 0"
+    colours = {"T* = 0": "tab:blue", "noise T* = 3e-6": "tab:orange", "liquid T* = 1e-3": "tab:red",
+               "other walls": "tab:green"}
+    for k, c in colours.items():
+        idx = [i for i in held if kind(i) == k]
+        if not idx:
+            continue
+        ax[0].errorbar([p["bo_prime"][i] for i in idx], [p["ratio_RA_local"][i] for i in idx],
+                       yerr=[p["ratio_local_err"][i] for i in idx], fmt="o", color=c, label=k + ", local angles")
+        ax[0].plot([p["bo_prime"][i] for i in idx], [p["ratio_RA"][i] for i in idx], "x", color=c,
+                   label=k + ", half-dome fits")
     ax[0].set_xlabel("Bo'")
     ax[0].set_ylabel("θ_R / θ_A")
-    ax[0].legend(fontsize=7)
+    ax[0].legend(fontsize=6)
     ax[0].set_title("critical angles (cf. Figs. 4, 10)")
-    s = table(folder, "critical-angle-series.csv")
-    keys = {}
-    for i in range(len(s["R"])):
-        keys.setdefault((s["R"][i], s["ratio"][i], s["kT"][i]), []).append(i)
-    for (R, q, kT), idx in keys.items():
-        x0 = s["com_x"][idx[0]]
-        ax[1].plot([s["alpha"][i] for i in idx], [s["com_x"][i] - x0 for i in idx], lw=0.8,
-                   label="R=%g q=%g%s" % (R, q, " noise" if kT > 0 else ""))
-    ax[1].set_xlabel("α [deg]")
-    ax[1].set_ylabel("centre-of-mass displacement [h]")
+    # what holds the drop: the walls' hold (units of M g sin α) split at 1 h from the contact line
+    labels = []
+    for j, i in enumerate(held):
+        hold, share = p["hold"][i], p["line_share"][i]
+        ax[1].bar(j, hold * share, color="tab:blue", label="within 1 h of the contact line" if j == 0 else None)
+        ax[1].bar(j, hold * (1 - share), bottom=hold * share, color="tab:gray",
+                  label="under the base's interior" if j == 0 else None)
+        ax[1].plot(j, p["furmidge_local"][i], "r_", ms=14, mew=2,
+                   label="Furmidge k σ w (cos θ_R − cos θ_A), local" if j == 0 else None)
+        tag = "R%g q%g" % (p["R"][i], p["ratio"][i])
+        if p["kT"][i] > 0:
+            tag += " T%g" % p["kT"][i]
+        if p["wall_jitter"][i] > 0:
+            tag += " j%g" % p["wall_jitter"][i]
+        if p["wall_spacing"][i] != 1:
+            tag += " a×%g" % p["wall_spacing"][i]
+        labels.append(tag)
+    ax[1].axhline(1.0, color="k", lw=0.8)
+    ax[1].set_xticks(range(len(labels)))
+    ax[1].set_xticklabels(labels, rotation=60, fontsize=6, ha="right")
+    ax[1].set_ylabel("uphill force / (M g sin α)")
     ax[1].legend(fontsize=6)
-    ax[1].set_title("onset of motion")
+    ax[1].set_title("the walls' hold at the critical state")
 
 
 def backend_agreement(folder, ax):

@@ -157,6 +157,9 @@ struct OnsetPoint {
   double line_share = std::nan(""), line_share_err = 0;  ///< the hold's share within 1 h of the contact line
   /// Furmidge's k sigma w (cos theta_R - cos theta_A) / (M g sin alpha), local and half-dome angles; w (h)
   double furmidge_local = std::nan(""), furmidge_dome = std::nan(""), width = std::nan("");
+  /// the wall (issue 17 item 3): its sites' jitter (fraction of the nearest-neighbour distance) and its lattice
+  /// constant in units of the fluid's
+  double wall_jitter = 0.0, wall_spacing = 1.0;
 };
 /// `scatter`: the tolerance on theta_R/theta_A about the fit (the experiments' scatter, stated);
 /// `compare_fit`: gate the fit with the local angles (full mode) or only the mechanism (onset, theta_R <=

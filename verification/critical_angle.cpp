@@ -36,6 +36,20 @@ namespace {
 constexpr double kSff = model::ModelParams{}.s_ff;  // the model's default (model::PairParams, model/pair.hpp)
 constexpr std::uint64_t kPerDegree = 500, kEvery = 50;
 
+/// The wall under the drop (issue 17 item 3): the fcc plate at the fluid's spacing (the default), a plate
+/// whose sites are jittered (particles.plate.jitter), or a coarser lattice (spacing = factor x the fluid's).
+/// Variants other than the default run with the backstop (wall_repulsion = plane): a rough or coarse wall
+/// opens gaps between its sites that the pair terms alone do not close; the coarse wall has the mirrored
+/// wall pressure (see scene()).
+struct Wall {
+  double jitter = 0.0, spacing = 1.0;
+  bool plain() const { return jitter == 0.0 && spacing == 1.0; }
+  std::string label() const {
+    if (plain()) return "";
+    return jitter > 0.0 ? ", wall jittered by " + fmt(jitter) + " d" : ", wall spacing " + fmt(spacing) + " a";
+  }
+};
+
 struct Protocol {
   std::vector<double> radii, ratios, noise_radii;
   double noise_ratio, kT, alpha_max;
@@ -45,6 +59,9 @@ struct Protocol {
   /// steadily (docs/reports/prewetted-drops.md), with the backstop that noisy drops on plates need there
   std::vector<double> liquid_radii = {}, liquid_ratios = {};
   double liquid_kT = 1e-3;
+  /// the walls of issue 17 item 3, at R = wall_radius, s_sf/s_ff = wall_ratio, T* = 0
+  std::vector<Wall> walls = {};
+  double wall_radius = 3.0, wall_ratio = 0.5;
 };
 
 Protocol protocol(bool quick) {
@@ -54,14 +71,23 @@ Protocol protocol(bool quick) {
   // g = 8e-4 (4.9x): Bo' up to 1.4-4.3 at 45 degrees over R = 2-3.5 h, the fit's range, at a cost
   // this machine allows (the paper's radii up to 5.85 h would be ~10x the particles).
   if (quick) return {{3.0}, {0.5}, {}, 0.5, 3e-6, 45.0, 2500, kCriticalAngleGravity};
-  return {{2.0, 2.5, 3.0, 3.5}, {0.5, 0.7}, {2.5}, 0.5, 3e-6, 60.0, 2500, kCriticalAngleGravity, {3.0}, {0.5, 0.7}};
+  Protocol full{{2.0, 2.5, 3.0, 3.5}, {0.5, 0.7}, {2.5}, 0.5, 3e-6, 60.0, 2500, kCriticalAngleGravity};
+  full.liquid_radii = {3.0};
+  full.liquid_ratios = {0.5, 0.7};
+  full.walls = {Wall{0.1, 1.0}, Wall{0.3, 1.0}, Wall{0.0, 1.5}};
+  return full;
 }
 
-std::string scene(double R, double ratio, double kT, const Protocol& p) {
+std::string scene(double R, double ratio, double kT, const Protocol& p, const Wall& wall) {
   const double a = fcc_cell();
-  // plate: R + 2.5 h uphill of the drop centre, 2.5 R + 8 h downhill, R + 3 h to each side
-  const int up = static_cast<int>(std::ceil((R + 2.5) / a)), down = static_cast<int>(std::ceil((2.5 * R + 8.0) / a));
-  const int side = static_cast<int>(std::ceil((R + 3.0) / a));
+  // plate: R + 2.5 h uphill of the drop centre, 2.5 R + 8 h downhill, R + 3 h to each side, in whole cells
+  // of the wall's lattice when it is coarser (the periodic cell must hold whole cells of both lattices)
+  const int unit = wall.spacing == 1.0 ? 1 : 2;  // spacing 1.5 a: 2 wall cells = 3 fluid cells
+  auto cells = [&](double length) {
+    const int n = static_cast<int>(std::ceil(length / a));
+    return unit == 1 ? n : 3 * ((n + 2) / 3);
+  };
+  const int up = cells(R + 2.5), down = cells(2.5 * R + 8.0), side = cells(R + 3.0);
   const double ssf = ratio * kSff;
   const auto ramp_end = static_cast<std::uint64_t>(0.6 * static_cast<double>(p.settle));
   const auto tilt_steps = static_cast<std::uint64_t>(p.alpha_max) * kPerDegree;
@@ -72,17 +98,22 @@ std::string scene(double R, double ratio, double kT, const Protocol& p) {
   s.effects = {"pressure", "viscosity", "cohesion", "adhesion", "gravity"};
   if (kT > 0) s.effects.push_back("noise");
   s.set("s_ff", kSff).set("s_sf", ssf).set("viscosity", 0.1).set("gravity", p.g).set("alpha", 0.0);
-  s.set_string("wall_pressure", kWallPressure);
+  // a coarser wall has fewer sites in each h^3, so a wall pressure summed from its own density would be the EOS's
+  // tension (a wall that pulls the fluid in): it answers with the fluid's own pressure (mirror) instead
+  s.set_string("wall_pressure", wall.spacing == 1.0 ? kWallPressure : "mirror");
   if (kT > 0) s.set("kT", kT);
   // the plates' backstop (docs/paper-departures.md E10) in the liquid: without it noisy drops at T* = 1e-3
   // lost a particle into the plate in all ten runs of the prewetted sweep's first batch
-  if (kT >= p.liquid_kT) s.set_string("wall_repulsion", "plane");
+  if (kT >= p.liquid_kT || !wall.plain()) s.set_string("wall_repulsion", "plane");
   s.settle = p.settle;
   s.damping = 0.002;
   s.steps = tilt_steps;
   s.schedules = ramp("g", 0, ramp_end, 3 * p.g, p.g) + ramp("s_sf", 0, ramp_end, std::min(ssf, 0.35 * kSff), ssf) +
                 stepped("alpha", p.settle, kPerDegree, 0.0, 1.0, 90.0);
-  s.particles = plate(0.0) + drop(Vec3(0.0, 0.0, R + 0.12), R);
+  std::string plate_text = plate(0.0);
+  if (wall.jitter > 0.0) plate_text += "jitter = " + fmt(wall.jitter) + "\n";
+  if (wall.spacing != 1.0) plate_text += "spacing = " + fmt(wall.spacing * a) + "\n";
+  s.particles = plate_text + drop(Vec3(0.0, 0.0, R + 0.12), R);
   return s.str();
 }
 
@@ -137,10 +168,10 @@ void critical_forces(const Step& c, OnsetPoint& o, double M, double g, double si
 }
 
 OnsetPoint run_point(const Context& ctx, double R, double ratio, double kT, double sigma, const Protocol& p,
-                     Table& series) {
-  Run run =
-      start_run(scene(R, ratio, kT, p),
-                "critical-angle R=" + fmt(R) + " s_sf/s_ff=" + fmt(ratio) + (kT > 0 ? " kT=" + fmt(kT) : ""), ctx);
+                     const Wall& wall, Table& series) {
+  Run run = start_run(
+      scene(R, ratio, kT, p, wall),
+      "critical-angle R=" + fmt(R) + " s_sf/s_ff=" + fmt(ratio) + (kT > 0 ? " kT=" + fmt(kT) : "") + wall.label(), ctx);
   Simulation& sim = *run.sim;
   const double threshold = 0.5 * std::cbrt(1.0 / 39.2);
   ContactAngleOptions front, rear;
@@ -149,13 +180,15 @@ OnsetPoint run_point(const Context& ctx, double R, double ratio, double kT, doub
   LocalAngleOptions local;  // core/contact_line.hpp's defaults; the plate's surface at z = 0, downhill +x
   local.h = sim.config().params.h;
   local.kernel = sim.config().params.kernel_constant;
-  local.band_shift = 0.0;  // the main band only: the frames' scatter is the uncertainty used here
-  WallForceOptions wall;   // core/wall_force.hpp's defaults: the contact-line part within 1 h of the line
-  wall.mass = run.mass();
+  local.band_shift = 0.0;     // the main band only: the frames' scatter is the uncertainty used here
+  WallForceOptions wall_opt;  // core/wall_force.hpp's defaults: the contact-line part within 1 h of the line
+  wall_opt.mass = run.mass();
   OnsetPoint o;
   o.radius = R;
   o.ratio = ratio;
   o.kT = kT;
+  o.wall_jitter = wall.jitter;
+  o.wall_spacing = wall.spacing;
   o.alpha = std::nan("");
   const std::size_t nfluid = sim.particles().count(Kind::fluid);
   const double Req = equivalent_radius(nfluid, run.mass(), 39.2);
@@ -181,10 +214,10 @@ OnsetPoint run_point(const Context& ctx, double R, double ratio, double kT, doub
     } catch (const std::invalid_argument&) {  // NaN: a frame the local measure cannot read (counted below)
     }
     const WallForce wf =
-        wall_force_on_drop(sim.particles(), sim.forces().a_wall, sim.body_force(), sim.config().box, wall);
+        wall_force_on_drop(sim.particles(), sim.forces().a_wall, sim.body_force(), sim.config().box, wall_opt);
     const double vx = mean_downhill_velocity(sim.particles());
-    series.add({R, ratio, kT, sim.time(), sim.alpha_deg(), ob.com[0], ob.front, f.theta_fit, b.theta_fit, la, lr,
-                -wf.total.downhill, -wf.contact_line.downhill, wf.width});
+    series.add({R, ratio, kT, wall.jitter, wall.spacing, sim.time(), sim.alpha_deg(), ob.com[0], ob.front, f.theta_fit,
+                b.theta_fit, la, lr, -wf.total.downhill, -wf.contact_line.downhill, wf.width});
     if (k % kPerDegree == 0) {
       if (k > 0) {  // the inclination that just ended
         cur.dx = ob.com[0] - x_start;
@@ -220,9 +253,15 @@ OnsetPoint run_point(const Context& ctx, double R, double ratio, double kT, doub
     cur.width.push_back(wf.width);
   }
   ctx.say("  critical angle R = " + fmt(R) + ", s_sf/s_ff = " + fmt(ratio) + (kT > 0 ? ", T* = " + fmt(kT) : "") +
-          ": onset after alpha = " + fmt(o.alpha) + " deg, theta_A = " + fmt(o.theta_a) +
+          wall.label() + ": onset after alpha = " + fmt(o.alpha) + " deg, theta_A = " + fmt(o.theta_a) +
           ", theta_R = " + fmt(o.theta_r) + ", Bo' = " + fmt(o.bo_prime));
   return o;
+}
+
+/// " at R = .., s_sf/s_ff = ..[, T* = ..][, wall ..]": the state a check or report belongs to
+std::string state_of(const OnsetPoint& o) {
+  return " at R = " + fmt(o.radius) + ", s_sf/s_ff = " + fmt(o.ratio) + (o.kT > 0 ? ", T* = " + fmt(o.kT) : "") +
+         Wall{o.wall_jitter, o.wall_spacing}.label();
 }
 
 }  // namespace
@@ -232,8 +271,7 @@ double elsherbini_jacobi(double b) { return 0.01 * b * b - 0.155 * b + 0.97; }
 std::vector<Check> evaluate_critical_angle(const std::vector<OnsetPoint>& pts, double scatter, bool compare_fit) {
   std::vector<Check> c;
   for (const auto& o : pts) {
-    const std::string at =
-        " at R = " + fmt(o.radius) + ", s_sf/s_ff = " + fmt(o.ratio) + (o.kT > 0 ? ", T* = " + fmt(o.kT) : "");
+    const std::string at = state_of(o);
     c.push_back(make_check("onset found (the critical inclination, deg; NaN: none)" + at, o.alpha, 0.0, 90.0, 90.0,
                            Relation::at_most,
                            "a presence check: the drop must depin before the last inclination of the run"));
@@ -266,15 +304,17 @@ CaseResult run_critical_angle(const Context& ctx) {
   CaseResult r = start_case(ctx, "critical-angle");
   const Protocol p = protocol(ctx.quick);
   const BlockMean sigma = slab_sigma(ctx, kSff);
-  Table series{{"R", "ratio", "kT", "time", "alpha", "com_x", "front", "theta_A", "theta_R", "theta_A_local",
-                "theta_R_local", "hold", "hold_line", "width"},
+  Table series{{"R", "ratio", "kT", "wall_jitter", "wall_spacing", "time", "alpha", "com_x", "front", "theta_A",
+                "theta_R", "theta_A_local", "theta_R_local", "hold", "hold_line", "width"},
                {}};
   std::vector<OnsetPoint> pts;
   for (double q : p.ratios)
-    for (double R : p.radii) pts.push_back(run_point(ctx, R, q, 0.0, sigma.mean, p, series));
-  for (double R : p.noise_radii) pts.push_back(run_point(ctx, R, p.noise_ratio, p.kT, sigma.mean, p, series));
+    for (double R : p.radii) pts.push_back(run_point(ctx, R, q, 0.0, sigma.mean, p, Wall{}, series));
+  for (double R : p.noise_radii) pts.push_back(run_point(ctx, R, p.noise_ratio, p.kT, sigma.mean, p, Wall{}, series));
   for (double q : p.liquid_ratios)
-    for (double R : p.liquid_radii) pts.push_back(run_point(ctx, R, q, p.liquid_kT, sigma.mean, p, series));
+    for (double R : p.liquid_radii) pts.push_back(run_point(ctx, R, q, p.liquid_kT, sigma.mean, p, Wall{}, series));
+  for (const Wall& w : p.walls)
+    pts.push_back(run_point(ctx, p.wall_radius, p.wall_ratio, 0.0, sigma.mean, p, w, series));
   series.write(ctx, r, "critical-angle-series.csv", "after settling, every 50 steps");
   Table tab{
       {"R",        "ratio",     "kT",         "alpha",         "bo_prime",       "theta_A",        "theta_R",
@@ -312,8 +352,7 @@ CaseResult run_critical_angle(const Context& ctx) {
   r.reports.push_back({"σ used in Bo' (slab, s_ff = " + fmt(kSff) + ") [m/t^2]", sigma.mean, sigma.error, ""});
   for (const auto& o : pts)
     if (!std::isnan(o.alpha)) {
-      const std::string at =
-          " at R = " + fmt(o.radius) + ", s_sf/s_ff = " + fmt(o.ratio) + (o.kT > 0 ? ", T* = " + fmt(o.kT) : "");
+      const std::string at = state_of(o);
       r.reports.push_back({"residual θ_R/θ_A (half-dome fits) - fit" + at,
                            o.theta_r / o.theta_a - elsherbini_jacobi(o.bo_prime), o.ratio_err,
                            "onset after α = " + fmt(o.alpha) + "°"});
