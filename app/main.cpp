@@ -19,6 +19,7 @@
 #include "core/contact_line.hpp"
 #include "core/drop_shape.hpp"
 #include "core/simulation.hpp"
+#include "core/wall_force.hpp"
 #include "hardcases/suite.hpp"
 #include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
@@ -26,6 +27,7 @@
 #include "io/scene.hpp"
 #include "io/scene_diff.hpp"
 #include "manufactured/suite.hpp"
+#include "runs/backend_factory.hpp"
 #include "runs/run.hpp"
 #include "sliding/sweep.hpp"
 #include "studies/suite.hpp"
@@ -325,6 +327,34 @@ int run_contact_angles(const AnglesCommand& a) {
     << " deg\n"
     << "whole drop (core/drop_shape.hpp): sphere fit " << whole.theta_fit << " deg, cap of height and volume "
     << whole.theta_cap << " deg\n";
+  // the walls' force on the drop (core/wall_force.hpp), from a force pass of the checkpoint's state
+  try {
+    pfsph::Simulation sim(scene.run, p, pfsph::make_backend(pfsph::BackendKind::optimized, 1));
+    sim.restore(c.state);
+    pfsph::WallForceOptions wo;
+    wo.wall_surface = lo.wall_surface;
+    wo.downhill = lo.downhill;
+    wo.mass = mp.mass;
+    const pfsph::WallForce w =
+        pfsph::wall_force_on_drop(sim.particles(), sim.forces().a_wall, sim.body_force(), box, wo);
+    const double weight = mp.mass * static_cast<double>(nfluid) * sim.gravity().dot(lo.downhill);
+    auto part = [&](const char* name, const pfsph::WallForcePart& f) {
+      o << "  " << std::left << std::setw(26) << name << std::right << " downhill " << std::setw(10) << f.downhill
+        << "  across " << std::setw(10) << f.across << "  normal " << std::setw(10) << f.normal << "  (" << f.particles
+        << " particles)\n";
+    };
+    o << std::setprecision(5) << "\nthe walls' force on the drop (core/wall_force.hpp; m h/t^2; the viscous and noise "
+      << "parts from the checkpoint's velocities):\n";
+    part("total", w.total);
+    part("within 1 h of the line", w.contact_line);
+    part("interior of the base", w.interior);
+    o << "  footprint " << w.footprint << " particles, width " << w.width << " h across the slope, length " << w.length
+      << " h; weight's downhill component M g . downhill = " << weight;
+    if (weight != 0.0) o << "; hold -F . downhill / that = " << -w.total.downhill / weight;
+    o << "\n" << std::setprecision(2);
+  } catch (const std::invalid_argument& e) {
+    o << "\nthe walls' force on the drop (core/wall_force.hpp): not measured: " << e.what() << "\n";
+  }
   if (!local_failed.empty()) {
     std::cout << o.str();
     std::cerr << "error: local contact angles not measured: " << local_failed << "\n";
@@ -460,8 +490,8 @@ int main(int argc, char** argv) {
   auto* angles = app.add_subcommand(
       "contact-angles",
       "Measure the drop in a checkpoint: local contact angles around the contact line (theta per sector, max, min, "
-      "front, rear, band spread), the half-dome sphere fits' front and rear, and the whole drop's sphere-fit and cap "
-      "angles");
+      "front, rear, band spread), the half-dome sphere fits' front and rear, the whole drop's sphere-fit and cap "
+      "angles, and the walls' force on the drop (total, within 1 h of the contact line, under the base's interior)");
   angles->add_option("checkpoint", angles_o.file, "Checkpoint written by pfsph run (checkpoint.pfc)")->required();
   angles->add_option("--wall-surface", angles_o.wall_surface,
                      "Height of the wall surface, fluid above it (default: the scene's plate, if it has exactly one "

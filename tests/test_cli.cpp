@@ -310,6 +310,18 @@ BOOST_AUTO_TEST_CASE(contact_angles_measures_the_drop_of_a_checkpoint) {
     BOOST_TEST(std::isfinite(value_after(out, label)), label);
   BOOST_TEST(out.find("accuracy on lattice caps") != std::string::npos);
   BOOST_TEST(out.find("wall surface z = 0.00 (plate particles.0)") != std::string::npos);
+  // the walls' force (core/wall_force.hpp): its two parts add up to the total (5 decimals printed), the footprint
+  // is the cap's base of radius 3 h, and without gravity there is no weight to hold
+  const std::string forces = out.substr(out.find("the walls' force on the drop"));
+  for (const char* component : {" downhill", "  across", "  normal"}) {
+    auto at = [&](const std::string& row) { return value_after(forces.substr(forces.find(row)), component); };
+    const double total = at("total"), line = at("within 1 h of the line"), interior = at("interior of the base");
+    BOOST_TEST(std::isfinite(total), component);
+    BOOST_TEST(std::abs(total - line - interior) <= 2e-5,
+               component << ": " << total << " vs " << line << " + " << interior);
+  }
+  BOOST_TEST(std::abs(value_after(forces, "width") - 6.0) < 0.5, forces);
+  BOOST_TEST(forces.find("hold") == std::string::npos, forces);
   // refused input: exit 2 and one line naming the problem
   BOOST_TEST(run("contact-angles " + (d / "none.pfc").string(), &out) == 2);
   BOOST_TEST(out.find("error: ") == 0u, out);
