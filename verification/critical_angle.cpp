@@ -59,6 +59,8 @@ struct Protocol {
   /// steadily (docs/reports/prewetted-drops.md), with the backstop that noisy drops on plates need there
   std::vector<double> liquid_radii = {}, liquid_ratios = {};
   double liquid_kT = 1e-3;
+  /// weakly wetting drops (issue 17 item 4: static angles up to 110 degrees), T* = 0: (R, s_sf/s_ff)
+  std::vector<std::pair<double, double>> weak = {};
   /// the walls of issue 17 item 3, at R = wall_radius, s_sf/s_ff = wall_ratio, T* = 0
   std::vector<Wall> walls = {};
   double wall_radius = 3.0, wall_ratio = 0.5;
@@ -72,6 +74,7 @@ Protocol protocol(bool quick) {
   // this machine allows (the paper's radii up to 5.85 h would be ~10x the particles).
   if (quick) return {{3.0}, {0.5}, {}, 0.5, 3e-6, 45.0, 2500, kCriticalAngleGravity};
   Protocol full{{2.0, 2.5, 3.0, 3.5}, {0.5, 0.7}, {2.5}, 0.5, 3e-6, 60.0, 2500, kCriticalAngleGravity};
+  full.weak = {{2.5, 0.25}, {3.5, 0.25}};  // about 105 degrees (data/contact-angle-calibration.csv)
   full.liquid_radii = {3.0};
   full.liquid_ratios = {0.5, 0.7};
   full.walls = {Wall{0.1, 1.0}, Wall{0.3, 1.0}, Wall{0.0, 1.5}};
