@@ -327,9 +327,12 @@ int run_contact_angles(const AnglesCommand& a) {
     << " deg\n"
     << "whole drop (core/drop_shape.hpp): sphere fit " << whole.theta_fit << " deg, cap of height and volume "
     << whole.theta_cap << " deg\n";
-  // the walls' force on the drop (core/wall_force.hpp), from a force pass of the checkpoint's state
+  // the walls' force on the drop (core/wall_force.hpp), from a force pass of the checkpoint's state; the plates'
+  // regions (the backstop, Morris's depths) come from building the recorded scene's particles once more
   try {
-    pfsph::Simulation sim(scene.run, p, pfsph::make_backend(pfsph::BackendKind::optimized, 1));
+    pfsph::io::Scene walls = scene;
+    (void)pfsph::io::build_particles(walls);
+    pfsph::Simulation sim(walls.run, p, pfsph::make_backend(pfsph::BackendKind::optimized, 1));
     sim.restore(c.state);
     pfsph::WallForceOptions wo;
     wo.wall_surface = lo.wall_surface;
@@ -352,7 +355,7 @@ int run_contact_angles(const AnglesCommand& a) {
       << " h; weight's downhill component M g . downhill = " << weight;
     if (weight != 0.0) o << "; hold -F . downhill / that = " << -w.total.downhill / weight;
     o << "\n" << std::setprecision(2);
-  } catch (const std::invalid_argument& e) {
+  } catch (const std::exception& e) {  // a scene whose particles cannot be rebuilt (a CSV gone), a bad state
     o << "\nthe walls' force on the drop (core/wall_force.hpp): not measured: " << e.what() << "\n";
   }
   if (!local_failed.empty()) {

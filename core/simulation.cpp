@@ -249,6 +249,7 @@ void Simulation::restore(RunState s, std::vector<Vec3> list_anchor) {
   forces_.a = state_.particles.a;
   force_step_ = state_.step;
   force_dt_ = state_.dt;
+  v_pred_.clear();  // another state's predicted velocities: the restored velocities stand in (ensure_diagnostics)
   if (!list_anchor.empty()) backend_->set_list_anchor(std::move(list_anchor));
   initialized_ = true;
 }
@@ -408,6 +409,7 @@ Simulation::Outcome Simulation::run(const std::vector<Observer*>& observers, con
       forces_.P = state_.particles.P;
       forces_.a = state_.particles.a;
       forces_.has_diagnostics = false;  // recomputed for the restored state if it is observed
+      v_pred_.clear();                  // the failed step's: the restored velocities stand in (ensure_diagnostics)
       force_step_ = state_.step;
       force_dt_ = state_.dt;
       for (auto* o : observers) o->on_abort(*this, e.what());

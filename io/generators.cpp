@@ -351,6 +351,11 @@ ParticleSet build_particles(Scene& s) {
       const Slab b = slab(g);
       check_commensurate(s, g, b.lo, b.hi, gi);
     }
+    if (g.type == "plate" && g.jitter > 0.0 && s.run.params.wall_velocity == model::WallVelocity::morris)
+      throw SceneError(s.file.string() + ": particles." + std::to_string(gi) +
+                       " (plate): jitter > 0 with physics.wall_velocity = \"morris\": Morris's wall velocity needs "
+                       "each solid's depth behind the surface from its lattice layer (core/simulation.hpp "
+                       "wall_depths), and a jittered site is off its layer");
     generate(s, gi, room, [&](Kind k, const Vec3& x, const Vec3& v) { p.add(k, x, v); });
     if (g.type == "plate") {
       const Slab b = slab(g);

@@ -863,8 +863,9 @@ const std::vector<KeyRow>& key_rows() {
            "Each solid site displaced by a uniform random vector in [-j d, j d]^3, d the lattice's nearest-neighbour "
            "distance (fcc: spacing / sqrt 2), from the counter-based generator keyed by the scene seed, the "
            "generator and the site (the same wall for every thread count and run): a rough wall without the "
-           "lattice's commensurability with the fluid. 0 <= j <= 0.3, so that two sites stay at least 0.4 d apart "
-           "along their bond; the surface height is unchanged."},
+           "lattice's commensurability with the fluid. 0 <= j <= 0.3: two neighbours stay at least "
+           "0.15 d apart (the worst case, across an fcc face diagonal at j = 0.3). The surface height is unchanged; "
+           "not with wall_velocity = morris (its depths need sites on their layers)."},
           6, {GeneratorSpec{}.jitter}, PFSPH_AT(jitter),
           [](const double& j, const GeneratorSpec&) { return j >= 0.0 && j <= 0.3 ? "" : "must lie in [0, 0.3]"; }),
       entry<GeneratorSpec, double>(

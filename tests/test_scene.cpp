@@ -831,4 +831,19 @@ BOOST_AUTO_TEST_CASE(a_jittered_plate_moves_each_site_by_at_most_its_share_the_s
   } catch (const SceneError& e) {
     BOOST_TEST(std::string(e.what()).find("jitter") != std::string::npos, e.what());
   }
+  // Morris's wall velocity reads each solid's depth from its layer: a jittered plate is refused by name
+  std::ostringstream morris;
+  morris << std::setprecision(17) << "[domain]\nlo = [0, 0, -1.5]\nhi = [" << L << ", " << L
+         << ", 4]\nperiodic = [true, true, false]\n[physics]\neffects = [\"pressure\", \"viscosity\"]\n"
+         << "wall_velocity = \"morris\"\n[run]\nsteps = 1\n[[particles]]\ntype = \"plate\"\nsurface = 0.0\n"
+         << "jitter = 0.1\n";
+  try {
+    Scene sc = parse_scene(morris.str(), "morris.toml");
+    (void)build_particles(sc);
+    BOOST_ERROR("a jittered plate with wall_velocity = morris accepted");
+  } catch (const SceneError& e) {
+    BOOST_TEST(
+        std::string(e.what()).find("particles.0 (plate): jitter > 0 with physics.wall_velocity") != std::string::npos,
+        e.what());
+  }
 }

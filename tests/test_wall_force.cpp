@@ -83,13 +83,13 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(the_drops_total_force_is_the_walls_plus_gravity, B
   }
 }
 
-BOOST_AUTO_TEST_CASE(a_wall_leaves_out_the_fluid_pairs_and_the_body_forces) {
+BOOST_AUTO_TEST_CASE_TEMPLATE(a_wall_leaves_out_the_fluid_pairs_and_the_body_forces, B, test::Backends) {
   // a drop far above the plate (no fluid within h of a solid): every a_wall is zero though a is not
   io::Scene s = io::load_scene(test::source_path("tests/data/wall-energy.toml"),
                                {R"(physics.effects=["pressure","cohesion","adhesion","gravity"])",
                                 "physics.gravity=0.01", "particles.1.centre=[1.87, 1.87, 2.6]"});
   ParticleSet p = io::build_particles(s);
-  Simulation sim(s.run, p, test::OnReference::make());
+  Simulation sim(s.run, p, B::make());
   sim.initialize();
   double a = 0.0, w = 0.0;
   for (std::size_t i = 0; i < sim.particles().size(); ++i) {

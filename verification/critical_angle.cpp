@@ -146,14 +146,19 @@ BlockMean finite_mean(const std::vector<double>& x, std::size_t blocks) {
 }
 
 /// The force balance and the local angles of the critical inclination `c` (issue 17 item 2), into `o`:
-/// the walls' hold -F . e_downhill in units of M g sin(alpha) (5 blocks of 2 frames, 100 steps each), the
-/// drift allowance |dV/dt| / (g sin alpha) from the fluid's mean velocity at the inclination's ends, the
-/// share held within 1 h of the contact line, and Furmidge's k sigma w (cos theta_R - cos theta_A) for the
-/// local and the half-dome angles, in the same units.
+/// the walls' hold -F . e_downhill in units of M g sin(alpha), the drift allowance |dV/dt| / (g sin alpha)
+/// from the fluid's mean velocity at the inclination's ends, the share held within 1 h of the contact line,
+/// and Furmidge's k sigma w (cos theta_R - cos theta_A) for the local and the half-dome angles, in the same
+/// units. The hold leaves out the inclination's first frame: it is taken one step after alpha rose, while
+/// the drop still has the shape that balanced alpha - 1 degree (a bias of about cot(alpha) pi/180 / 10 on
+/// the mean of 10 frames, 0.01 at 10 degrees); the other 9 frames make 3 blocks of 150 steps (6 t, about
+/// the time sound crosses the drop twice).
 void critical_forces(const Step& c, OnsetPoint& o, double M, double g, double sigma, double dt) {
   const double weight = M * g * std::sin(c.alpha * std::numbers::pi / 180.0);
   if (!(weight > 0.0)) return;  // alpha = 0: nothing to hold
-  const BlockMean hold = finite_mean(c.hold, 5), line = finite_mean(c.line, 5), width = finite_mean(c.width, 2);
+  const std::vector<double> held(c.hold.begin() + (c.hold.empty() ? 0 : 1), c.hold.end());
+  const std::vector<double> at_line(c.line.begin() + (c.line.empty() ? 0 : 1), c.line.end());
+  const BlockMean hold = finite_mean(held, 3), line = finite_mean(at_line, 3), width = finite_mean(c.width, 2);
   o.hold = hold.mean / weight;
   o.hold_err = hold.error / weight;
   const double T = static_cast<double>(kPerDegree) * dt;  // v_start at its first step, v_end at the next one's
@@ -216,8 +221,12 @@ OnsetPoint run_point(const Context& ctx, double R, double ratio, double kT, doub
       lr = l.theta_rear;
     } catch (const std::invalid_argument&) {  // NaN: a frame the local measure cannot read (counted below)
     }
-    const WallForce wf =
-        wall_force_on_drop(sim.particles(), sim.forces().a_wall, sim.body_force(), sim.config().box, wall_opt);
+    WallForce wf;  // NaN parts: a frame without a base (fewer than 4 fluid particles at the wall)
+    wf.total.downhill = wf.contact_line.downhill = wf.width = std::nan("");
+    try {
+      wf = wall_force_on_drop(sim.particles(), sim.forces().a_wall, sim.body_force(), sim.config().box, wall_opt);
+    } catch (const std::invalid_argument&) {
+    }
     const double vx = mean_downhill_velocity(sim.particles());
     series.add({R, ratio, kT, wall.jitter, wall.spacing, sim.time(), sim.alpha_deg(), ob.com[0], ob.front, f.theta_fit,
                 b.theta_fit, la, lr, -wf.total.downhill, -wf.contact_line.downhill, wf.width});
@@ -319,16 +328,37 @@ CaseResult run_critical_angle(const Context& ctx) {
   for (const Wall& w : p.walls)
     pts.push_back(run_point(ctx, p.wall_radius, p.wall_ratio, 0.0, sigma.mean, p, w, series));
   series.write(ctx, r, "critical-angle-series.csv", "after settling, every 50 steps");
-  Table tab{
-      {"R",        "ratio",     "kT",         "alpha",         "bo_prime",       "theta_A",        "theta_R",
-       "ratio_RA", "ratio_err", "fit",        "theta_A_local", "theta_R_local",  "ratio_RA_local", "ratio_local_err",
-       "hold",     "hold_err",  "hold_drift", "line_share",    "line_share_err", "furmidge_local", "furmidge_dome",
-       "width"},
-      {}};
+  Table tab{{"R",
+             "ratio",
+             "kT",
+             "wall_jitter",
+             "wall_spacing",
+             "alpha",
+             "bo_prime",
+             "theta_A",
+             "theta_R",
+             "ratio_RA",
+             "ratio_err",
+             "fit",
+             "theta_A_local",
+             "theta_R_local",
+             "ratio_RA_local",
+             "ratio_local_err",
+             "hold",
+             "hold_err",
+             "hold_drift",
+             "line_share",
+             "line_share_err",
+             "furmidge_local",
+             "furmidge_dome",
+             "width"},
+            {}};
   for (const auto& o : pts)
     tab.add({o.radius,
              o.ratio,
              o.kT,
+             o.wall_jitter,
+             o.wall_spacing,
              o.alpha,
              o.bo_prime,
              o.theta_a,
