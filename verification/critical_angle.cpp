@@ -74,7 +74,8 @@ Protocol protocol(bool quick) {
   // this machine allows (the paper's radii up to 5.85 h would be ~10x the particles).
   if (quick) return {{3.0}, {0.5}, {}, 0.5, 3e-6, 45.0, 2500, kCriticalAngleGravity};
   Protocol full{{2.0, 2.5, 3.0, 3.5}, {0.5, 0.7}, {2.5}, 0.5, 3e-6, 60.0, 2500, kCriticalAngleGravity};
-  full.weak = {{2.5, 0.25}, {3.5, 0.25}};  // about 105 degrees (data/contact-angle-calibration.csv)
+  full.weak = {{2.5, 0.25},
+               {3.5, 0.25}};  // about 109 degrees (between 0.2 and 0.35 in data/contact-angle-calibration.csv)
   full.liquid_radii = {3.0};
   full.liquid_ratios = {0.5, 0.7};
   full.walls = {Wall{0.1, 1.0}, Wall{0.3, 1.0}, Wall{0.0, 1.5}};
@@ -322,6 +323,7 @@ CaseResult run_critical_angle(const Context& ctx) {
   std::vector<OnsetPoint> pts;
   for (double q : p.ratios)
     for (double R : p.radii) pts.push_back(run_point(ctx, R, q, 0.0, sigma.mean, p, Wall{}, series));
+  for (const auto& [R, q] : p.weak) pts.push_back(run_point(ctx, R, q, 0.0, sigma.mean, p, Wall{}, series));
   for (double R : p.noise_radii) pts.push_back(run_point(ctx, R, p.noise_ratio, p.kT, sigma.mean, p, Wall{}, series));
   for (double q : p.liquid_ratios)
     for (double R : p.liquid_radii) pts.push_back(run_point(ctx, R, q, p.liquid_kT, sigma.mean, p, Wall{}, series));
