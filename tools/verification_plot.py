@@ -131,13 +131,15 @@ def critical_angle(folder, ax):
     held = [i for i in range(n) if not math.isnan(p["alpha"][i])]
 
     def kind(i):
+        if "g" in p and p["g"][i] != 8e-4:
+            return "paper g = 1.64e-4"
         if p["wall_jitter"][i] > 0 or p["wall_spacing"][i] != 1:
             return "other walls"
         if p["kT"][i] >= 1e-4:
             return "liquid T* = 1e-3"
         return "noise T* = 3e-6" if p["kT"][i] > 0 else "T* = 0"
     colours = {"T* = 0": "tab:blue", "noise T* = 3e-6": "tab:orange", "liquid T* = 1e-3": "tab:red",
-               "other walls": "tab:green"}
+               "other walls": "tab:green", "paper g = 1.64e-4": "tab:purple"}
     for k, c in colours.items():
         idx = [i for i in held if kind(i) == k]
         if not idx:
@@ -166,6 +168,8 @@ def critical_angle(folder, ax):
             tag += " j%g" % p["wall_jitter"][i]
         if p["wall_spacing"][i] != 1:
             tag += " a×%g" % p["wall_spacing"][i]
+        if "g" in p and p["g"][i] != 8e-4:
+            tag += " g%g" % p["g"][i]
         labels.append(tag)
     ax[1].axhline(1.0, color="k", lw=0.8)
     ax[1].set_xticks(range(len(labels)))

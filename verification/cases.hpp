@@ -160,6 +160,8 @@ struct OnsetPoint {
   /// the wall (issue 17 item 3): its sites' jitter (fraction of the nearest-neighbour distance) and its lattice
   /// constant in units of the fluid's
   double wall_jitter = 0.0, wall_spacing = 1.0;
+  /// |g| of the state's run: the case's kCriticalAngleGravity, or the paper's 1.64e-4 (issue 17 item 3)
+  double gravity = kCriticalAngleGravity;
 };
 /// `scatter`: the tolerance on theta_R/theta_A about the fit (the experiments' scatter, stated);
 /// `compare_fit`: gate the fit with the local angles (full mode) or only the mechanism (onset, theta_R <=

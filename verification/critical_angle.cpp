@@ -64,6 +64,10 @@ struct Protocol {
   /// the walls of issue 17 item 3, at R = wall_radius, s_sf/s_ff = wall_ratio, T* = 0
   std::vector<Wall> walls = {};
   double wall_radius = 3.0, wall_ratio = 0.5;
+  /// issue 17 item 3: the paper's g = 1.64e-4 (section IV) on its largest drop, T* = 0: (R, s_sf/s_ff), run up to
+  /// paper_alpha_max degrees
+  std::vector<std::pair<double, double>> paper = {};
+  double paper_g = 1.64e-4, paper_alpha_max = 75.0;
 };
 
 Protocol protocol(bool quick) {
@@ -79,6 +83,10 @@ Protocol protocol(bool quick) {
   full.liquid_radii = {3.0};
   full.liquid_ratios = {0.5, 0.7};
   full.walls = {Wall{0.1, 1.0}, Wall{0.3, 1.0}, Wall{0.0, 1.5}};
+  // R = 5.85 h at g = 1.64e-4: about 33,000 fluid and 25,000 wall particles. If a yield stress holds the
+  // base (docs/paper-departures.md E6), g R sin(alpha) at the onset is about that of the g = 8e-4 drops
+  // (5.7-7.3e-4), so it depins near 50 degrees: about 28,000 steps
+  full.paper = {{5.85, 0.5}};
   return full;
 }
 
@@ -178,9 +186,10 @@ void critical_forces(const Step& c, OnsetPoint& o, double M, double g, double si
 
 OnsetPoint run_point(const Context& ctx, double R, double ratio, double kT, double sigma, const Protocol& p,
                      const Wall& wall, Table& series) {
-  Run run = start_run(
-      scene(R, ratio, kT, p, wall),
-      "critical-angle R=" + fmt(R) + " s_sf/s_ff=" + fmt(ratio) + (kT > 0 ? " kT=" + fmt(kT) : "") + wall.label(), ctx);
+  Run run = start_run(scene(R, ratio, kT, p, wall),
+                      "critical-angle R=" + fmt(R) + " s_sf/s_ff=" + fmt(ratio) + (kT > 0 ? " kT=" + fmt(kT) : "") +
+                          wall.label() + (p.g != kCriticalAngleGravity ? " g=" + fmt(p.g) : ""),
+                      ctx);
   Simulation& sim = *run.sim;
   const double threshold = 0.5 * std::cbrt(1.0 / 39.2);
   ContactAngleOptions front, rear;
@@ -198,6 +207,7 @@ OnsetPoint run_point(const Context& ctx, double R, double ratio, double kT, doub
   o.kT = kT;
   o.wall_jitter = wall.jitter;
   o.wall_spacing = wall.spacing;
+  o.gravity = p.g;
   o.alpha = std::nan("");
   const std::size_t nfluid = sim.particles().count(Kind::fluid);
   const double Req = equivalent_radius(nfluid, run.mass(), 39.2);
@@ -229,8 +239,8 @@ OnsetPoint run_point(const Context& ctx, double R, double ratio, double kT, doub
     } catch (const std::invalid_argument&) {
     }
     const double vx = mean_downhill_velocity(sim.particles());
-    series.add({R, ratio, kT, wall.jitter, wall.spacing, sim.time(), sim.alpha_deg(), ob.com[0], ob.front, f.theta_fit,
-                b.theta_fit, la, lr, -wf.total.downhill, -wf.contact_line.downhill, wf.width});
+    series.add({R, ratio, kT, wall.jitter, wall.spacing, p.g, sim.time(), sim.alpha_deg(), ob.com[0], ob.front,
+                f.theta_fit, b.theta_fit, la, lr, -wf.total.downhill, -wf.contact_line.downhill, wf.width});
     if (k % kPerDegree == 0) {
       if (k > 0) {  // the inclination that just ended
         cur.dx = ob.com[0] - x_start;
@@ -266,7 +276,8 @@ OnsetPoint run_point(const Context& ctx, double R, double ratio, double kT, doub
     cur.width.push_back(wf.width);
   }
   ctx.say("  critical angle R = " + fmt(R) + ", s_sf/s_ff = " + fmt(ratio) + (kT > 0 ? ", T* = " + fmt(kT) : "") +
-          wall.label() + ": onset after alpha = " + fmt(o.alpha) + " deg, theta_A = " + fmt(o.theta_a) +
+          wall.label() + (p.g != kCriticalAngleGravity ? ", g = " + fmt(p.g) : "") +
+          ": onset after alpha = " + fmt(o.alpha) + " deg, theta_A = " + fmt(o.theta_a) +
           ", theta_R = " + fmt(o.theta_r) + ", Bo' = " + fmt(o.bo_prime));
   return o;
 }
@@ -274,7 +285,8 @@ OnsetPoint run_point(const Context& ctx, double R, double ratio, double kT, doub
 /// " at R = .., s_sf/s_ff = ..[, T* = ..][, wall ..]": the state a check or report belongs to
 std::string state_of(const OnsetPoint& o) {
   return " at R = " + fmt(o.radius) + ", s_sf/s_ff = " + fmt(o.ratio) + (o.kT > 0 ? ", T* = " + fmt(o.kT) : "") +
-         Wall{o.wall_jitter, o.wall_spacing}.label();
+         Wall{o.wall_jitter, o.wall_spacing}.label() +
+         (o.gravity != kCriticalAngleGravity ? ", g = " + fmt(o.gravity) : "");
 }
 
 }  // namespace
@@ -317,7 +329,7 @@ CaseResult run_critical_angle(const Context& ctx) {
   CaseResult r = start_case(ctx, "critical-angle");
   const Protocol p = protocol(ctx.quick);
   const BlockMean sigma = slab_sigma(ctx, kSff);
-  Table series{{"R", "ratio", "kT", "wall_jitter", "wall_spacing", "time", "alpha", "com_x", "front", "theta_A",
+  Table series{{"R", "ratio", "kT", "wall_jitter", "wall_spacing", "g", "time", "alpha", "com_x", "front", "theta_A",
                 "theta_R", "theta_A_local", "theta_R_local", "hold", "hold_line", "width"},
                {}};
   std::vector<OnsetPoint> pts;
@@ -329,12 +341,17 @@ CaseResult run_critical_angle(const Context& ctx) {
     for (double R : p.liquid_radii) pts.push_back(run_point(ctx, R, q, p.liquid_kT, sigma.mean, p, Wall{}, series));
   for (const Wall& w : p.walls)
     pts.push_back(run_point(ctx, p.wall_radius, p.wall_ratio, 0.0, sigma.mean, p, w, series));
+  Protocol paper = p;
+  paper.g = p.paper_g;
+  paper.alpha_max = p.paper_alpha_max;
+  for (const auto& [R, q] : p.paper) pts.push_back(run_point(ctx, R, q, 0.0, sigma.mean, paper, Wall{}, series));
   series.write(ctx, r, "critical-angle-series.csv", "after settling, every 50 steps");
   Table tab{{"R",
              "ratio",
              "kT",
              "wall_jitter",
              "wall_spacing",
+             "g",
              "alpha",
              "bo_prime",
              "theta_A",
@@ -361,6 +378,7 @@ CaseResult run_critical_angle(const Context& ctx) {
              o.kT,
              o.wall_jitter,
              o.wall_spacing,
+             o.gravity,
              o.alpha,
              o.bo_prime,
              o.theta_a,
@@ -398,7 +416,10 @@ CaseResult run_critical_angle(const Context& ctx) {
     }
   r.notes.push_back(
       "Protocol: placement at alpha = 0 (" + std::to_string(p.settle) +
-      " damped steps, g from 3x down and s_sf up from 0.35 s_ff, as contact-angle), then +1 degree every 500 steps; "
+      " damped steps, g from 3x down and s_sf up from 0.35 s_ff, as contact-angle), then +1 degree every 500 steps; g "
+      "= " +
+      fmt(p.g) + (p.paper.empty() ? "" : " (the paper's " + fmt(p.paper_g) + " for the states that name it)") +
+      "; "
       "theta_A, theta_R from sphere "
       "fits to the front and rear half-domes (split at the middle of the wetted base; a half-dome's sphere "
       "reads about half of the lean at the contact line, so theta_R/theta_A is biased towards 1), "
