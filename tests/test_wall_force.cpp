@@ -49,24 +49,36 @@ Balance balance(const Simulation& sim, double mass) {
 
 BOOST_AUTO_TEST_CASE_TEMPLATE(the_drops_total_force_is_the_walls_plus_gravity, B, test::Backends) {
   // wall-energy.toml's drop on a plate, tilted 30 degrees, with viscosity, noise, and each wall pressure
-  // option; wall-backstop.toml's landing drop for the backstop (it reaches behind the surface).
-  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
-      {"tests/data/wall-energy.toml",
-       {R"(physics.effects=["pressure","viscosity","cohesion","adhesion","gravity","noise"])", "physics.gravity=0.01",
-        "physics.alpha=30", "physics.kT=1e-3", "physics.wall_pressure=\"mirror\""}},
-      {"tests/data/wall-energy.toml",
-       {R"(physics.effects=["pressure","viscosity","cohesion","adhesion","gravity","noise"])", "physics.gravity=0.01",
-        "physics.alpha=30", "physics.kT=1e-3", "physics.wall_pressure=\"summed\""}},
-      {"tests/data/wall-backstop.toml",
-       {R"(physics.effects=["pressure","cohesion","adhesion","gravity"])", "physics.gravity=0.01", "physics.alpha=10"}},
+  // option; wall-backstop.toml's landing drop for the backstop, placed 0.12 h lower so that it reaches behind
+  // the surface within the steps run. The balance is an identity of every step, so a few steps suffice: the
+  // reference backend's O(N^2) passes (a second one for the diagnostics) at -O0 in the coverage build took
+  // over 600 s at 60 steps (about 5 s a step).
+  struct Case {
+    std::string file;
+    std::vector<std::string> sets;
+    int steps;
   };
-  for (const auto& [file, sets] : cases) {
+  const std::vector<Case> cases = {
+      {"tests/data/wall-energy.toml",
+       {R"(physics.effects=["pressure","viscosity","cohesion","adhesion","gravity","noise"])", "physics.gravity=0.01",
+        "physics.alpha=30", "physics.kT=1e-3", "physics.wall_pressure=\"mirror\""},
+       4},
+      {"tests/data/wall-energy.toml",
+       {R"(physics.effects=["pressure","viscosity","cohesion","adhesion","gravity","noise"])", "physics.gravity=0.01",
+        "physics.alpha=30", "physics.kT=1e-3", "physics.wall_pressure=\"summed\""},
+       4},
+      {"tests/data/wall-backstop.toml",
+       {R"(physics.effects=["pressure","cohesion","adhesion","gravity"])", "physics.gravity=0.01", "physics.alpha=10",
+        "particles.1.centre=[1.87, 1.87, 1.2]"},
+       8},
+  };
+  for (const auto& [file, sets, steps] : cases) {
     io::Scene s = io::load_scene(test::source_path(file), sets);
     ParticleSet p = io::build_particles(s);
     Simulation sim(s.run, p, B::make());
     sim.initialize();
     double worst = 0.0, backstop = 0.0, wall = 0.0;
-    for (int k = 0; k < 60; ++k) {
+    for (int k = 0; k < steps; ++k) {
       sim.step();
       const Balance b = balance(sim, s.run.params.mass);
       worst = std::max(worst, b.residual.cwiseAbs().maxCoeff() / b.scale);
