@@ -83,9 +83,8 @@ Protocol protocol(bool quick) {
   full.liquid_radii = {3.0};
   full.liquid_ratios = {0.5, 0.7};
   full.walls = {Wall{0.1, 1.0}, Wall{0.3, 1.0}, Wall{0.0, 1.5}};
-  // R = 5.85 h at g = 1.64e-4: about 33,000 fluid and 25,000 wall particles. If a yield stress holds the
-  // base (docs/paper-departures.md E6), g R sin(alpha) at the onset is about that of the g = 8e-4 drops
-  // (5.7-7.3e-4), so it depins near 50 degrees: about 28,000 steps
+  // R = 5.85 h at g = 1.64e-4, the paper's largest drop (it depinned after 25 degrees in the full run of
+  // a9398da; paper_alpha_max bounds the run if it does not)
   full.paper = {{5.85, 0.5}};
   return full;
 }
@@ -184,6 +183,13 @@ void critical_forces(const Step& c, OnsetPoint& o, double M, double g, double si
   o.width = width.mean;
 }
 
+/// " at R = .., s_sf/s_ff = ..[, T* = ..][, wall ..][, g = ..]": the state a check or report belongs to
+std::string state_of(const OnsetPoint& o) {
+  return " at R = " + fmt(o.radius) + ", s_sf/s_ff = " + fmt(o.ratio) + (o.kT > 0 ? ", T* = " + fmt(o.kT) : "") +
+         Wall{o.wall_jitter, o.wall_spacing}.label() +
+         (o.gravity != kCriticalAngleGravity ? ", g = " + fmt(o.gravity) : "");
+}
+
 OnsetPoint run_point(const Context& ctx, double R, double ratio, double kT, double sigma, const Protocol& p,
                      const Wall& wall, Table& series) {
   Run run = start_run(scene(R, ratio, kT, p, wall),
@@ -275,18 +281,9 @@ OnsetPoint run_point(const Context& ctx, double R, double ratio, double kT, doub
     cur.line.push_back(-wf.contact_line.downhill);
     cur.width.push_back(wf.width);
   }
-  ctx.say("  critical angle R = " + fmt(R) + ", s_sf/s_ff = " + fmt(ratio) + (kT > 0 ? ", T* = " + fmt(kT) : "") +
-          wall.label() + (p.g != kCriticalAngleGravity ? ", g = " + fmt(p.g) : "") +
-          ": onset after alpha = " + fmt(o.alpha) + " deg, theta_A = " + fmt(o.theta_a) +
-          ", theta_R = " + fmt(o.theta_r) + ", Bo' = " + fmt(o.bo_prime));
+  ctx.say("  critical angle" + state_of(o) + ": onset after alpha = " + fmt(o.alpha) +
+          " deg, theta_A = " + fmt(o.theta_a) + ", theta_R = " + fmt(o.theta_r) + ", Bo' = " + fmt(o.bo_prime));
   return o;
-}
-
-/// " at R = .., s_sf/s_ff = ..[, T* = ..][, wall ..]": the state a check or report belongs to
-std::string state_of(const OnsetPoint& o) {
-  return " at R = " + fmt(o.radius) + ", s_sf/s_ff = " + fmt(o.ratio) + (o.kT > 0 ? ", T* = " + fmt(o.kT) : "") +
-         Wall{o.wall_jitter, o.wall_spacing}.label() +
-         (o.gravity != kCriticalAngleGravity ? ", g = " + fmt(o.gravity) : "");
 }
 
 }  // namespace
