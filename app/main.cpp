@@ -23,6 +23,7 @@
 #include "hardcases/suite.hpp"
 #include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
+#include "io/lammps_export.hpp"
 #include "io/run_output.hpp"
 #include "io/scene.hpp"
 #include "io/scene_diff.hpp"
@@ -412,6 +413,16 @@ int main(int argc, char** argv) {
   check->add_option("scene", scene_file, "Scene file (TOML)")->required();
   check->add_option("--set", sets, "Override a scene key: section.key=value (repeatable)");
 
+  std::string export_dir;
+  auto* exporter = app.add_subcommand(
+      "export-lammps",
+      "Write a scene as a LAMMPS run of the same model for pfsph-lammps: DIR/data.lammps (particles, types, box), "
+      "DIR/in.lammps (input script) and DIR/scene.toml (the resolved scene the pair style reads); schedules, "
+      "settling, an adaptive dt, lambda != 1/2 and wall_velocity = morris are refused by name");
+  exporter->add_option("scene", scene_file, "Scene file (TOML)")->required();
+  exporter->add_option("dir", export_dir, "Folder to write (created)")->required();
+  exporter->add_option("--set", sets, "Override a scene key: section.key=value (repeatable)");
+
   auto* keys = app.add_subcommand("keys", "Print the reference of every scene key (Markdown, docs/scene-keys.md)");
 
   pfsph::bench::Options bo;
@@ -543,6 +554,13 @@ int main(int argc, char** argv) {
     for (SuiteCommand* sc : {&verify_cmd, &manufactured_cmd, &hard_cmd, &study_cmd})
       if (sc->parsed()) return sc->run(argc, argv);
     if (angles->parsed()) return run_contact_angles(angles_o);
+    if (exporter->parsed()) {
+      pfsph::io::Scene scene = pfsph::io::load_scene(scene_file, sets);
+      pfsph::io::export_lammps(scene, export_dir);
+      std::cout << "wrote " << export_dir << "/{in.lammps,data.lammps,scene.toml}: run with pfsph-lammps -in in.lammps "
+                << "in that folder (" << pfsph::io::lammps_run_steps(scene.run) << " steps)" << std::endl;
+      return 0;
+    }
     if (sweep->parsed())
       return run_sweep_command(argc, argv, sweep_file, sweep_run, sweep_out, sweep_threads, sweep_manifest,
                                sweep_collect, sweep_retry, sweep_remeasure);

@@ -1,5 +1,7 @@
 #include "core/simulation.hpp"
 
+#include "core/verlet.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,15 +11,50 @@ namespace pfsph {
 
 namespace {
 
-model::Eos make_eos(const RunConfig& c) {
+bool finite(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+
+}  // namespace
+
+model::Eos run_eos(const RunConfig& c) {
   model::EosParams e = c.params.eos;
   if (!c.params.rho0_explicit) e.rho0 = model::default_rho0(c.params, c.effects);
   return model::Eos(e);
 }
 
-bool finite(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+model::QuinticKernel run_kernel(const RunConfig& c) {
+  return model::QuinticKernel(c.params.kernel_constant, c.params.h);
+}
 
-}  // namespace
+model::PairContext run_pair_context(const RunConfig& c, const model::QuinticKernel& kernel, double s_sf, double kT,
+                                    std::uint64_t step, double dt) {
+  model::PairContext ctx(c.params, kernel);
+  ctx.s_sf = s_sf;
+  ctx.kT = kT;
+  ctx.inv_sqrt_dt = dt > 0.0 ? 1.0 / std::sqrt(dt) : 0.0;
+  ctx.random = model::PairRandom(c.seed, step);
+  return ctx;
+}
+
+model::BodyForce run_body_force(const RunConfig& c, const Vec3& gravity, double time) {
+  const auto& b = c.box;
+  model::BodyForce f(gravity, c.params.kolmogorov_amplitude, b.lo.z(), b.hi.z() - b.lo.z());
+  if (c.params.wall_repulsion == model::WallRepulsion::plane) {
+    f.plate_stiffness = c.params.wall_repulsion_stiffness;
+    f.period_z = b.periodic[2] ? b.hi.z() - b.lo.z() : 0.0;
+    for (const auto& w : c.walls) {
+      model::RepulsivePlate r;
+      const bool floor = w.surface > w.z_hi;  // the fluid lies above
+      const double shift = w.velocity[2] * time;
+      r.surface = w.surface + shift;
+      r.normal = floor ? 1.0 : -1.0;
+      const double half_layer = floor ? w.surface - w.z_hi : w.z_lo - w.surface;
+      r.depth = (w.z_hi - w.z_lo) + 2.0 * half_layer;
+      r.x_lo = w.x_lo, r.x_hi = w.x_hi, r.y_lo = w.y_lo, r.y_hi = w.y_hi;
+      f.plates.push_back(r);
+    }
+  }
+  return f;
+}
 
 std::vector<double> wall_depths(const std::vector<WallRegion>& walls, const ParticleSet& p, const model::Box& box) {
   constexpr double tol = 1e-6;  // h: layer centres as the generator placed them, up to round-off
@@ -54,8 +91,8 @@ Simulation::Simulation(RunConfig cfg, ParticleSet particles, std::unique_ptr<Bac
     : cfg_(std::move(cfg)),
       backend_(std::move(backend)),
       log_(std::move(log)),
-      eos_(make_eos(cfg_)),
-      kernel_(cfg_.params.kernel_constant, cfg_.params.h) {
+      eos_(run_eos(cfg_)),
+      kernel_(run_kernel(cfg_)) {
   cfg_.box.validate(cfg_.params.h);
   if (const auto need = model::effect_needs_problem(cfg_.effects, cfg_.params.mu); !need.why.empty())
     throw std::invalid_argument("effects: " + need.why);
@@ -88,34 +125,10 @@ double Simulation::effective_g() const { return cfg_.effects.gravity() ? g() : 0
 double Simulation::effective_kT() const { return cfg_.effects.noise() ? kT() : 0.0; }
 double Simulation::effective_s_sf() const { return cfg_.effects.adhesion() && has_solid_ ? s_sf() : 0.0; }
 Vec3 Simulation::gravity() const { return model::gravity_vector(g(), alpha_deg()); }
-model::BodyForce Simulation::body_force() const {
-  const auto& b = cfg_.box;
-  model::BodyForce f(gravity(), cfg_.params.kolmogorov_amplitude, b.lo.z(), b.hi.z() - b.lo.z());
-  if (cfg_.params.wall_repulsion == model::WallRepulsion::plane) {
-    f.plate_stiffness = cfg_.params.wall_repulsion_stiffness;
-    f.period_z = b.periodic[2] ? b.hi.z() - b.lo.z() : 0.0;
-    for (const auto& w : cfg_.walls) {
-      model::RepulsivePlate r;
-      const bool floor = w.surface > w.z_hi;  // the fluid lies above
-      const double shift = w.velocity[2] * state_.time;
-      r.surface = w.surface + shift;
-      r.normal = floor ? 1.0 : -1.0;
-      const double half_layer = floor ? w.surface - w.z_hi : w.z_lo - w.surface;
-      r.depth = (w.z_hi - w.z_lo) + 2.0 * half_layer;
-      r.x_lo = w.x_lo, r.x_hi = w.x_hi, r.y_lo = w.y_lo, r.y_hi = w.y_hi;
-      f.plates.push_back(r);
-    }
-  }
-  return f;
-}
+model::BodyForce Simulation::body_force() const { return run_body_force(cfg_, gravity(), state_.time); }
 
 model::PairContext Simulation::pair_context(std::uint64_t step, double dt) const {
-  model::PairContext c(cfg_.params, kernel_);
-  c.s_sf = s_sf();  // the scheduled parameters
-  c.kT = kT();
-  c.inv_sqrt_dt = dt > 0.0 ? 1.0 / std::sqrt(dt) : 0.0;
-  c.random = model::PairRandom(cfg_.seed, step);
-  return c;
+  return run_pair_context(cfg_, kernel_, s_sf(), kT(), step, dt);  // the scheduled parameters
 }
 
 void Simulation::compute_forces(std::uint64_t step, double dt, const std::vector<Vec3>& v) {
@@ -265,13 +278,11 @@ void Simulation::step() {
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t i = 0; i < n; ++i) {
     if (p.is_fluid(i)) {
-      const Vec3 v_half = p.v[i] + 0.5 * dt * p.a[i];
-      v_pred_[i] = p.v[i] + lambda * dt * p.a[i];
-      p.v[i] = v_half;
+      v_pred_[i] = verlet_kick_drift(p.x[i], p.v[i], p.a[i], dt, lambda);
     } else {
       v_pred_[i] = p.v[i];  // walls move rigidly with their prescribed velocity
+      verlet_drift_rigid(p.x[i], p.v[i], dt);
     }
-    p.x[i] += dt * p.v[i];
     cfg_.box.wrap(p.x[i], p.image[i]);
   }
   // The forces belong to the new step: advance the clock first so that scheduled parameters
@@ -285,7 +296,7 @@ void Simulation::step() {
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t i = 0; i < n; ++i) {
     if (!p.is_fluid(i)) continue;
-    p.v[i] += 0.5 * dt * p.a[i];
+    verlet_kick(p.v[i], p.a[i], dt);
     if (damp) p.v[i] *= (1.0 - cfg_.settle.damping);
   }
   if (cfg_.settle.steps > 0 && state_.step == cfg_.settle.steps) {

@@ -43,6 +43,20 @@ struct RunState {
 
 class Simulation;
 
+// The physics set-up of a run, from its configuration alone: what Simulation uses and what another engine
+// driving the same model (the LAMMPS pair style, lammps/) calls, so that both build it once.
+/// The equation of state (eq. 5): the scene's parameters, rho0 from the model's default unless given.
+model::Eos run_eos(const RunConfig& c);
+/// The kernel (eq. 4) with the run's h and normalisation.
+model::QuinticKernel run_kernel(const RunConfig& c);
+/// The pair terms' constants for a force pass at `step` with `dt`, for the given (scheduled) s_sf and kT:
+/// the run's pair parameters, 1/sqrt(dt) and the noise key (seed, step).
+model::PairContext run_pair_context(const RunConfig& c, const model::QuinticKernel& kernel, double s_sf, double kT,
+                                    std::uint64_t step, double dt);
+/// The body forces (model/body_force.hpp) at `time` for the gravity vector `gravity`: gravity, the Kolmogorov
+/// forcing and, with wall_repulsion = plane, each plate's backstop moved with its wall's velocity.
+model::BodyForce run_body_force(const RunConfig& c, const Vec3& gravity, double time);
+
 /// wall_velocity = morris (model/pair.hpp wall_friction): per particle, a solid particle's signed depth
 /// behind the surface (model.md §8) of the plate it belongs to: +d for a plate with the fluid above it,
 /// -d for one with the fluid below it, d > 0 the distance from the surface; 0 for fluid particles. A

@@ -41,6 +41,14 @@ pfsph_test(test_cli LABEL cli SOURCES test_cli.cpp)
 pfsph_test(test_hostile LABEL cli SOURCES test_hostile.cpp)
 pfsph_test(test_walls LABEL physics SOURCES test_walls.cpp)
 
+# pfsph against pfsph-lammps (issue 20): one state, 200 steps on 1 and 2 MPI ranks, noise; Release only
+# (the instrumented stages run the unit, cli and agreement labels; export-lammps is covered by test_cli).
+if(PFSPH_HAVE_LAMMPS AND NOT PFSPH_COVERAGE AND NOT PFSPH_SANITIZE)
+  pfsph_test(test_lammps LABEL lammps SOURCES test_lammps.cpp)
+  target_compile_definitions(test_lammps PRIVATE PFSPH_LAMMPS_BINARY="$<TARGET_FILE:pfsph-lammps>")
+  add_dependencies(test_lammps pfsph-lammps)
+endif()
+
 # Reference against optimised backend, at 1, 2 and 4 threads (the backend's default is OMP_NUM_THREADS).
 # In instrumented builds (coverage, sanitizers: -O0) the tests run a subset of their work
 # (PFSPH_INSTRUMENTED); the Release build runs all of it, at 1, 2 and 4 threads.

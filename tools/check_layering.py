@@ -33,6 +33,7 @@ LAYERS = {
     "hardcases": 50,
     "studies": 60,  # what uses the suites, and the other front ends of the library
     "sliding": 60,
+    "lammps": 60,
     "fuzz": 60,
     "app": 90,  # the program
     "tests": 100,  # the tests may include everything

@@ -1,0 +1,114 @@
+#include "io/lammps_export.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+#include "io/atomic_file.hpp"
+
+namespace pfsph::io {
+
+std::vector<std::string> lammps_export_problems(const RunConfig& run) {
+  std::vector<std::string> why;
+  for (const auto& s : run.schedules)
+    why.push_back(std::string("schedule of ") + to_string(s.param) +
+                  ": pfsph-lammps applies the scene's constant values (a scheduled parameter is not carried over)");
+  if (run.settle.steps > 0)
+    why.push_back("settle.steps = " + std::to_string(run.settle.steps) +
+                  ": the damped settling is not carried over (settle the drop with pfsph and export its checkpoint's "
+                  "state, or set settle.steps = 0)");
+  if (run.integrator.adaptive)
+    why.push_back("integrator.adaptive = true: LAMMPS runs a fixed dt (set integrator.adaptive = false)");
+  if (run.integrator.lambda != 0.5) {
+    std::ostringstream m;
+    m << "integrator.lambda = " << run.integrator.lambda
+      << ": only lambda = 1/2 is carried over, where the predicted velocity v~ equals the half-kick velocity that "
+         "LAMMPS communicates to the ghosts";
+    why.push_back(m.str());
+  }
+  if (run.params.wall_velocity == model::WallVelocity::morris)
+    why.push_back(
+        "physics.wall_velocity = morris: the wall atoms' depths behind their plates are not carried over (use wall or "
+        "mirrored)");
+  return why;
+}
+
+void check_lammps_export(const RunConfig& run, const std::string& what) {
+  const auto why = lammps_export_problems(run);
+  if (why.empty()) return;
+  std::string m = what + ": the scene cannot run on LAMMPS as it runs in pfsph:";
+  for (const auto& w : why) m += "\n  - " + w;
+  throw std::invalid_argument(m);
+}
+
+std::uint64_t lammps_run_steps(const RunConfig& run) {
+  if (!run.end_time) return run.steps;
+  // pfsph stops at the first step with t >= end_time - 1e-12 dt (Simulation::done)
+  return static_cast<std::uint64_t>(std::ceil(*run.end_time / run.integrator.dt - 1e-12));
+}
+
+namespace {
+
+std::string num(double v) {
+  std::ostringstream s;
+  s << std::setprecision(17) << v;
+  return s.str();
+}
+
+}  // namespace
+
+void export_lammps(Scene& scene, const std::filesystem::path& dir) {
+  const RunConfig& run = scene.run;
+  check_lammps_export(run, "export-lammps " + scene.file.string());
+  const ParticleSet p = build_particles(scene);
+  std::filesystem::create_directories(dir);
+  const auto& box = run.box;
+  const double m = run.params.mass;
+  const double h = run.params.h;
+  // Open axes: LAMMPS's box must hold every particle; pfsph's open axes are unbounded, and LAMMPS's
+  // shrink-wrap with a minimum (m) keeps at least pfsph's box and grows with the particles.
+  Vec3 lo = box.lo, hi = box.hi;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (int d = 0; d < 3; ++d)
+      if (!box.periodic[d]) lo[d] = std::min(lo[d], p.x[i][d]), hi[d] = std::max(hi[d], p.x[i][d]);
+  const bool has_solid = p.count(Kind::solid) > 0;
+
+  write_atomically(dir / "scene.toml", [&](std::ostream& o) { o << resolved_toml(scene); });
+  write_atomically(dir / "data.lammps", [&](std::ostream& o) {
+    o << "pfsph scene " << scene.name << " (pfsph export-lammps; tag = pfsph id + 1, type 1 fluid, 2 solid)\n\n";
+    o << p.size() << " atoms\n2 atom types\n\n";
+    const char* ax[3] = {"x", "y", "z"};
+    for (int d = 0; d < 3; ++d) o << num(lo[d]) << ' ' << num(hi[d]) << ' ' << ax[d] << "lo " << ax[d] << "hi\n";
+    o << "\nMasses\n\n1 " << num(m) << "\n2 " << num(m) << "\n\nAtoms # atomic\n\n";
+    for (std::size_t i = 0; i < p.size(); ++i)
+      o << p.id[i] + 1 << ' ' << (p.is_fluid(i) ? 1 : 2) << ' ' << num(p.x[i][0]) << ' ' << num(p.x[i][1]) << ' '
+        << num(p.x[i][2]) << " 0 0 0\n";
+    o << "\nVelocities\n\n";
+    for (std::size_t i = 0; i < p.size(); ++i)
+      o << p.id[i] + 1 << ' ' << num(p.v[i][0]) << ' ' << num(p.v[i][1]) << ' ' << num(p.v[i][2]) << '\n';
+  });
+  write_atomically(dir / "in.lammps", [&](std::ostream& o) {
+    o << "# pfsph export-lammps: scene " << scene.name << " on LAMMPS through pfsph-lammps (docs/cluster.md)\n"
+      << "#   mpirun -np N pfsph-lammps -in in.lammps\n"
+      << "units lj\natom_style atomic\natom_modify map array sort 0 0.0\n"
+      << "boundary " << (box.periodic[0] ? 'p' : 'm') << ' ' << (box.periodic[1] ? 'p' : 'm') << ' '
+      << (box.periodic[2] ? 'p' : 'm') << "\n"
+      << "read_data data.lammps\n"
+      << "group fluid type 1\ngroup solid type 2\n"
+      << "fix rho all property/atom d_rho\n"
+      << "comm_modify vel yes\n"
+      << "pair_style pfsph scene.toml\npair_coeff * *\n"
+      << "neighbor " << num(0.1 * h) << " bin\nneigh_modify every 1 delay 0 check yes";
+    if (has_solid && run.params.wall_pressure != model::WallPressure::summed) o << " exclude type 2 2";
+    o << "\nfix integrate all pfsph/verlet\n"
+      << "timestep " << num(run.integrator.dt) << "\n"
+      << "compute tfluid fluid temp\nthermo_style custom step time c_tfluid ke\nthermo_modify norm no\n"
+      << "thermo " << std::max<std::uint64_t>(1, scene.output.series_every) << "\n"
+      << "run " << lammps_run_steps(run) << "\n"
+      << "write_dump all custom final.dump id type x y z vx vy vz fx fy fz d_rho modify sort id format float "
+         "%.17g\n";
+  });
+}
+
+}  // namespace pfsph::io

@@ -1,0 +1,286 @@
+// pfsph against pfsph-lammps (lammps/: the model as a LAMMPS pair style and integrator fix), CTest label
+// `lammps` (issue 20). Each case exports a scene with io::export_lammps (what `pfsph export-lammps` runs),
+// runs pfsph-lammps under mpirun on 1 or 2 ranks, and compares its final dump with pfsph in this process.
+//
+// Tolerances (derived, not fitted):
+//  - one state (run 0): both codes evaluate the same pair functions on the same positions; they differ
+//    in the order of the sums (LAMMPS's neighbour order against the reference's index order) and in the
+//    rounding of a ghost's shifted position (x_j + L, then x_i - (x_j + L), against pfsph's minimum image
+//    (x_i - x_j) - L). A sum of n terms in another order differs by at most about n eps sum |terms|, and
+//    n <= 60 neighbours within h: 60 x 2.2e-16 = 1.3e-14 of the sum of magnitudes; the test allows 1e-12 of
+//    it (the issue's bound), for the acceleration of each particle (S_a = sum_j |a_ij| + |body|, computed
+//    here by the model's own pair function) and its density (S_rho = rho: every term is positive).
+//  - 200 steps (a drop on a plate, and noise): the round-off above is the only difference; the issue's
+//    bound is 1e-9 h in position. For the noise run T_kin of the fluid must agree to 1e-9 relative (both
+//    codes draw the same random numbers: the generator is keyed by step and particle ids).
+//  - 1 and 2 ranks: the same bound (the rank count changes only the order of sums and ghosts).
+// The checker is shown to fail: a LAMMPS run of another s_ff exceeds the one-state tolerance by orders
+// of magnitude.
+#define BOOST_TEST_MODULE lammps
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/simulation.hpp"
+#include "io/lammps_export.hpp"
+#include "io/scene.hpp"
+#include "model/pair.hpp"
+#include "runs/run.hpp"
+
+namespace fs = std::filesystem;
+using namespace pfsph;
+
+namespace {
+
+const std::string source = PFSPH_SOURCE_DIR;
+const std::string lammps_bin = PFSPH_LAMMPS_BINARY;
+
+struct Atom {
+  int id = 0, type = 0;
+  Vec3 x, v, f;
+  double rho = 0.0;
+};
+
+std::vector<Atom> read_dump(const fs::path& file) {
+  std::ifstream in(file);
+  BOOST_REQUIRE_MESSAGE(in, "no dump " << file);
+  std::string line;
+  while (std::getline(in, line) && line.rfind("ITEM: ATOMS", 0) != 0) {
+  }
+  std::vector<Atom> atoms;
+  while (std::getline(in, line)) {
+    std::istringstream s(line);
+    Atom a;
+    s >> a.id >> a.type >> a.x[0] >> a.x[1] >> a.x[2] >> a.v[0] >> a.v[1] >> a.v[2] >> a.f[0] >> a.f[1] >> a.f[2] >>
+        a.rho;
+    BOOST_REQUIRE_MESSAGE(s, "unreadable dump line: " << line);
+    atoms.push_back(a);
+  }
+  std::sort(atoms.begin(), atoms.end(), [](const Atom& a, const Atom& b) { return a.id < b.id; });
+  return atoms;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("pfsph-test-lammps-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+/// Runs pfsph-lammps on `ranks` MPI ranks in `dir`; returns its final dump.
+std::vector<Atom> run_lammps(const fs::path& dir, int ranks) {
+  const std::string cmd = "cd '" + dir.string() +
+                          "' && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1 mpirun "
+                          "--oversubscribe -np " +
+                          std::to_string(ranks) + " '" + lammps_bin +
+                          "' -in in.lammps -log log.lammps -screen none > lammps.out 2>&1";
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0) {
+    std::ifstream out(dir / "lammps.out");
+    std::stringstream s;
+    s << out.rdbuf();
+    BOOST_FAIL("pfsph-lammps failed (" << rc << "): " << s.str());
+  }
+  return read_dump(dir / "final.dump");
+}
+
+io::Scene scene(const std::string& file, std::vector<std::string> sets) {
+  return io::load_scene(source + "/scenes/" + file, sets);
+}
+
+/// Exports `s` to a fresh folder and runs it on LAMMPS.
+std::vector<Atom> lammps_of(io::Scene s, const std::string& name, int ranks) {
+  const fs::path dir = fresh_dir(name);
+  io::export_lammps(s, dir);
+  auto atoms = run_lammps(dir, ranks);
+  fs::remove_all(dir);
+  return atoms;
+}
+
+/// pfsph's state after `steps` steps on `backend` (one thread).
+std::unique_ptr<Simulation> pfsph_after(io::Scene s, BackendKind backend, std::uint64_t steps) {
+  auto r = runs::open(std::move(s), {backend, 1});
+  r.sim->initialize();
+  for (std::uint64_t k = 0; k < steps; ++k) r.sim->step();
+  return std::move(r.sim);
+}
+
+/// The velocity the first force pass saw: the initial one (before any step).
+Vec3 v_of(const ParticleSet& p, std::size_t i) { return p.v[i]; }
+
+struct StateError {
+  double a = 0.0, rho = 0.0;  ///< max over fluid of |difference| / sum of magnitudes
+};
+
+/// One state: densities and accelerations of pfsph's reference backend against LAMMPS's, each relative
+/// to its sum of magnitudes (S_a from the model's pair function, S_rho = rho).
+StateError state_error(const Simulation& sim, const io::Scene& s, const std::vector<Atom>& lmp) {
+  const auto& p = sim.particles();
+  BOOST_REQUIRE_EQUAL(lmp.size(), p.size());
+  const model::PairContext ctx = sim.pair_context(0, sim.dt());
+  const double h2 = s.run.params.h * s.run.params.h;
+  StateError e;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!p.is_fluid(i)) continue;
+    const Atom& a = lmp[p.id[i]];
+    BOOST_REQUIRE_EQUAL(a.id, static_cast<int>(p.id[i]) + 1);
+    double S = model::body_acceleration(s.run.effects, sim.body_force(), p.x[i]).norm();
+    const model::PairSide si{v_of(p, i), p.rho[i], p.P[i], p.id[i]};
+    for (std::size_t j = 0; j < p.size(); ++j) {
+      if (j == i) continue;
+      const Vec3 rij = s.run.box.displacement(p.x[i], p.x[j]);
+      if (rij.squaredNorm() >= h2) continue;
+      const model::PairSide sj{v_of(p, j), p.rho[j], p.P[j], p.id[j]};
+      S += model::pair_acceleration(s.run.effects, ctx, rij, rij.norm(), si, sj, !p.is_fluid(j)).norm();
+    }
+    e.a = std::max(e.a, (a.f / s.run.params.mass - p.a[i]).norm() / S);
+    e.rho = std::max(e.rho, std::abs(a.rho - p.rho[i]) / p.rho[i]);
+  }
+  return e;
+}
+
+/// Largest position difference (minimum image) between pfsph and LAMMPS, in h.
+double position_error(const ParticleSet& p, const model::Box& box, const std::vector<Atom>& lmp) {
+  double e = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) e = std::max(e, box.displacement(p.x[i], lmp[p.id[i]].x).norm());
+  return e;
+}
+
+double position_error(const std::vector<Atom>& a, const std::vector<Atom>& b, const model::Box& box) {
+  double e = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) e = std::max(e, box.displacement(a[i].x, b[i].x).norm());
+  return e;
+}
+
+/// T_kin = 2 E_kin / (3 (N - 1)) of the fluid (verification/thermostat.cpp; LAMMPS's compute temp).
+double kinetic_temperature(const std::vector<Vec3>& v, double m) {
+  double e = 0.0;
+  for (const auto& u : v) e += 0.5 * m * u.squaredNorm();
+  return 2.0 * e / (3.0 * (static_cast<double>(v.size()) - 1.0));
+}
+
+const std::vector<std::string> kDropAtRest = {"settle.steps=0", "run.steps=0"};
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(one_state_densities_and_accelerations) {
+  // the demo's drop on its plate, and the other wall options and the noise variants on it
+  const std::vector<std::vector<std::string>> variants = {
+      {},
+      {"physics.wall_pressure=\"summed\""},
+      {"physics.wall_pressure=\"conservative\"", "physics.wall_velocity=\"mirrored\""},
+      {"physics.effects=[\"pressure\",\"viscosity\",\"cohesion\",\"adhesion\",\"gravity\",\"noise\"]",
+       "physics.kT=1e-4"},
+      {"physics.effects=[\"pressure\",\"viscosity\",\"cohesion\",\"adhesion\",\"noise\"]", "physics.kT=1e-4",
+       "physics.noise=\"paper\""},
+  };
+  int k = 0;
+  for (auto sets : variants) {
+    sets.insert(sets.end(), kDropAtRest.begin(), kDropAtRest.end());
+    const io::Scene s = scene("demo.toml", sets);
+    const auto lmp = lammps_of(s, "state" + std::to_string(k++), 1);
+    const auto sim = pfsph_after(s, BackendKind::reference, 0);
+    const StateError e = state_error(*sim, s, lmp);
+    std::string label;
+    for (const auto& x : sets) label += x + " ";
+    BOOST_TEST_MESSAGE(label << ": max |da|/S_a = " << e.a << ", max |drho|/rho = " << e.rho);
+    BOOST_TEST(e.a < 1e-12, label << ": acceleration error " << e.a);
+    BOOST_TEST(e.rho < 1e-12, label << ": density error " << e.rho);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(checker_fails_on_another_model) {
+  // LAMMPS runs s_ff = 0.2, pfsph 0.18: the one-state check must see it
+  std::vector<std::string> sets = kDropAtRest;
+  const io::Scene s = scene("demo.toml", sets);
+  sets.push_back("physics.s_ff=0.2");
+  const auto lmp = lammps_of(scene("demo.toml", sets), "wrong", 1);
+  const auto sim = pfsph_after(s, BackendKind::reference, 0);
+  const StateError e = state_error(*sim, s, lmp);
+  BOOST_TEST_MESSAGE("s_ff 0.2 against 0.18: max |da|/S_a = " << e.a);
+  BOOST_TEST(e.a > 1e-6);
+}
+
+BOOST_AUTO_TEST_CASE(drop_on_plate_200_steps_on_1_and_2_ranks) {
+  const io::Scene s = scene("demo.toml", {"settle.steps=0", "run.steps=200"});
+  const auto sim = pfsph_after(s, BackendKind::optimized, 200);
+  const auto one = lammps_of(s, "traj1", 1);
+  const auto two = lammps_of(s, "traj2", 2);
+  const double e1 = position_error(sim->particles(), s.run.box, one);
+  const double e12 = position_error(one, two, s.run.box);
+  BOOST_TEST_MESSAGE("200 steps: max |dx| pfsph - LAMMPS(1 rank) = " << e1 << " h, 1 - 2 ranks = " << e12 << " h");
+  BOOST_TEST(e1 < 1e-9);
+  BOOST_TEST(e12 < 1e-9);
+  // and the drop moved: the comparison is of a dynamic state, not of the initial one
+  double moved = 0.0;
+  const io::Scene s0 = scene("demo.toml", kDropAtRest);
+  const auto start = pfsph_after(s0, BackendKind::optimized, 0);
+  moved = position_error(start->particles(), s.run.box, one);
+  BOOST_TEST(moved > 1e-3);
+}
+
+BOOST_AUTO_TEST_CASE(noise_kinetic_temperature) {
+  // the thermostat box (consistent noise, kT* = 3e-6), 200 steps: the same random numbers in both codes
+  const io::Scene s = scene("thermostat-box.toml", {"run.steps=200"});
+  const auto sim = pfsph_after(s, BackendKind::optimized, 200);
+  const auto lmp = lammps_of(s, "noise", 2);
+  std::vector<Vec3> vp, vl;
+  for (std::size_t i = 0; i < sim->particles().size(); ++i) {
+    vp.push_back(sim->particles().v[i]);
+    vl.push_back(lmp[sim->particles().id[i]].v);
+  }
+  const double Tp = kinetic_temperature(vp, s.run.params.mass), Tl = kinetic_temperature(vl, s.run.params.mass);
+  BOOST_TEST_MESSAGE("noise, 200 steps: T_kin pfsph " << Tp << ", LAMMPS (2 ranks) " << Tl << ", relative difference "
+                                                      << std::abs(Tl - Tp) / Tp);
+  BOOST_TEST(Tp > 0.1 * s.run.params.kT);  // the noise acted
+  BOOST_TEST(std::abs(Tl - Tp) / Tp < 1e-9);
+  BOOST_TEST(position_error(sim->particles(), s.run.box, lmp) < 1e-9);
+}
+
+BOOST_AUTO_TEST_CASE(refusals_name_the_key) {
+  io::Scene s = scene("demo.toml", {});  // settle.steps = 300
+  const fs::path dir = fresh_dir("refused");
+  try {
+    io::export_lammps(s, dir);
+    BOOST_FAIL("the demo's settling was carried over");
+  } catch (const std::invalid_argument& e) {
+    BOOST_TEST(std::string(e.what()).find("settle.steps = 300") != std::string::npos, e.what());
+  }
+  BOOST_TEST(!fs::exists(dir / "in.lammps"));
+  const auto why =
+      io::lammps_export_problems(scene("demo.toml", {"settle.steps=0", "integrator.adaptive=true",
+                                                     "integrator.lambda=0.6", "physics.wall_velocity=\"morris\""})
+                                     .run);
+  BOOST_TEST(why.size() == 3u);
+  // the pair style refuses such a scene too, by name, through LAMMPS's error
+  io::Scene ok = scene("demo.toml", kDropAtRest);
+  io::export_lammps(ok, dir);
+  std::string text;  // the exported scene, made adaptive: what a user editing it by hand could do
+  {
+    std::ifstream f(dir / "scene.toml");
+    std::stringstream ss;
+    ss << f.rdbuf();
+    text = ss.str();
+  }
+  const auto at = text.find("adaptive = false");
+  BOOST_REQUIRE(at != std::string::npos);
+  text.replace(at, 16, "adaptive = true");
+  {
+    std::ofstream f(dir / "scene.toml");
+    f << text;
+  }
+  const std::string cmd = "cd '" + dir.string() + "' && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 '" +
+                          lammps_bin + "' -in in.lammps -log none > lammps.out 2>&1";
+  BOOST_TEST(std::system(cmd.c_str()) != 0);
+  std::ifstream out(dir / "lammps.out");
+  std::stringstream ss;
+  ss << out.rdbuf();
+  BOOST_TEST(ss.str().find("integrator.adaptive = true") != std::string::npos, ss.str());
+  fs::remove_all(dir);
+}
