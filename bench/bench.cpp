@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "core/simulation.hpp"
+#include "io/scene.hpp"
 #include "optimized/optimized_backend.hpp"
 #include "runs/run.hpp"
 
@@ -35,14 +36,6 @@ double own_cpu_seconds() {
   getrusage(RUSAGE_SELF, &u);
   return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
          1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
-double peak_rss_bytes() {
-  std::ifstream f("/proc/self/status");
-  std::string line;
-  while (std::getline(f, line))
-    if (line.rfind("VmHWM:", 0) == 0) return 1024.0 * std::stod(line.substr(6));
-  return 0.0;
 }
 
 /// The bulk liquid (and the plate), and a run configuration for it.
@@ -161,7 +154,7 @@ Result run(const Options& o) {
       sizeof(std::uint32_t) + sizeof(Kind) + 3 * sizeof(Vec3) + 2 * sizeof(double) + sizeof(std::array<int, 3>);
   constexpr std::size_t forces = 3 * sizeof(double) + 2 * sizeof(Vec3);
   r.simulation_bytes = static_cast<double>(n * (particle + forces + sizeof(Vec3)));
-  r.peak_rss_bytes = peak_rss_bytes();
+  r.peak_rss_bytes = io::peak_rss_bytes();
   std::ostringstream label;
   if (o.label.empty()) {
     label << (o.backend == BackendKind::optimized ? "bulk" : "bulk reference") << (o.walls ? "+plate" : "") << " "

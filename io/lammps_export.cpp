@@ -92,12 +92,14 @@ void export_lammps(Scene& scene, const std::filesystem::path& dir) {
     o << "# pfsph export-lammps: scene " << scene.name << " on LAMMPS through pfsph-lammps (docs/cluster.md)\n"
       << "#   mpirun -np N pfsph-lammps -in in.lammps\n"
       << "units lj\natom_style atomic\natom_modify map array sort 0 0.0\n"
+      << "newton off  # the pair style writes no ghost's force: nothing to send back\n"
       << "boundary " << (box.periodic[0] ? 'p' : 'm') << ' ' << (box.periodic[1] ? 'p' : 'm') << ' '
       << (box.periodic[2] ? 'p' : 'm') << "\n"
       << "read_data data.lammps\n"
       << "group fluid type 1\ngroup solid type 2\n"
       << "fix rho all property/atom d_rho\n"
       << "comm_modify vel yes\n"
+
       << "pair_style pfsph scene.toml\npair_coeff * *\n"
       << "neighbor " << num(0.1 * h) << " bin\nneigh_modify every 1 delay 0 check yes";
     if (has_solid && run.params.wall_pressure != model::WallPressure::summed) o << " exclude type 2 2";

@@ -7,7 +7,8 @@
 //   data.lammps   the particles: atom tag = pfsph id + 1, type 1 fluid, type 2 solid, positions and
 //                 velocities to 17 digits, the box (periodic axes p, open axes m: LAMMPS's box follows the
 //                 particles as pfsph's open axes do), mass per type;
-//   in.lammps     the input script: units lj, atom_style atomic, comm_modify vel yes, pair_style pfsph
+//   in.lammps     the input script: units lj, atom_style atomic, comm_modify vel yes, newton off (no
+//                 ghost force is written, so no reverse communication), pair_style pfsph
 //                 scene.toml, the neighbour skin (0.1 h, as the optimised backend's), solid-solid pairs
 //                 excluded (unless wall_pressure = summed needs the walls' densities), fix pfsph/verlet,
 //                 the fixed dt, thermo with the fluid's kinetic temperature, and a final dump (final.dump:

@@ -114,6 +114,9 @@ RunEstimate estimate_run(const Scene& s, BackendKind backend);
 /// This machine's physical memory in bytes (sysconf), or the cgroup's memory limit when smaller (a
 /// container, a batch job); 0 when it cannot be told.
 std::uint64_t physical_memory();
+/// This process's peak resident memory (VmHWM of /proc/self/status) in bytes; 0 where it cannot be told.
+/// What pfsph bench and pfsph-lammps report as memory.
+double peak_rss_bytes();
 /// Refuses a scene whose estimate exceeds `memory` bytes (0: unknown, no check): "scene NAME would make N
 /// particles needing about B GiB (estimate, BACKEND backend), more than this machine's M GiB of memory".
 void check_memory(const Scene& s, const RunEstimate& e, BackendKind backend, std::uint64_t memory = physical_memory());

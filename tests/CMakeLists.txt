@@ -47,6 +47,7 @@ if(PFSPH_HAVE_LAMMPS AND NOT PFSPH_COVERAGE AND NOT PFSPH_SANITIZE)
   pfsph_test(test_lammps LABEL lammps SOURCES test_lammps.cpp)
   target_compile_definitions(test_lammps PRIVATE PFSPH_LAMMPS_BINARY="$<TARGET_FILE:pfsph-lammps>")
   add_dependencies(test_lammps pfsph-lammps)
+  set_tests_properties(test_lammps PROPERTIES PROCESSORS 2)  # its 2-rank runs: ctest -j2 runs it alone
 endif()
 
 # Reference against optimised backend, at 1, 2 and 4 threads (the backend's default is OMP_NUM_THREADS).

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "io/checkpoint.hpp"
+#include "io/lammps_export.hpp"
 #include "tests/helpers.hpp"
 
 using namespace pfsph;
@@ -338,4 +339,69 @@ BOOST_AUTO_TEST_CASE(contact_angles_measures_the_drop_of_a_checkpoint) {
   BOOST_TEST(run("contact-angles " + (d / "plate" / "checkpoint.pfc").string(), &out) == 2);
   BOOST_TEST(out.find("holds no fluid particles") != std::string::npos, out);
   fs::remove_all(d);
+}
+
+BOOST_AUTO_TEST_CASE(export_lammps_writes_a_run_and_refuses_by_name) {
+  // pfsph export-lammps (io/lammps_export.hpp): the files, the particles as pfsph builds them, the refusals
+  const fs::path d = fresh("export_lammps");
+  std::string out;
+  BOOST_TEST_REQUIRE(run("export-lammps " + test::source_path("scenes/demo.toml") + " " + d.string() +
+                             " --set settle.steps=0 --set run.steps=7",
+                         &out) == 0,
+                     out);
+  BOOST_TEST(out.find("(7 steps)") != std::string::npos, out);
+  const std::string in = slurp(d / "in.lammps");
+  for (const char* line : {"pair_style pfsph scene.toml", "fix integrate all pfsph/verlet", "comm_modify vel yes",
+                           "boundary p p m", "run 7", "exclude type 2 2", "timestep 0.04"})
+    BOOST_TEST(in.find(line) != std::string::npos, line);
+  const std::string data_file = slurp(d / "data.lammps");
+  BOOST_TEST(data_file.find("4489 atoms") != std::string::npos);
+  // the exported scene is the resolved scene, and it loads with the same values
+  const io::Scene exported = io::load_scene(d / "scene.toml");
+  BOOST_TEST(exported.run.params.s_ff == 0.18);
+  BOOST_TEST(exported.run.settle.steps == 0u);
+  // every atom line: tag = id + 1, type 1 fluid / 2 solid, the generator's position to 17 digits
+  io::Scene s = io::load_scene(test::source_path("scenes/demo.toml"), {"settle.steps=0"});
+  const ParticleSet p = io::build_particles(s);
+  std::istringstream lines(data_file.substr(data_file.find("Atoms # atomic")));
+  std::string l;
+  std::getline(lines, l);
+  std::getline(lines, l);
+  std::size_t n = 0;
+  for (; n < p.size() && std::getline(lines, l); ++n) {
+    std::istringstream a(l);
+    std::uint64_t tag = 0;
+    int type = 0;
+    Vec3 x;
+    a >> tag >> type >> x[0] >> x[1] >> x[2];
+    BOOST_TEST_REQUIRE(tag == p.id[n] + 1);
+    BOOST_TEST_REQUIRE(type == (p.is_fluid(n) ? 1 : 2));
+    BOOST_TEST_REQUIRE((x - p.x[n]).norm() == 0.0);
+  }
+  BOOST_TEST(n == p.size());
+  // a summed wall pressure needs the walls' densities: solid-solid pairs stay in the lists
+  const fs::path d2 = fresh("export_lammps_summed");
+  BOOST_TEST_REQUIRE(run("export-lammps " + test::source_path("scenes/demo.toml") + " " + d2.string() +
+                             " --set settle.steps=0 --set physics.wall_pressure=\\\"summed\\\"",
+                         &out) == 0,
+                     out);
+  BOOST_TEST(slurp(d2 / "in.lammps").find("exclude") == std::string::npos);
+  // refused: the demo settles; nothing is written, the message names the key; exit code 2 as every refusal
+  const fs::path d3 = fresh("export_lammps_refused");
+  BOOST_TEST(run("export-lammps " + test::source_path("scenes/demo.toml") + " " + d3.string(), &out) == 2);
+  BOOST_TEST(out.find("settle.steps = 300") != std::string::npos, out);
+  BOOST_TEST(!fs::exists(d3));
+  BOOST_TEST(run("export-lammps " + test::source_path("scenes/demo.toml") + " " + d3.string() +
+                     " --set settle.steps=0 --set integrator.lambda=0.6 --set integrator.adaptive=true",
+                 &out) == 2);
+  BOOST_TEST(out.find("integrator.lambda = 0.6") != std::string::npos, out);
+  BOOST_TEST(out.find("integrator.adaptive = true") != std::string::npos, out);
+  // an end_time becomes its step count: pfsph stops at the first step with t >= end_time (less 1e-12 dt)
+  RunConfig rc;
+  rc.integrator.dt = 0.04;
+  rc.end_time = 2.0;
+  BOOST_TEST(io::lammps_run_steps(rc) == 50u);
+  rc.end_time = 2.01;
+  BOOST_TEST(io::lammps_run_steps(rc) == 51u);
+  for (const auto& x : {d, d2, d3}) fs::remove_all(x);
 }

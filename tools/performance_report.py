@@ -519,6 +519,9 @@ def main():
             w("LAMMPS's loop is lighter (≈ 25 flops and a division per pair, one pass per step); ours is two")
             w("passes and ≈ 107 flops, 2 square roots and 2 divisions per unique pair (above).")
             w("")
+    lammps_path = os.path.join(data, "lammps.jsonl")
+    if os.path.exists(lammps_path):
+        lammps_section(w, [json.loads(l) for l in open(lammps_path) if l.strip()])
     w("## Reproducing one figure")
     w("")
     w("```sh")
@@ -530,6 +533,96 @@ def main():
     w("")
     with open(out_md, "w") as f:
         f.write("\n".join(lines))
+
+
+# The 1e8-particle estimate's network: stated, not measured here (one node). A modern cluster interconnect
+# (InfiniBand HDR class): one-way latency 2 us per message, 10 GB/s per rank's link.
+NET_LATENCY_S = 2e-6
+NET_BANDWIDTH_BPS = 10e9
+
+
+def lammps_section(w, rows):
+    """The LAMMPS engine (scripts/lammps-scaling): the strong-scaling runs, pfsph beside them, and the
+    estimate for 1e8 particles on 64-512 ranks from the measured per-particle cost and the halo volume."""
+    meta = [r for r in rows if "machine" in r]
+    lmp = sorted([r for r in rows if r.get("engine") == "pfsph-lammps"], key=lambda r: r["ranks"])
+    own = sorted([r for r in rows if r.get("engine") == "pfsph"], key=lambda r: r["threads"])
+    if not lmp:
+        return
+    w("## The LAMMPS engine: pfsph-lammps (strong scaling, scripts/lammps-scaling)")
+    w("")
+    m = meta[0] if meta else {}
+    w("`scripts/lammps-scaling` (%s; LAMMPS %s, pfsph %s): a periodic bulk liquid of %d particles"
+      % (m.get("date", "?"), m.get("lammps", "?"), m.get("pfsph", "?"), lmp[0]["particles"]))
+    w("(regular fcc, n = 39.2, %d neighbours within h; pressure, viscosity, cohesion, dt = 0.04) exported by"
+      % lmp[0]["nn"])
+    w("`pfsph export-lammps` and run by pfsph-lammps on 1 and 2 MPI ranks (one thread each), %d timed steps;"
+      % lmp[0]["steps"])
+    w("then `pfsph bench` on the same machine in the same run (its bulk liquid: the same density, jittered,")
+    w("%.0f neighbours). *Comm*: the share of LAMMPS's loop time in its Comm section (ghost exchange of x, v,"
+      % (own[0]["nn"] if own else 0))
+    w("and the pair style's forward communication of rho and P). Memory: each rank's peak resident set.")
+    w("")
+    t1 = lmp[0]["t_step"]
+    body = []
+    for r in lmp:
+        body.append(["pfsph-lammps, %d rank%s" % (r["ranks"], "s" if r["ranks"] > 1 else ""),
+                     "%.3f" % r["t_step"], "%.2f" % (t1 / (r["t_step"] * r["ranks"])),
+                     "%.1f %%" % (100 * r["comm_share"]), " / ".join("%.0f" % x for x in r["rss_mib_per_rank"]),
+                     "%.0f" % (sum(r["rss_mib_per_rank"]) * 2**20 / r["particles"]),
+                     "%.1f M" % (r["pairs_per_s_per_core"] / 1e6)])
+    for r in own:
+        body.append(["pfsph optimised, %d thread%s" % (r["threads"], "s" if r["threads"] > 1 else ""),
+                     "%.3f" % r["t_step"], "", "", "%.0f" % r["rss_mib"], "%.0f" % (r["rss_mib"] * 2**20 / r["particles"]),
+                     "%.1f M" % (r["pairs_per_s_per_core"] / 1e6)])
+    w(table(["engine", "s/step", "parallel efficiency", "comm", "peak RSS per rank (MiB)", "bytes/particle",
+             "unique pairs/s/core"], body))
+    w("")
+    if own:
+        w("pfsph's own backend is %.1f× faster per pair and core than the LAMMPS engine: the pair style"
+          % (own[0]["pairs_per_s_per_core"] / lmp[0]["pairs_per_s_per_core"]))
+        w("is a transcription of the reference's gather (a full neighbour list, each pair evaluated from both")
+        w("sides, the scalar model::pair_acceleration), not the optimised backend's half lists and vector")
+        w("loops. What it buys is the decomposition across nodes (below).")
+        w("")
+    # The estimate: compute per local particle from the 1-rank run (its loop time less Comm), and per step
+    # two exchanges of the halo (x and v: 6 doubles per ghost; rho and P: 2), each 6 messages (LAMMPS's
+    # swaps, one per face pair and direction, 3 dimensions x 2).
+    c = lmp[0]["t_step"] * (1 - lmp[0]["comm_share"]) / lmp[0]["particles"]
+    n_density = 39.2
+    cut = 1.1  # h + skin
+    est = []
+    N = 1e8
+    for P in (64, 128, 256, 512):
+        local = N / P
+        side = (local / n_density) ** (1 / 3)
+        ghosts = n_density * ((side + 2 * cut) ** 3 - side ** 3)
+        bytes_ = ghosts * 8 * 8
+        t_comm = 2 * 6 * NET_LATENCY_S + bytes_ / NET_BANDWIDTH_BPS
+        t_comp = c * local
+        mem = (sum(lmp[0]["rss_mib_per_rank"]) * 2**20 / lmp[0]["particles"]) * (local + ghosts) / 2**20
+        est.append([str(P), "%.2e" % local, "%.1f" % side, "%.2e" % ghosts, "%.2f" % t_comp, "%.1f" % (1e3 * t_comm),
+                    "%.1f %%" % (100 * t_comm / (t_comp + t_comm)), "%.0f" % mem])
+    w("**1e8 particles on 64–512 ranks (an estimate on paper, not a measurement).** Compute per local")
+    w("particle c = %.2f µs from the 1-rank run (loop time less Comm, per particle); each rank a cube of"
+      % (1e6 * c))
+    w("N/P particles at n = 39.2 with a halo %.1f h deep (h + skin); per step two exchanges of the halo (x, v:" % cut)
+    w("6 doubles per ghost; rho, P: 2), 6 messages each; a network of %.0f µs latency and %.0f GB/s per rank"
+      % (1e6 * NET_LATENCY_S, NET_BANDWIDTH_BPS / 1e9))
+    w("(assumed: an InfiniBand-class interconnect, not measured here). Memory per rank scales the measured bytes")
+    w("per particle to its local and ghost particles. Neighbour-list rebuilds (every few steps) and load imbalance")
+    w("(a drop on a wall is not a uniform liquid: use LAMMPS's `balance`) are not in the estimate.")
+    w("")
+    w(table(["ranks", "particles/rank", "subdomain side (h)", "ghosts/rank", "compute s/step", "halo ms/step",
+             "comm share", "MiB/rank"], est))
+    w("")
+    first, last = est[0], est[-1]
+    w("By this estimate 1e8 particles take %s s per step on %s ranks and %s s on %s; the halo's share stays"
+      % (first[4], first[0], last[4], last[0]))
+    w("at most %s because a subdomain of %s–%s particles is %s–%s h wide against a %.1f h halo. When to use"
+      % (last[6], last[1], first[1], last[2], first[2], cut))
+    w("which engine: docs/cluster.md.")
+    w("")
 
 
 if __name__ == "__main__":
