@@ -418,7 +418,7 @@ int main(int argc, char** argv) {
       "export-lammps",
       "Write a scene as a LAMMPS run of the same model for pfsph-lammps: DIR/data.lammps (particles, types, box), "
       "DIR/in.lammps (input script) and DIR/scene.toml (the resolved scene the pair style reads); schedules, "
-      "settling, an adaptive dt, lambda != 1/2 and wall_velocity = morris are refused by name");
+      "settling, an adaptive dt and lambda != 1/2 are refused by name");
   exporter->add_option("scene", scene_file, "Scene file (TOML)")->required();
   exporter->add_option("dir", export_dir, "Folder to write (created)")->required();
   exporter->add_option("--set", sets, "Override a scene key: section.key=value (repeatable)");

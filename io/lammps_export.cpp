@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/simulation.hpp"
 #include "io/atomic_file.hpp"
 
 namespace pfsph::io {
@@ -27,10 +28,6 @@ std::vector<std::string> lammps_export_problems(const RunConfig& run) {
          "LAMMPS communicates to the ghosts";
     why.push_back(m.str());
   }
-  if (run.params.wall_velocity == model::WallVelocity::morris)
-    why.push_back(
-        "physics.wall_velocity = morris: the wall atoms' depths behind their plates are not carried over (use wall or "
-        "mirrored)");
   return why;
 }
 
@@ -73,6 +70,10 @@ void export_lammps(Scene& scene, const std::filesystem::path& dir) {
     for (int d = 0; d < 3; ++d)
       if (!box.periodic[d]) lo[d] = std::min(lo[d], p.x[i][d]), hi[d] = std::max(hi[d], p.x[i][d]);
   const bool has_solid = p.count(Kind::solid) > 0;
+  // wall_velocity = morris: each wall atom's signed depth behind its plate (core/simulation.hpp wall_depths),
+  // a per-atom property the pair style reads for ghosts too; throws for a solid of no plate, as pfsph does
+  const bool morris = run.params.wall_velocity == model::WallVelocity::morris;
+  const std::vector<double> depth = morris ? wall_depths(run.walls, p, box) : std::vector<double>{};
 
   write_atomically(dir / "scene.toml", [&](std::ostream& o) { o << resolved_toml(scene); });
   write_atomically(dir / "data.lammps", [&](std::ostream& o) {
@@ -87,6 +88,10 @@ void export_lammps(Scene& scene, const std::filesystem::path& dir) {
     o << "\nVelocities\n\n";
     for (std::size_t i = 0; i < p.size(); ++i)
       o << p.id[i] + 1 << ' ' << num(p.v[i][0]) << ' ' << num(p.v[i][1]) << ' ' << num(p.v[i][2]) << '\n';
+    if (morris) {
+      o << "\nDepths\n\n";
+      for (std::size_t i = 0; i < p.size(); ++i) o << p.id[i] + 1 << ' ' << num(depth[i]) << '\n';
+    }
   });
   write_atomically(dir / "in.lammps", [&](std::ostream& o) {
     o << "# pfsph export-lammps: scene " << scene.name << " on LAMMPS through pfsph-lammps (docs/cluster.md)\n"
@@ -95,7 +100,8 @@ void export_lammps(Scene& scene, const std::filesystem::path& dir) {
       << "newton off  # the pair style writes no ghost's force: nothing to send back\n"
       << "boundary " << (box.periodic[0] ? 'p' : 'm') << ' ' << (box.periodic[1] ? 'p' : 'm') << ' '
       << (box.periodic[2] ? 'p' : 'm') << "\n"
-      << "read_data data.lammps\n"
+      << (morris ? "fix depth all property/atom d_depth ghost yes  # wall_velocity = morris\n" : "")
+      << "read_data data.lammps" << (morris ? " fix depth NULL Depths" : "") << "\n"
       << "group fluid type 1\ngroup solid type 2\n"
       << "fix rho all property/atom d_rho\n"
       << "comm_modify vel yes\n"

@@ -5,8 +5,9 @@
 //   scene.toml    the resolved scene (io::resolved_toml): the pair style reads its physics from it, so no
 //                 parameter is written twice;
 //   data.lammps   the particles: atom tag = pfsph id + 1, type 1 fluid, type 2 solid, positions and
-//                 velocities to 17 digits, the box (periodic axes p, open axes m: LAMMPS's box follows the
-//                 particles as pfsph's open axes do), mass per type;
+//                 velocities to 17 digits (with wall_velocity = morris, a Depths section: each wall atom's
+//                 signed depth behind its plate, core/simulation.hpp wall_depths), the box (periodic axes p, open axes
+//                 m: LAMMPS's box follows the particles as pfsph's open axes do), mass per type;
 //   in.lammps     the input script: units lj, atom_style atomic, comm_modify vel yes, newton off (no
 //                 ghost force is written, so no reverse communication), pair_style pfsph
 //                 scene.toml, the neighbour skin (0.1 h, as the optimised backend's), solid-solid pairs
@@ -14,7 +15,7 @@
 //                 the fixed dt, thermo with the fluid's kinetic temperature, and a final dump (final.dump:
 //                 id type x y z vx vy vz fx fy fz rho, 17 digits, sorted by id).
 // What LAMMPS cannot reproduce is refused by name (lammps_export_problems): schedules, settling, an
-// adaptive dt, lambda other than 1/2, wall_velocity = morris.
+// adaptive dt, lambda other than 1/2.
 #pragma once
 #include <filesystem>
 #include <string>

@@ -149,6 +149,17 @@ void PairPfsph::compute(int eflag, int vflag) {
     P_[i] = s.eos.pressure(rho);
   }
   comm->forward_comm_pair(this);
+  // wall_velocity = morris: the wall atoms' depths, a per-atom property (ghost yes) of the exported script
+  const double* depth = nullptr;
+  if (ctx.wall_velocity == model::WallVelocity::morris) {
+    int dflag = 0, dcols = 0;
+    const int d = atom->find_custom("depth", dflag, dcols);
+    if (d < 0 || dflag != 1 || dcols != 0)
+      error->all(FLERR,
+                 "pair_style pfsph: wall_velocity = morris needs the per-atom property d_depth (fix "
+                 "property/atom d_depth ghost yes, and the data file's Depths section: pfsph export-lammps)");
+    depth = atom->dvector[d];
+  }
 
   // (2) Forces, eq. (1): each local fluid atom sums the pair terms of its neighbours within h.
   for (int ii = 0; ii < inum; ++ii) {
@@ -166,7 +177,7 @@ void PairPfsph::compute(int eflag, int vflag) {
       if (r2 >= h2) continue;
       const bool j_solid = type[j] != kFluidType;
       const Vec3 vj(v[j][0], v[j][1], v[j][2]);
-      const model::PairSide sj{vj, rho_[j], P_[j], static_cast<std::uint32_t>(tag[j] - 1)};
+      const model::PairSide sj{vj, rho_[j], P_[j], static_cast<std::uint32_t>(tag[j] - 1), depth ? depth[j] : 0.0};
       acc += model::pair_acceleration(s.run.effects, ctx, rij, std::sqrt(r2), si, sj, j_solid);
     }
     acc += model::body_acceleration(s.run.effects, body, xi);

@@ -136,7 +136,8 @@ StateError state_error(const Simulation& sim, const io::Scene& s, const std::vec
       if (j == i) continue;
       const Vec3 rij = s.run.box.displacement(p.x[i], p.x[j]);
       if (rij.squaredNorm() >= h2) continue;
-      const model::PairSide sj{v_of(p, j), p.rho[j], p.P[j], p.id[j]};
+      const model::PairSide sj{v_of(p, j), p.rho[j], p.P[j], p.id[j],
+                               sim.wall_depth().empty() ? 0.0 : sim.wall_depth()[j]};
       S += model::pair_acceleration(s.run.effects, ctx, rij, rij.norm(), si, sj, !p.is_fluid(j)).norm();
     }
     e.a = std::max(e.a, (a.f / s.run.params.mass - p.a[i]).norm() / S);
@@ -166,6 +167,10 @@ double kinetic_temperature(const std::vector<Vec3>& v, double m) {
 }
 
 const std::vector<std::string> kDropAtRest = {"settle.steps=0", "run.steps=0"};
+/// The drop moving against a moving plate: the viscous term, the wall velocity options and the noise's
+/// velocity-independent part all act in the one-state comparison (at rest v_ij = 0 would hide them).
+const std::vector<std::string> kDropMoving = {"settle.steps=0", "run.steps=0", "particles.1.velocity=[0.05,0.02,-0.03]",
+                                              "particles.0.velocity=[-0.01,0,0]"};
 
 }  // namespace
 
@@ -175,14 +180,17 @@ BOOST_AUTO_TEST_CASE(one_state_densities_and_accelerations) {
       {},
       {"physics.wall_pressure=\"summed\""},
       {"physics.wall_pressure=\"conservative\"", "physics.wall_velocity=\"mirrored\""},
+      {"physics.wall_velocity=\"morris\""},
       {"physics.effects=[\"pressure\",\"viscosity\",\"cohesion\",\"adhesion\",\"gravity\",\"noise\"]",
        "physics.kT=1e-4"},
       {"physics.effects=[\"pressure\",\"viscosity\",\"cohesion\",\"adhesion\",\"noise\"]", "physics.kT=1e-4",
        "physics.noise=\"paper\""},
   };
   int k = 0;
+  // each wall option must change the forces of the moving drop: else the comparison would not test it
+  std::vector<Vec3> first;
   for (auto sets : variants) {
-    sets.insert(sets.end(), kDropAtRest.begin(), kDropAtRest.end());
+    sets.insert(sets.end(), kDropMoving.begin(), kDropMoving.end());
     const io::Scene s = scene("demo.toml", sets);
     const auto lmp = lammps_of(s, "state" + std::to_string(k++), 1);
     const auto sim = pfsph_after(s, BackendKind::reference, 0);
@@ -192,6 +200,14 @@ BOOST_AUTO_TEST_CASE(one_state_densities_and_accelerations) {
     BOOST_TEST_MESSAGE(label << ": max |da|/S_a = " << e.a << ", max |drho|/rho = " << e.rho);
     BOOST_TEST(e.a < 1e-12, label << ": acceleration error " << e.a);
     BOOST_TEST(e.rho < 1e-12, label << ": density error " << e.rho);
+    if (first.empty()) {
+      for (const auto& a : lmp) first.push_back(a.f);
+    } else if (k <= 4) {  // summed; conservative + mirrored; morris: against the default
+      double change = 0.0;
+      for (std::size_t i = 0; i < lmp.size(); ++i) change = std::max(change, (lmp[i].f - first[i]).norm());
+      BOOST_TEST_MESSAGE("  largest force change against the default wall options: " << change);
+      BOOST_TEST(change > 1e-6, label);
+    }
   }
 }
 
@@ -257,7 +273,7 @@ BOOST_AUTO_TEST_CASE(refusals_name_the_key) {
       io::lammps_export_problems(scene("demo.toml", {"settle.steps=0", "integrator.adaptive=true",
                                                      "integrator.lambda=0.6", "physics.wall_velocity=\"morris\""})
                                      .run);
-  BOOST_TEST(why.size() == 3u);
+  BOOST_TEST(why.size() == 2u);  // morris is carried over (the data file's Depths section)
   // the pair style refuses such a scene too, by name, through LAMMPS's error
   io::Scene ok = scene("demo.toml", kDropAtRest);
   io::export_lammps(ok, dir);
