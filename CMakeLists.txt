@@ -99,7 +99,7 @@ file(READ ${CMAKE_SOURCE_DIR}/data/surface-tension-calibration.csv PFSPH_SIGMA_C
 configure_file(cmake/calibration.hpp.in ${CMAKE_BINARY_DIR}/generated/pfsph_calibration.hpp @ONLY)
 
 add_library(pfsph_io STATIC io/scene.cpp io/calibration.cpp io/scene_keys.cpp io/generators.cpp io/csv.cpp io/vtu.cpp io/atomic_file.cpp io/checkpoint.cpp
-                            io/run_output.cpp io/run_folder.cpp io/scene_diff.cpp io/lammps_export.cpp)
+                            io/run_output.cpp io/run_folder.cpp io/scene_diff.cpp)
 add_dependencies(pfsph_io pfsph_version_header)
 target_include_directories(pfsph_io PUBLIC ${TOML11_INCLUDE_DIR} PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(pfsph_io PUBLIC pfsph_core PRIVATE pfsph_warnings)
@@ -107,7 +107,7 @@ target_link_libraries(pfsph_io PUBLIC pfsph_core PRIVATE pfsph_warnings)
 # runs/: the backend factory (the one place that knows every backend) and the one way to assemble a run
 # (scene -> particles -> backend -> Simulation, resume with its checks, provenance and outputs), below
 # every suite and the program.
-add_library(pfsph_runs STATIC runs/backend_factory.cpp runs/run.cpp)
+add_library(pfsph_runs STATIC runs/backend_factory.cpp runs/run.cpp runs/lammps_export.cpp)
 target_link_libraries(pfsph_runs PUBLIC pfsph_reference pfsph_optimized pfsph_io PRIVATE pfsph_warnings)
 # pfsph_app: what the program and the tests link for runs (kept as a name: tests/CMakeLists.txt links it).
 add_library(pfsph_app INTERFACE)
@@ -191,7 +191,7 @@ if(PFSPH_LAMMPS)
     add_library(pfsph_lammps STATIC lammps/setup.cpp lammps/pair_pfsph.cpp lammps/fix_pfsph_verlet.cpp)
     # The source headers first: Debian's /usr/include/lammps (the imported target's) lacks the bundled fmt.
     target_include_directories(pfsph_lammps SYSTEM BEFORE PUBLIC ${PFSPH_LAMMPS_HEADERS}/src)
-    target_link_libraries(pfsph_lammps PUBLIC pfsph_io LAMMPS::lammps MPI::MPI_CXX PRIVATE pfsph_warnings)
+    target_link_libraries(pfsph_lammps PUBLIC pfsph_runs LAMMPS::lammps MPI::MPI_CXX PRIVATE pfsph_warnings)
     add_executable(pfsph-lammps lammps/main.cpp)
     target_link_libraries(pfsph-lammps PRIVATE pfsph_lammps pfsph_warnings)
     message(STATUS "pfsph-lammps: built against LAMMPS ${_lammps_pkg}")

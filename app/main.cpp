@@ -23,12 +23,12 @@
 #include "hardcases/suite.hpp"
 #include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
-#include "io/lammps_export.hpp"
 #include "io/run_output.hpp"
 #include "io/scene.hpp"
 #include "io/scene_diff.hpp"
 #include "manufactured/suite.hpp"
 #include "runs/backend_factory.hpp"
+#include "runs/lammps_export.hpp"
 #include "runs/run.hpp"
 #include "sliding/sweep.hpp"
 #include "studies/suite.hpp"
@@ -555,10 +555,10 @@ int main(int argc, char** argv) {
       if (sc->parsed()) return sc->run(argc, argv);
     if (angles->parsed()) return run_contact_angles(angles_o);
     if (exporter->parsed()) {
-      pfsph::io::Scene scene = pfsph::io::load_scene(scene_file, sets);
-      pfsph::io::export_lammps(scene, export_dir);
+      const auto steps = pfsph::runs::export_lammps(pfsph::io::load_scene(scene_file, sets), export_dir,
+                                                    [](const std::string& m) { std::cerr << m << std::endl; });
       std::cout << "wrote " << export_dir << "/{in.lammps,data.lammps,scene.toml}: run with pfsph-lammps -in in.lammps "
-                << "in that folder (" << pfsph::io::lammps_run_steps(scene.run) << " steps)" << std::endl;
+                << "in that folder (" << steps << " steps)" << std::endl;
       return 0;
     }
     if (sweep->parsed())

@@ -21,6 +21,11 @@ model::Eos run_eos(const RunConfig& c) {
   return model::Eos(e);
 }
 
+double run_sound_speed(const model::Eos& eos) {
+  const double c = std::sqrt(eos.sound_speed_sq(eos.params().rho0 * (1.0 + 1e-12)));
+  return c > 0.0 ? c : std::sqrt(eos.params().c0_sq);
+}
+
 model::QuinticKernel run_kernel(const RunConfig& c) {
   return model::QuinticKernel(c.params.kernel_constant, c.params.h);
 }
@@ -105,8 +110,7 @@ Simulation::Simulation(RunConfig cfg, ParticleSet particles, std::unique_ptr<Bac
     wall_depth_ = wall_depths(cfg_.walls, state_.particles, cfg_.box);
   state_.dt = cfg_.integrator.dt;
   if (cfg_.settle.steps == 0) state_.settle_end_time = 0.0;
-  sound_speed_ = std::sqrt(eos_.sound_speed_sq(eos_.params().rho0 * (1.0 + 1e-12)));
-  if (!(sound_speed_ > 0.0)) sound_speed_ = std::sqrt(eos_.params().c0_sq);
+  sound_speed_ = run_sound_speed(eos_);
 }
 
 double Simulation::alpha_deg() const {

@@ -47,6 +47,8 @@ class Simulation;
 // driving the same model (the LAMMPS pair style, lammps/) calls, so that both build it once.
 /// The equation of state (eq. 5): the scene's parameters, rho0 from the model's default unless given.
 model::Eos run_eos(const RunConfig& c);
+/// The sound speed the Mach guard divides by: the EOS's at rho0 (just above, where it is defined), or sqrt(c0^2).
+double run_sound_speed(const model::Eos& eos);
 /// The kernel (eq. 4) with the run's h and normalisation.
 model::QuinticKernel run_kernel(const RunConfig& c);
 /// The pair terms' constants for a force pass at `step` with `dt`, for the given (scheduled) s_sf and kT:

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/simulation.hpp"
 #include "core/verlet.hpp"
 #include "lammps/pair_pfsph.hpp"
 #include "lammps/setup.hpp"
@@ -38,6 +39,9 @@ void FixPfsphVerlet::init() {
   }
   dt_ = update->dt;
   lambda_ = run.integrator.lambda;  // 1/2: the scene check refuses any other
+  sound_speed_ = run_sound_speed(pair->setup().eos);
+  mach_limit_ = run.mach_limit;
+  mach_warning_ = run.mach_warning;
 }
 
 void FixPfsphVerlet::initial_integrate(int /*vflag*/) {
@@ -77,6 +81,9 @@ void FixPfsphVerlet::final_integrate() {
 void FixPfsphVerlet::end_of_step() {
   double** x = atom->x;
   double** v = atom->v;
+  const int* type = atom->type;
+  double vmax = 0.0;
+  int fastest = -1;
   for (int i = 0; i < atom->nlocal; ++i) {
     const bool ok = std::isfinite(x[i][0]) && std::isfinite(x[i][1]) && std::isfinite(x[i][2]) &&
                     std::isfinite(v[i][0]) && std::isfinite(v[i][1]) && std::isfinite(v[i][2]);
@@ -86,6 +93,25 @@ void FixPfsphVerlet::end_of_step() {
         << " (pfsph id) has a non-finite position or velocity";
       error->one(FLERR, m.str());
     }
+    if (type[i] != kFluidType) continue;
+    const double s = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    if (s > vmax) vmax = s, fastest = i;
+  }
+  // pfsph's Mach guard (run.mach_limit, run.mach_warning): beyond the limit the weakly compressible model
+  // is meaningless and the run stops; the warning is given once
+  const double mach = vmax / sound_speed_;
+  if (mach > mach_limit_) {
+    std::ostringstream m;
+    m << "fix pfsph/verlet: step " << update->ntimestep << ": particle " << atom->tag[fastest] - 1
+      << " (pfsph id) moves at Mach " << mach << ", beyond run.mach_limit = " << mach_limit_;
+    error->one(FLERR, m.str());
+  }
+  if (mach > mach_warning_ && !warned_) {
+    warned_ = true;
+    std::ostringstream m;
+    m << "fix pfsph/verlet: step " << update->ntimestep << ": Mach " << mach
+      << " beyond run.mach_warning = " << mach_warning_;
+    error->warning(FLERR, m.str());
   }
 }
 

@@ -8,8 +8,11 @@
 //                    the force pass that follows reads v~ in atom->v, for local atoms and (comm_modify vel
 //                    yes) ghosts alike.
 // final_integrate:   fluid atoms v = v_half + dt/2 a (verlet_kick).
-// end_of_step:       the run stops with the first non-finite position or velocity, naming the atom and step
-//                    (pfsph's invariant guard; the density guard is the pair style's).
+// end_of_step:       pfsph's guards on this rank's atoms: the run stops with a non-finite position or velocity,
+//                    or a fluid speed beyond run.mach_limit times the sound speed (core/simulation.hpp
+//                    run_sound_speed), naming the particle (pfsph id) and the step; run.mach_warning warns
+//                    once. The density guard is the pair style's. Not carried over: pfsph's guard against
+//                    fluid inside a wall (it needs the plates' regions; docs/cluster.md).
 // Needs pair_style pfsph (its scene gives dt and lambda; `timestep` must equal the scene's dt).
 #pragma once
 #include <fix.h>
@@ -28,6 +31,8 @@ class FixPfsphVerlet : public LAMMPS_NS::Fix {
  private:
   double dt_ = 0.0;
   double lambda_ = 0.5;
+  double sound_speed_ = 1.0, mach_limit_ = 1.0, mach_warning_ = 0.1;
+  bool warned_ = false;
 };
 
 }  // namespace pfsph::lammps

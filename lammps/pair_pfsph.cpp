@@ -14,9 +14,9 @@
 #include <sstream>
 
 #include "core/simulation.hpp"
-#include "io/lammps_export.hpp"
 #include "io/scene.hpp"
 #include "lammps/setup.hpp"
+#include "runs/lammps_export.hpp"
 
 namespace pfsph::lammps {
 

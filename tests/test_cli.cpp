@@ -17,7 +17,8 @@
 #include <thread>
 
 #include "io/checkpoint.hpp"
-#include "io/lammps_export.hpp"
+#include "runs/lammps_export.hpp"
+#include "runs/run.hpp"
 #include "tests/helpers.hpp"
 
 using namespace pfsph;
@@ -342,7 +343,7 @@ BOOST_AUTO_TEST_CASE(contact_angles_measures_the_drop_of_a_checkpoint) {
 }
 
 BOOST_AUTO_TEST_CASE(export_lammps_writes_a_run_and_refuses_by_name) {
-  // pfsph export-lammps (io/lammps_export.hpp): the files, the particles as pfsph builds them, the refusals
+  // pfsph export-lammps (runs/lammps_export.hpp): the files, the particles as pfsph builds them, the refusals
   const fs::path d = fresh("export_lammps");
   std::string out;
   BOOST_TEST_REQUIRE(run("export-lammps " + test::source_path("scenes/demo.toml") + " " + d.string() +
@@ -396,12 +397,36 @@ BOOST_AUTO_TEST_CASE(export_lammps_writes_a_run_and_refuses_by_name) {
                  &out) == 2);
   BOOST_TEST(out.find("integrator.lambda = 0.6") != std::string::npos, out);
   BOOST_TEST(out.find("integrator.adaptive = true") != std::string::npos, out);
-  // an end_time becomes its step count: pfsph stops at the first step with t >= end_time (less 1e-12 dt)
-  RunConfig rc;
-  rc.integrator.dt = 0.04;
-  rc.end_time = 2.0;
-  BOOST_TEST(io::lammps_run_steps(rc) == 50u);
-  rc.end_time = 2.01;
-  BOOST_TEST(io::lammps_run_steps(rc) == 51u);
+  // an end_time becomes the steps pfsph runs (its own stopping rule on its summed clock: 20 / 0.04 sums to
+  // just under 20 after 500 steps, so pfsph runs 501); checked against pfsph's run of the same scene
+  {
+    std::string tiny = slurp(data("tiny.toml"));
+    const auto at = tiny.find("steps = 20");
+    BOOST_TEST_REQUIRE(at != std::string::npos);
+    tiny.replace(at, 10, "end_time = 2.0");
+    const fs::path scene_file =
+        fs::temp_directory_path() / ("pfsph_cli_end_time_" + std::to_string(::getpid()) + ".toml");
+    std::ofstream(scene_file) << tiny;
+    BOOST_TEST_REQUIRE(run("export-lammps " + scene_file.string() + " " + d3.string(), &out) == 0, out);
+    auto r = runs::open(io::load_scene(scene_file), {BackendKind::optimized, 1});
+    r.sim->initialize();
+    std::uint64_t steps = 0;
+    while (!r.sim->done()) r.sim->step(), ++steps;
+    BOOST_TEST_MESSAGE("end_time 2.0, dt 0.04: pfsph runs " << steps << " steps");
+    BOOST_TEST(slurp(d3 / "in.lammps").find("run " + std::to_string(steps) + "\n") != std::string::npos);
+    fs::remove(scene_file);
+  }
+  // pfsph's own start-up checks refuse what pfsph refuses: a dt beyond the stability bound
+  const fs::path d4 = fresh("export_lammps_dt");
+  BOOST_TEST(run("export-lammps " + test::source_path("scenes/demo.toml") + " " + d4.string() +
+                     " --set settle.steps=0 --set integrator.dt=2.0",
+                 &out) == 2);
+  BOOST_TEST(out.find("integrator.dt = 2 exceeds") != std::string::npos, out);
+  BOOST_TEST(!fs::exists(d4));
+  // and the backstop, which the pair style cannot rebuild, is refused by name
+  BOOST_TEST(run("export-lammps " + test::source_path("scenes/demo.toml") + " " + d4.string() +
+                     " --set settle.steps=0 --set physics.wall_repulsion=\"plane\"",
+                 &out) == 2);
+  BOOST_TEST(out.find("physics.wall_repulsion = plane") != std::string::npos, out);
   for (const auto& x : {d, d2, d3}) fs::remove_all(x);
 }

@@ -1,21 +1,25 @@
 // pfsph against pfsph-lammps (lammps/: the model as a LAMMPS pair style and integrator fix), CTest label
-// `lammps` (issue 20). Each case exports a scene with io::export_lammps (what `pfsph export-lammps` runs),
+// `lammps` (issue 20). Each case exports a scene with runs::export_lammps (what `pfsph export-lammps` runs),
 // runs pfsph-lammps under mpirun on 1 or 2 ranks, and compares its final dump with pfsph in this process.
 //
-// Tolerances (derived, not fitted):
-//  - one state (run 0): both codes evaluate the same pair functions on the same positions; they differ
-//    in the order of the sums (LAMMPS's neighbour order against the reference's index order) and in the
-//    rounding of a ghost's shifted position (x_j + L, then x_i - (x_j + L), against pfsph's minimum image
-//    (x_i - x_j) - L). A sum of n terms in another order differs by at most about n eps sum |terms|, and
-//    n <= 60 neighbours within h: 60 x 2.2e-16 = 1.3e-14 of the sum of magnitudes; the test allows 1e-12 of
-//    it (the issue's bound), for the acceleration of each particle (S_a = sum_j |a_ij| + |body|, computed
-//    here by the model's own pair function) and its density (S_rho = rho: every term is positive).
-//  - 200 steps (a drop on a plate, and noise): the round-off above is the only difference; the issue's
-//    bound is 1e-9 h in position. For the noise run T_kin of the fluid must agree to 1e-9 relative (both
-//    codes draw the same random numbers: the generator is keyed by step and particle ids).
-//  - 1 and 2 ranks: the same bound (the rank count changes only the order of sums and ghosts).
+// Tolerances:
+//  - one state (run 0), derived: both codes evaluate the same pair functions on the same positions; they
+//    differ in the order of the sums (LAMMPS's neighbour order against the reference's index order) and in
+//    the rounding of a ghost's shifted position (x_j + L, then x_i - (x_j + L), against pfsph's minimum
+//    image (x_i - x_j) - L). A sum of n terms in another order differs by at most about n eps sum |terms|;
+//    with n = 176 neighbours within h (the fcc lattice at n0 = 39.2; about 164 in a liquid) that is
+//    4e-14 of the sum of magnitudes. A density differs by the same bound relative to rho (every term is
+//    positive). The EOS turns it into an absolute pressure error c^2 delta rho, which is small against
+//    S_a = sum_j |a_ij| + |body| (computed here by the model's own pair function; it holds the pair's
+//    cohesion and viscous terms too) though not against P itself where P is near zero. The test allows
+//    1e-12 of S_a and of rho: the issue's bound, 25 times the estimate.
+//  - 200 steps (a drop on a plate, with a moving plate; the noise box): not derived. Round-off grows with
+//    the dynamics at a rate no bound here predicts, so the bound is the issue's, 1e-9 h in position; the
+//    measured difference (4e-15 h) says it has not grown in 200 steps. For the noise run T_kin of the fluid
+//    must agree to 1e-9 relative: both codes draw the same random numbers (keyed by step and particle ids).
+//  - 1 and 2 ranks: the same bound (the rank count changes only the order of sums and the ghosts).
 // The checker is shown to fail: a LAMMPS run of another s_ff exceeds the one-state tolerance by orders
-// of magnitude.
+// of magnitude; each wall option is shown to change the forces it is compared on.
 #define BOOST_TEST_MODULE lammps
 #include <boost/test/unit_test.hpp>
 
@@ -29,9 +33,9 @@
 #include <vector>
 
 #include "core/simulation.hpp"
-#include "io/lammps_export.hpp"
 #include "io/scene.hpp"
 #include "model/pair.hpp"
+#include "runs/lammps_export.hpp"
 #include "runs/run.hpp"
 
 namespace fs = std::filesystem;
@@ -97,7 +101,7 @@ io::Scene scene(const std::string& file, std::vector<std::string> sets) {
 /// Exports `s` to a fresh folder and runs it on LAMMPS.
 std::vector<Atom> lammps_of(io::Scene s, const std::string& name, int ranks) {
   const fs::path dir = fresh_dir(name);
-  io::export_lammps(s, dir);
+  runs::export_lammps(s, dir);
   auto atoms = run_lammps(dir, ranks);
   fs::remove_all(dir);
   return atoms;
@@ -224,7 +228,9 @@ BOOST_AUTO_TEST_CASE(checker_fails_on_another_model) {
 }
 
 BOOST_AUTO_TEST_CASE(drop_on_plate_200_steps_on_1_and_2_ranks) {
-  const io::Scene s = scene("demo.toml", {"settle.steps=0", "run.steps=200"});
+  // the plate moves along x (a rigid translation across the periodic box): the fix's wall drift and the
+  // moving wall's velocity in the viscous term are in the comparison
+  const io::Scene s = scene("demo.toml", {"settle.steps=0", "run.steps=200", "particles.0.velocity=[0.02,0,0]"});
   const auto sim = pfsph_after(s, BackendKind::optimized, 200);
   const auto one = lammps_of(s, "traj1", 1);
   const auto two = lammps_of(s, "traj2", 2);
@@ -235,7 +241,7 @@ BOOST_AUTO_TEST_CASE(drop_on_plate_200_steps_on_1_and_2_ranks) {
   BOOST_TEST(e12 < 1e-9);
   // and the drop moved: the comparison is of a dynamic state, not of the initial one
   double moved = 0.0;
-  const io::Scene s0 = scene("demo.toml", kDropAtRest);
+  const io::Scene s0 = scene("demo.toml", {"settle.steps=0", "run.steps=0", "particles.0.velocity=[0.02,0,0]"});
   const auto start = pfsph_after(s0, BackendKind::optimized, 0);
   moved = position_error(start->particles(), s.run.box, one);
   BOOST_TEST(moved > 1e-3);
@@ -263,20 +269,20 @@ BOOST_AUTO_TEST_CASE(refusals_name_the_key) {
   io::Scene s = scene("demo.toml", {});  // settle.steps = 300
   const fs::path dir = fresh_dir("refused");
   try {
-    io::export_lammps(s, dir);
+    runs::export_lammps(s, dir);
     BOOST_FAIL("the demo's settling was carried over");
   } catch (const std::invalid_argument& e) {
     BOOST_TEST(std::string(e.what()).find("settle.steps = 300") != std::string::npos, e.what());
   }
   BOOST_TEST(!fs::exists(dir / "in.lammps"));
   const auto why =
-      io::lammps_export_problems(scene("demo.toml", {"settle.steps=0", "integrator.adaptive=true",
-                                                     "integrator.lambda=0.6", "physics.wall_velocity=\"morris\""})
-                                     .run);
+      runs::lammps_export_problems(scene("demo.toml", {"settle.steps=0", "integrator.adaptive=true",
+                                                       "integrator.lambda=0.6", "physics.wall_velocity=\"morris\""})
+                                       .run);
   BOOST_TEST(why.size() == 2u);  // morris is carried over (the data file's Depths section)
   // the pair style refuses such a scene too, by name, through LAMMPS's error
   io::Scene ok = scene("demo.toml", kDropAtRest);
-  io::export_lammps(ok, dir);
+  runs::export_lammps(ok, dir);
   std::string text;  // the exported scene, made adaptive: what a user editing it by hand could do
   {
     std::ifstream f(dir / "scene.toml");

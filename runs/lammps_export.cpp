@@ -1,4 +1,4 @@
-#include "io/lammps_export.hpp"
+#include "runs/lammps_export.hpp"
 
 #include <cmath>
 #include <iomanip>
@@ -7,8 +7,9 @@
 
 #include "core/simulation.hpp"
 #include "io/atomic_file.hpp"
+#include "runs/run.hpp"
 
-namespace pfsph::io {
+namespace pfsph::runs {
 
 std::vector<std::string> lammps_export_problems(const RunConfig& run) {
   std::vector<std::string> why;
@@ -28,6 +29,10 @@ std::vector<std::string> lammps_export_problems(const RunConfig& run) {
          "LAMMPS communicates to the ghosts";
     why.push_back(m.str());
   }
+  if (run.params.wall_repulsion == model::WallRepulsion::plane)
+    why.push_back(
+        "physics.wall_repulsion = plane: the plates' backstop needs the plates' regions, which the pair style does "
+        "not rebuild (set wall_repulsion = none)");
   return why;
 }
 
@@ -37,12 +42,6 @@ void check_lammps_export(const RunConfig& run, const std::string& what) {
   std::string m = what + ": the scene cannot run on LAMMPS as it runs in pfsph:";
   for (const auto& w : why) m += "\n  - " + w;
   throw std::invalid_argument(m);
-}
-
-std::uint64_t lammps_run_steps(const RunConfig& run) {
-  if (!run.end_time) return run.steps;
-  // pfsph stops at the first step with t >= end_time - 1e-12 dt (Simulation::done)
-  return static_cast<std::uint64_t>(std::ceil(*run.end_time / run.integrator.dt - 1e-12));
 }
 
 namespace {
@@ -55,10 +54,30 @@ std::string num(double v) {
 
 }  // namespace
 
-void export_lammps(Scene& scene, const std::filesystem::path& dir) {
-  const RunConfig& run = scene.run;
+std::uint64_t export_lammps(io::Scene scene, const std::filesystem::path& dir,
+                            const std::function<void(const std::string&)>& log) {
+  const RunConfig run = scene.run;
   check_lammps_export(run, "export-lammps " + scene.file.string());
-  const ParticleSet p = build_particles(scene);
+  // what pfsph checks at the start, checked by pfsph: open and initialise the run (one force pass)
+  const std::string name = scene.name;
+  const io::OutputSpec output = scene.output;
+  const std::string resolved = io::resolved_toml(scene);
+  Run r = open(std::move(scene), Engine{BackendKind::optimized, 0});
+  if (log)
+    for (const auto& w : r.scene.warnings) log("warning: " + w);
+  r.sim->initialize();
+  const ParticleSet& p = r.sim->particles();
+  // the steps pfsph runs: its own stopping rule on its own summed clock (no settling: refused above)
+  std::uint64_t steps = run.steps;
+  if (run.end_time) {
+    RunState s;
+    s.settle_end_time = 0.0;
+    steps = 0;
+    while (!r.sim->done_at(s)) {
+      s.step = ++steps;
+      s.time += run.integrator.dt;
+    }
+  }
   std::filesystem::create_directories(dir);
   const auto& box = run.box;
   const double m = run.params.mass;
@@ -70,14 +89,14 @@ void export_lammps(Scene& scene, const std::filesystem::path& dir) {
     for (int d = 0; d < 3; ++d)
       if (!box.periodic[d]) lo[d] = std::min(lo[d], p.x[i][d]), hi[d] = std::max(hi[d], p.x[i][d]);
   const bool has_solid = p.count(Kind::solid) > 0;
-  // wall_velocity = morris: each wall atom's signed depth behind its plate (core/simulation.hpp wall_depths),
-  // a per-atom property the pair style reads for ghosts too; throws for a solid of no plate, as pfsph does
+  // wall_velocity = morris: each wall atom's signed depth behind its plate (the Simulation's wall_depths), a
+  // per-atom property the pair style reads for ghosts too
   const bool morris = run.params.wall_velocity == model::WallVelocity::morris;
-  const std::vector<double> depth = morris ? wall_depths(run.walls, p, box) : std::vector<double>{};
+  const std::vector<double>& depth = r.sim->wall_depth();
 
-  write_atomically(dir / "scene.toml", [&](std::ostream& o) { o << resolved_toml(scene); });
-  write_atomically(dir / "data.lammps", [&](std::ostream& o) {
-    o << "pfsph scene " << scene.name << " (pfsph export-lammps; tag = pfsph id + 1, type 1 fluid, 2 solid)\n\n";
+  io::write_atomically(dir / "scene.toml", [&](std::ostream& o) { o << resolved; });
+  io::write_atomically(dir / "data.lammps", [&](std::ostream& o) {
+    o << "pfsph scene " << name << " (pfsph export-lammps; tag = pfsph id + 1, type 1 fluid, 2 solid)\n\n";
     o << p.size() << " atoms\n2 atom types\n\n";
     const char* ax[3] = {"x", "y", "z"};
     for (int d = 0; d < 3; ++d) o << num(lo[d]) << ' ' << num(hi[d]) << ' ' << ax[d] << "lo " << ax[d] << "hi\n";
@@ -93,10 +112,12 @@ void export_lammps(Scene& scene, const std::filesystem::path& dir) {
       for (std::size_t i = 0; i < p.size(); ++i) o << p.id[i] + 1 << ' ' << num(depth[i]) << '\n';
     }
   });
-  write_atomically(dir / "in.lammps", [&](std::ostream& o) {
-    o << "# pfsph export-lammps: scene " << scene.name << " on LAMMPS through pfsph-lammps (docs/cluster.md)\n"
+  io::write_atomically(dir / "in.lammps", [&](std::ostream& o) {
+    o << "# pfsph export-lammps: scene " << name << " on LAMMPS through pfsph-lammps (docs/cluster.md)\n"
       << "#   mpirun -np N pfsph-lammps -in in.lammps\n"
-      << "units lj\natom_style atomic\natom_modify map array sort 0 0.0\n"
+      << "units lj\natom_style atomic\n"
+      << "atom_modify map yes sort 0 0.0  # no spatial sort: the atoms' order, and so the sums', stays the data "
+         "file's\n"
       << "newton off  # the pair style writes no ghost's force: nothing to send back\n"
       << "boundary " << (box.periodic[0] ? 'p' : 'm') << ' ' << (box.periodic[1] ? 'p' : 'm') << ' '
       << (box.periodic[2] ? 'p' : 'm') << "\n"
@@ -112,11 +133,12 @@ void export_lammps(Scene& scene, const std::filesystem::path& dir) {
     o << "\nfix integrate all pfsph/verlet\n"
       << "timestep " << num(run.integrator.dt) << "\n"
       << "compute tfluid fluid temp\nthermo_style custom step time c_tfluid ke\nthermo_modify norm no\n"
-      << "thermo " << std::max<std::uint64_t>(1, scene.output.series_every) << "\n"
-      << "run " << lammps_run_steps(run) << "\n"
+      << "thermo " << std::max<std::uint64_t>(1, output.series_every) << "\n"
+      << "run " << steps << "\n"
       << "write_dump all custom final.dump id type x y z vx vy vz fx fy fz d_rho modify sort id format float "
          "%.17g\n";
   });
+  return steps;
 }
 
-}  // namespace pfsph::io
+}  // namespace pfsph::runs
