@@ -4,7 +4,7 @@
 //
 // initial_integrate: fluid atoms v_half = v + dt/2 a, x += dt v_half (core/verlet.hpp verlet_kick_drift);
 //                    wall atoms x += dt v (verlet_drift_rigid). With lambda = 1/2 (the only value carried
-//                    over, io/lammps_export.hpp) the predicted velocity v~ = v + dt/2 a equals v_half, so
+//                    over, runs/lammps_export.hpp) the predicted velocity v~ = v + dt/2 a equals v_half, so
 //                    the force pass that follows reads v~ in atom->v, for local atoms and (comm_modify vel
 //                    yes) ghosts alike.
 // final_integrate:   fluid atoms v = v_half + dt/2 a (verlet_kick).

@@ -74,9 +74,10 @@ void PairPfsph::init_style() {
                "pair_style pfsph needs 'comm_modify vel yes': the viscous and noise terms read the ghosts' "
                "velocities");
   for (int t = 1; t <= atom->ntypes; ++t) {
-    if (std::abs(atom->mass[t] - setup_->mass) > 1e-15 * setup_->mass) {
+    if (std::abs(atom->mass[t] - setup_->run.params.mass) > 1e-15 * setup_->run.params.mass) {
       std::ostringstream m;
-      m << "pair_style pfsph: the mass of type " << t << " is " << atom->mass[t] << ", the scene's is " << setup_->mass;
+      m << "pair_style pfsph: the mass of type " << t << " is " << atom->mass[t] << ", the scene's is "
+        << setup_->run.params.mass;
       error->all(FLERR, m.str());
     }
   }
@@ -99,7 +100,7 @@ void PairPfsph::compute(int eflag, int vflag) {
   const PairSetup& s = *setup_;
   const double h = s.kernel.h();
   const double h2 = h * h;
-  const double m = s.mass;
+  const double m = s.run.params.mass;
   double** x = atom->x;
   double** v = atom->v;
   double** f = atom->f;

@@ -40,7 +40,7 @@ class PairPfsph : public LAMMPS_NS::Pair {
   void unpack_forward_comm(int n, int first, double* buf) override;
   double memory_usage() override;
 
-  /// The scene's values the fix pfsph/verlet checks (dt, lambda, mass).
+  /// The scene the fix pfsph/verlet reads (dt, lambda, the Mach guard).
   const PairSetup& setup() const { return *setup_; }
 
  private:

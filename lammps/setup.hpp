@@ -18,11 +18,10 @@ struct PairSetup {
   model::QuinticKernel kernel;
   model::Eos eos;
   Vec3 gravity = Vec3::Zero();  ///< the scene's g and alpha (schedules are refused)
-  double mass = 1.0;
 };
 
 /// Reads the scene file (io::load_scene) and refuses what LAMMPS cannot run as pfsph does
-/// (io::lammps_export_problems); throws std::exception naming the problem.
+/// (runs::lammps_export_problems); throws std::exception naming the problem.
 PairSetup make_setup(const std::string& scene_file);
 
 }  // namespace pfsph::lammps

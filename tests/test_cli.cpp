@@ -344,12 +344,19 @@ BOOST_AUTO_TEST_CASE(contact_angles_measures_the_drop_of_a_checkpoint) {
 
 BOOST_AUTO_TEST_CASE(export_lammps_writes_a_run_and_refuses_by_name) {
   // pfsph export-lammps (runs/lammps_export.hpp): the files, the particles as pfsph builds them, the refusals
-  const fs::path d = fresh("export_lammps");
   std::string out;
-  BOOST_TEST_REQUIRE(run("export-lammps " + test::source_path("scenes/demo.toml") + " " + d.string() +
-                             " --set settle.steps=0 --set run.steps=7",
-                         &out) == 0,
-                     out);
+  // pfsph export-lammps of the demo into `dir` with `sets`; its exit code
+  const auto export_demo = [&](const fs::path& dir, const std::string& sets) {
+    return run("export-lammps " + test::source_path("scenes/demo.toml") + " " + dir.string() + sets, &out);
+  };
+  // refused: exit code 2 as every refusal, the message names `what`, nothing is written
+  const auto refused = [&](const fs::path& dir, const std::string& sets, const std::string& what) {
+    BOOST_TEST(export_demo(dir, sets) == 2);
+    BOOST_TEST(out.find(what) != std::string::npos, out);
+    BOOST_TEST(!fs::exists(dir));
+  };
+  const fs::path d = fresh("export_lammps");
+  BOOST_TEST_REQUIRE(export_demo(d, " --set settle.steps=0 --set run.steps=7") == 0, out);
   BOOST_TEST(out.find("(7 steps)") != std::string::npos, out);
   const std::string in = slurp(d / "in.lammps");
   for (const char* line : {"pair_style pfsph scene.toml", "fix integrate all pfsph/verlet", "comm_modify vel yes",
@@ -382,23 +389,16 @@ BOOST_AUTO_TEST_CASE(export_lammps_writes_a_run_and_refuses_by_name) {
   BOOST_TEST(n == p.size());
   // a summed wall pressure needs the walls' densities: solid-solid pairs stay in the lists
   const fs::path d2 = fresh("export_lammps_summed");
-  BOOST_TEST_REQUIRE(run("export-lammps " + test::source_path("scenes/demo.toml") + " " + d2.string() +
-                             " --set settle.steps=0 --set physics.wall_pressure=\\\"summed\\\"",
-                         &out) == 0,
-                     out);
+  BOOST_TEST_REQUIRE(export_demo(d2, " --set settle.steps=0 --set physics.wall_pressure=\\\"summed\\\"") == 0, out);
   BOOST_TEST(slurp(d2 / "in.lammps").find("exclude") == std::string::npos);
-  // refused: the demo settles; nothing is written, the message names the key; exit code 2 as every refusal
+  // refused: the demo settles; an adaptive dt with lambda 0.6 is refused for both
   const fs::path d3 = fresh("export_lammps_refused");
-  BOOST_TEST(run("export-lammps " + test::source_path("scenes/demo.toml") + " " + d3.string(), &out) == 2);
-  BOOST_TEST(out.find("settle.steps = 300") != std::string::npos, out);
-  BOOST_TEST(!fs::exists(d3));
-  BOOST_TEST(run("export-lammps " + test::source_path("scenes/demo.toml") + " " + d3.string() +
-                     " --set settle.steps=0 --set integrator.lambda=0.6 --set integrator.adaptive=true",
-                 &out) == 2);
-  BOOST_TEST(out.find("integrator.lambda = 0.6") != std::string::npos, out);
+  refused(d3, "", "settle.steps = 300");
+  refused(d3, " --set settle.steps=0 --set integrator.lambda=0.6 --set integrator.adaptive=true",
+          "integrator.lambda = 0.6");
   BOOST_TEST(out.find("integrator.adaptive = true") != std::string::npos, out);
-  // an end_time becomes the steps pfsph runs (its own stopping rule on its summed clock: 20 / 0.04 sums to
-  // just under 20 after 500 steps, so pfsph runs 501); checked against pfsph's run of the same scene
+  // an end_time becomes the steps pfsph runs (its own stopping rule on its summed clock, which may run one
+  // step past end_time / dt), checked against pfsph's run of the same scene
   {
     std::string tiny = slurp(data("tiny.toml"));
     const auto at = tiny.find("steps = 20");
@@ -418,15 +418,8 @@ BOOST_AUTO_TEST_CASE(export_lammps_writes_a_run_and_refuses_by_name) {
   }
   // pfsph's own start-up checks refuse what pfsph refuses: a dt beyond the stability bound
   const fs::path d4 = fresh("export_lammps_dt");
-  BOOST_TEST(run("export-lammps " + test::source_path("scenes/demo.toml") + " " + d4.string() +
-                     " --set settle.steps=0 --set integrator.dt=2.0",
-                 &out) == 2);
-  BOOST_TEST(out.find("integrator.dt = 2 exceeds") != std::string::npos, out);
-  BOOST_TEST(!fs::exists(d4));
+  refused(d4, " --set settle.steps=0 --set integrator.dt=2.0", "integrator.dt = 2 exceeds");
   // and the backstop, which the pair style cannot rebuild, is refused by name
-  BOOST_TEST(run("export-lammps " + test::source_path("scenes/demo.toml") + " " + d4.string() +
-                     " --set settle.steps=0 --set physics.wall_repulsion=\"plane\"",
-                 &out) == 2);
-  BOOST_TEST(out.find("physics.wall_repulsion = plane") != std::string::npos, out);
-  for (const auto& x : {d, d2, d3}) fs::remove_all(x);
+  refused(d4, " --set settle.steps=0 --set physics.wall_repulsion=\"plane\"", "physics.wall_repulsion = plane");
+  for (const auto& x : {d, d2, d3, d4}) fs::remove_all(x);
 }

@@ -115,9 +115,6 @@ std::unique_ptr<Simulation> pfsph_after(io::Scene s, BackendKind backend, std::u
   return std::move(r.sim);
 }
 
-/// The velocity the first force pass saw: the initial one (before any step).
-Vec3 v_of(const ParticleSet& p, std::size_t i) { return p.v[i]; }
-
 struct StateError {
   double a = 0.0, rho = 0.0;  ///< max over fluid of |difference| / sum of magnitudes
 };
@@ -125,7 +122,7 @@ struct StateError {
 /// One state: densities and accelerations of pfsph's reference backend against LAMMPS's, each relative
 /// to its sum of magnitudes (S_a from the model's pair function, S_rho = rho).
 StateError state_error(const Simulation& sim, const io::Scene& s, const std::vector<Atom>& lmp) {
-  const auto& p = sim.particles();
+  const auto& p = sim.particles();  // before any step: its velocities are those the force pass saw
   BOOST_REQUIRE_EQUAL(lmp.size(), p.size());
   const model::PairContext ctx = sim.pair_context(0, sim.dt());
   const double h2 = s.run.params.h * s.run.params.h;
@@ -135,13 +132,12 @@ StateError state_error(const Simulation& sim, const io::Scene& s, const std::vec
     const Atom& a = lmp[p.id[i]];
     BOOST_REQUIRE_EQUAL(a.id, static_cast<int>(p.id[i]) + 1);
     double S = model::body_acceleration(s.run.effects, sim.body_force(), p.x[i]).norm();
-    const model::PairSide si{v_of(p, i), p.rho[i], p.P[i], p.id[i]};
+    const model::PairSide si{p.v[i], p.rho[i], p.P[i], p.id[i]};
     for (std::size_t j = 0; j < p.size(); ++j) {
       if (j == i) continue;
       const Vec3 rij = s.run.box.displacement(p.x[i], p.x[j]);
       if (rij.squaredNorm() >= h2) continue;
-      const model::PairSide sj{v_of(p, j), p.rho[j], p.P[j], p.id[j],
-                               sim.wall_depth().empty() ? 0.0 : sim.wall_depth()[j]};
+      const model::PairSide sj{p.v[j], p.rho[j], p.P[j], p.id[j], sim.wall_depth().empty() ? 0.0 : sim.wall_depth()[j]};
       S += model::pair_acceleration(s.run.effects, ctx, rij, rij.norm(), si, sj, !p.is_fluid(j)).norm();
     }
     e.a = std::max(e.a, (a.f / s.run.params.mass - p.a[i]).norm() / S);
