@@ -231,6 +231,8 @@ struct AnglesCommand {
   std::optional<double> wall_surface;
   int sectors = 16;
   std::vector<double> band;
+  std::string deviation = "scaled";
+  bool no_mirror = false;
 };
 
 int run_contact_angles(const AnglesCommand& a) {
@@ -268,6 +270,10 @@ int run_contact_angles(const AnglesCommand& a) {
     lo.band_hi = a.band[1];
   }
   lo.downhill = a.downhill == "y" ? pfsph::Vec3::UnitY() : pfsph::Vec3::UnitX();
+  lo.deviation = a.deviation == "line"             ? pfsph::Deviation::line
+                 : a.deviation == "line-curvature" ? pfsph::Deviation::line_curvature
+                                                   : pfsph::Deviation::scaled;
+  lo.mirror = !a.no_mirror;
   const auto& mp = scene.run.params;
   lo.h = mp.h;
   lo.kernel = mp.kernel_constant;
@@ -304,7 +310,8 @@ int run_contact_angles(const AnglesCommand& a) {
   if (local_failed.empty()) {
     o << "contact line centre (x, y) = (" << la.base_centre[0] << ", " << la.base_centre[1] << "), drop top " << la.top
       << " h above the wall; band [" << lo.band_lo << ", " << lo.band_hi << "] h, " << la.bands
-      << " band(s) for the spread\n\n"
+      << " band(s) for the spread; profile model " << a.deviation << ", mirror images " << (lo.mirror ? "on" : "off")
+      << "\n\n"
       << "local contact angles (core/contact_line.hpp), phi counter-clockwise about +z from downhill:\n"
       << std::setw(10) << "phi_deg" << std::setw(12) << "theta_deg" << std::setw(11) << "radius_h" << std::setw(12)
       << "spread_deg"
@@ -364,10 +371,11 @@ int run_contact_angles(const AnglesCommand& a) {
     std::cerr << "error: local contact angles not measured: " << local_failed << "\n";
     return 1;
   }
-  o << "\naccuracy on lattice caps (core/contact_line.hpp): the 60/90/120-degree caps of R = 3-4 h tested within 1.5 "
-       "deg, but a hemisphere of R = 2.5 h reads 8 deg low and one of 4 h 1.9 deg high; a sheared cap's front and "
-       "rear within 0.5 deg (other sectors up to 4.8), ellipsoidal and linear theta(phi) caps up to about 8-9 deg "
-       "off; a half-dome fit reads about half of a contact-line lean\n";
+  o << "\naccuracy on lattice caps (core/contact_line.hpp, defaults): the method's own error within 3 deg in every "
+       "sector on near-continuum fills of spherical (60-120 deg), sheared, ellipsoidal and linear theta(phi) caps; "
+       "one fill on the fluid's lattice is off by up to 5-10 deg in its worst sector (where its surface falls between "
+       "lattice layers), the mean over 16 fills within 3.1 deg: average over frames; a half-dome fit reads about half "
+       "of a contact-line lean\n";
   std::cout << o.str();
   return 0;
 }
@@ -511,8 +519,16 @@ int main(int argc, char** argv) {
                      "Height of the wall surface, fluid above it (default: the scene's plate, if it has exactly one "
                      "with the fluid above)");
   angles->add_option("--sectors", angles_o.sectors, "Azimuthal sectors (even, >= 4; default 16)");
-  angles->add_option("--band", angles_o.band, "Band of the profile fit above the wall, LO HI in h (default 0.5 1.5)")
+  angles->add_option("--band", angles_o.band, "Band of the profile fit above the wall, LO HI in h (default 0.3 1.3)")
       ->expected(2);
+  angles
+      ->add_option("--profile-model", angles_o.deviation,
+                   "A sector's departure from the mean profile: scaled (default), line (the measure before "
+                   "2026-12-24, with --no-mirror --band 0.5 1.5), line-curvature")
+      ->check(CLI::IsMember({"scaled", "line", "line-curvature"}));
+  angles->add_flag("--no-mirror", angles_o.no_mirror,
+                   "The density field without the fluid's mirror images in the wall plane (the measure before "
+                   "2026-12-24)");
   angles->add_option("--downhill", angles_o.downhill, "Direction of phi = 0, the front: x (default) or y")
       ->check(CLI::IsMember({"x", "y"}));
 

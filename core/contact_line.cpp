@@ -300,7 +300,12 @@ LocalAngles local_contact_angles(const ParticleSet& p, const model::Box& box, do
   Vec3 c = nbase ? Vec3(base[0] / nbase, base[1] / nbase, 0.0) : Vec3::Zero();
 
   // the drop's top above c: the iso-surface on the vertical, by direct sums
-  const FluidCells density(rel, W);
+  // the field's particles: the fluid, and with `mirror` its images in the wall plane (those within h of it)
+  std::vector<Vec3> field = rel;
+  if (o.mirror)
+    for (const auto& r : rel)
+      if (r[2] < o.h) field.emplace_back(r[0], r[1], -r[2]);
+  const FluidCells density(field, W);
   {
     double zmax = -1e300;
     for (const auto& r : rel) zmax = std::max(zmax, r[2]);
@@ -327,12 +332,12 @@ LocalAngles local_contact_angles(const ParticleSet& p, const model::Box& box, do
     if (o.band_hi - o.band_shift - o.band_lo >= 2.0 * g - 1e-12) bands.push_back({o.band_lo, o.band_hi - o.band_shift});
     if (o.band_hi + o.band_shift <= out.top) bands.push_back({o.band_lo + o.band_shift, o.band_hi + o.band_shift});
   }
-  // the shape band's top: shape_hi, or (0) half an h below the drop's top, at least band_hi
-  const double shape_hi = o.shape_hi > 0.0 ? std::min(o.shape_hi, out.top) : std::max(o.band_hi, out.top - 0.5 * o.h);
+  // the shape band's top: shape_hi, or (0) half an h above the band's, neither above the drop's top nor below band_hi
+  const double shape_hi = std::max(o.band_hi, std::min(o.shape_hi > 0.0 ? o.shape_hi : o.band_hi + 0.5 * o.h, out.top));
   double zhi = o.harmonics < 0 ? 0.0 : shape_hi;
   for (const auto& b : bands) zhi = std::max(zhi, b.hi);
   const int levels = static_cast<int>(std::floor((zhi - o.band_lo) / g + 1e-9)) + 1;
-  const DensityGrid grid(rel, W, g, o.band_lo, levels);
+  const DensityGrid grid(field, W, g, o.band_lo, levels);
 
   const double dphi = 2.0 * kPi / N;
   auto direction = [&](double phi) { return Vec3(std::cos(phi) * ex + std::sin(phi) * ey); };
@@ -432,16 +437,21 @@ LocalAngles local_contact_angles(const ParticleSet& p, const model::Box& box, do
         X.row(i) << 1.0, z, cz;
         y[i] = pk[static_cast<std::size_t>(i)][0];
       }
-      // c(z)'s curvature over the band is what the third column adds to a line; without it (a straight
-      // mean profile) the sector is a line plus c(z)
-      Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(X);
-      qr.setThreshold(1e-9);
+      // the deviation d_k(z) (file comment, step 3): scaled, gamma c(z) + b z; line, a + b z; line_curvature,
+      // a + b z + gamma c(z) (a line when c(z) is straight over the band: rank 2)
       Eigen::Vector3d w = Eigen::Vector3d::Zero();
-      if (qr.rank() == 3 && o.deviation_curvature) {
-        w = qr.solve(y);
+      if (o.deviation == Deviation::scaled) {
+        const Eigen::Vector2d w2 = X.rightCols(2).colPivHouseholderQr().solve(y);
+        w << 0.0, w2[0], w2[1];
       } else {
-        const Eigen::Vector2d w2 = X.leftCols(2).colPivHouseholderQr().solve(y);
-        w << w2[0], w2[1], 0.0;
+        Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(X);
+        qr.setThreshold(1e-9);
+        if (qr.rank() == 3 && o.deviation == Deviation::line_curvature) {
+          w = qr.solve(y);
+        } else {
+          const Eigen::Vector2d w2 = X.leftCols(2).colPivHouseholderQr().solve(y);
+          w << w2[0], w2[1], 0.0;
+        }
       }
       auto& f = fits[static_cast<std::size_t>(k)];
       f.fit = shape;

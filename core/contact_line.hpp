@@ -5,11 +5,12 @@
 // Method (lengths in h, densities as number densities in 1/h^3 unless stated, angles in degrees):
 //
 //  1. The interface is the iso-surface n(x) = f n_bulk of the kernel-summed fluid number density
-//       n(x) = sum_{j fluid} W(|x - x_j|)          (model/kernel.hpp, the scene's h and kernel constant)
+//       n(x) = sum_{j fluid} W(|x - x_j|) + sum_{j fluid, z_j < h} W(|x - x_j'|)   (model/kernel.hpp)
 //     on a grid of spacing g (default 0.1 h) in the drop's frame: x, y relative to the fluid's centre of
-//     mass (minimum image, drop_centre_of_mass), z = height above the wall surface z_w (model.md §8).
-//     n_bulk = rho_bulk / m, rho_bulk the 90th percentile of the fluid densities (bulk_density) or given.
-//     Solids are left out: n is the liquid's own indicator, smoothed by W.
+//     mass (minimum image, drop_centre_of_mass), z = height above the wall surface z_w (model.md §8);
+//     x_j' is x_j mirrored in the wall plane (`mirror`, default on). n_bulk = rho_bulk / m, rho_bulk the
+//     90th percentile of the fluid densities (bulk_density) or given. Solids are left out: n is the
+//     liquid's own indicator, smoothed by W; the mirror images fill the kernel's mass the wall cuts off.
 //  2. Around the base centre c, Q = N m rays (N sectors of `rays_per_sector` = m rays each; sector k
 //     centred at phi_k = 360 k / N degrees, counted counter-clockwise about +z from `downhill`); at every
 //     grid level z from band_lo to the top of the shape band, the outermost radius r(phi, z) where n falls
@@ -18,12 +19,13 @@
 //     multiples of `lattice_order` (4: the fcc lattice's own anisotropy about the wall normal, which on
 //     raw sectors put +-15 degrees into the angles of lattice caps). The mean profile r0(z) (order 0) is
 //     fitted by a circle c(z) over the shape band [band_lo, shape_hi] (Pratt's algebraic fit: exact on
-//     circles, a straight profile its limit; shape_hi default: half an h below the drop's top, so the
-//     mean angle rests on as many lattice layers as the drop has). Each sector's deviation from the mean,
-//     d_k(z) = (orders >= 1 at phi_k), is fitted by a + b z over the band [band_lo, band_hi] (with
-//     `deviation_curvature`, by a + b z + gamma c(z)). The contact-line radius R_k = c(0) + a and the
-//     profile's slope at the wall R_z = c'(0) + b. With M < 0 each sector's own rays are pooled and
-//     fitted by a circle over the band (the raw measure; on lattice caps its errors reach 15-30 degrees).
+//     circles, a straight profile its limit; shape_hi default band_hi + h/2, at most the drop's top).
+//     Each sector's deviation from the mean, d_k(z) = (orders >= 1 at phi_k), is fitted over the band
+//     [band_lo, band_hi] by (`deviation`) gamma c(z) + b z (scaled, default: the sector is the mean
+//     profile scaled by 1 + gamma, plus a lean b z), a + b z (line), or a + b z + gamma c(z)
+//     (line_curvature). The contact-line radius R_k = (1 + gamma) c(0) + a and the profile's slope at the
+//     wall R_z = (1 + gamma) c'(0) + b. With M < 0 each sector's own rays are pooled and fitted by a
+//     circle over the band (the raw measure; on lattice caps its errors reach 15-30 degrees).
 //  4. The local angle, measured inside the liquid between the wall and the interface's tangent plane at
 //     the contact line, from the outward normal of the surface r = R(phi, z), n ∝ e_r - (R_phi/R) e_phi - R_z e_z:
 //       cos theta = -R_z / sqrt(1 + (R_phi / R)^2 + R_z^2),
@@ -42,27 +44,42 @@
 //    by about sigma_1^2 / R (sigma_1 = 0.228 h, the kernel's one-dimensional standard deviation), 0.02 h
 //    at R = 3 h, the same at every height, which leaves the angle alone. (drop_shape's 0.9 n_bulk picks
 //    surface particles, a layer inside the interface.)
-//  - band from 0.5 h: n counts no solid, so near the wall the liquid's own density falls short by the
-//    kernel's mass below the wall plane: 14 % of W's mass lies beyond 0.25 h on one side, 1.3 % beyond
-//    0.5 h, which moves the 0.5 level by 0.5 x 0.013 / m(0) = 0.004 h at z = 0.5 h (m(0) = 1.71 / h the
-//    kernel's one-dimensional marginal at 0), against 0.04 h at 0.25 h. Up to 1.5 h: a band of 1 h holds
-//    11 levels and about 4 of the lattice's 0.234 h layers, and a drop of radius 2-4 h and angle >= 60
-//    degrees reaches above it; a wider band moves the fit away from the contact line, a narrower one
-//    magnifies the lattice's roughness by the extrapolation to the wall (0.5 h below the band).
+//  - mirror images and band from 0.3 h: without the images, n falls short near the wall by the kernel's
+//    mass below the wall plane, which moved the iso-surface inward by 0.017 h at 0.5 h and 0.011 h at
+//    0.7 h on a near-continuum ellipsoidal cap (measured), a slope the extrapolation turned into degrees;
+//    the band had to start at 0.5 h. With them, n is exact at a contact angle of 90 degrees and, at other
+//    angles, the wedge between the interface and its image rounds the iso-surface within about
+//    sigma_1 / |cos theta| of the wall: with the band from 0.2 h the 120-degree cap reads 2.3 degrees low,
+//    from 0.25 h 1.4, from 0.3 h 0.6 (fine fills; the band 1 h wide).
+//  - band up to 1.3 h, shape band to 1.8 h: a band of 1 h holds 11 levels and about 4 of the lattice's
+//    0.234 h layers. The shape band tied to the band (not to the drop's top, as before 2026-12-24) keeps
+//    the mean circle local: a cap whose angle varies around the drop has a mean profile that is no circle
+//    far above the wall (the linear cap's rear half ends at 2.1 h, its front at 4.3 h).
+//  - scaled deviation: on an ellipsoidal cap every sector's profile is the mean profile scaled,
+//    r(phi, z) = rho(phi) S(z); a line a + b z misses the curvature of (rho - mean) S(z) and read its
+//    sides 10 degrees off; a + b z + gamma c(z) is ill-conditioned over a 1 h band (c nearly straight
+//    there: 17-25 degrees off on single lattice fills). gamma c + b z is neither: gamma is fixed by the
+//    radius at the wall, b by the lean (a sheared cap is c(z) + s z cos phi to first order).
 //  - grid 0.1 h: the field rises through the interface over about 2 sigma_1 = 0.46 h, so the grid
 //    resolves it with about 5 nodes; the iso-surface is placed by interpolation, not snapped to nodes.
 //
-// Accuracy measured on lattice caps (tests/test_contact_line.cpp): spherical caps of 60, 90, 120 degrees
-// (R = 3-4 h) within 1.5 degrees in every sector; a hemisphere sheared by 20 degrees: front 109.8 and rear
-// 69.6 (110, 70) where the half-dome fit reads 99.1 and 82.9, other sectors up to 4.8 degrees off; an
-// ellipsoidal cap up to about 8 degrees off and a linear theta(phi) cap's front 101 for 110: the issue's
-// 3 degrees are not reached on those. What limits it: the lattice-filled surface departs from the exact one by
-// 0.015-0.06 h varying over 1 h of height, and a tangent extrapolated 0.5 h to the wall magnifies that
-// (about 2 degrees per 0.005 h); the mean angle (order 0) carries most of it. Hemispheres of other radii
-// through `pfsph contact-angles` (lattice caps on a plate, one step): 82.2 degrees at R = 2.5 h (8 low),
-// 88.75 at 3 h, 88.4 at 3.5 h, 91.9 at 4 h: the 1.5 degrees hold only for the radii tested, and drops
-// below 3 h (the critical-angle case's R = 2-2.5 h) are read several degrees off. Not yet the measure
-// issue 17 asks for; the sphere and cap angles of core/drop_shape.hpp stay the shipped ones.
+// Accuracy (tests/test_contact_line.cpp), two fills of each shape:
+//  - near-continuum fills (the fluid lattice 3 times finer): every sector within 3 degrees: spherical
+//    caps of 60, 90, 120 degrees (R = 3-4 h) within 0.6, a hemisphere sheared by 20 degrees within 1.3
+//    (front 110.0, rear 71.1 for 110, 70; the half-dome fit reads 0.44 of the lean), an ellipsoidal cap
+//    (61.5-71.3 degrees, top 2 h) within 2.7, a cap with theta falling linearly from 110 to 70 within 2.7.
+//    Caps of R = 2-2.5 h (75-120 degrees) within 1.0 degree (measured once, not a test).
+//  - fills on the fluid's lattice: one fill is off by 5-10 degrees in its worst sector, wherever the
+//    surface runs parallel to a lattice plane and falls between two layers (the smoothed surface moves by
+//    up to half a layer spacing, 0.117 h); which sector depends on the lattice's offset. Over 16 random
+//    offsets each sector's mean is within 3.1 degrees (the ellipsoid's worst, SE 0.3; the others 2.2).
+//    So a single frame's local angle carries that scatter; a sweep averages frames (the critical-angle
+//    case takes the frames' standard error), and a lattice-like solid drop, whose frames do not
+//    decorrelate, keeps the error of its one fill.
+//  - the measure before 2026-12-24 (line, no mirror, band 0.5-1.5 h, shape band to the top less h/2)
+//    read the near-continuum ellipsoid 10 degrees and the linear cap 6 degrees off; its spherical-cap
+//    figures (1.5 degrees) held at the tests' one lattice offset; one fill at another offset read up to
+//    4-12 degrees off (32 offsets).
 //
 // Errors are std::invalid_argument with what and where: fewer than 50 fluid particles, densities that
 // are not positive, a band above the drop's top (the iso-surface's height on the vertical through the
@@ -78,18 +95,26 @@
 
 namespace pfsph {
 
+/// How a sector's profile departs from the mean profile's circle c(z) over the band (file comment, step 3).
+enum class Deviation {
+  scaled,          ///< d_k = gamma c(z) + b z: the sector is the mean profile scaled, plus a lean (default)
+  line,            ///< d_k = a + b z: the mean profile's curvature everywhere (the measure until 2026-12-24)
+  line_curvature,  ///< d_k = a + b z + gamma c(z): both (ill-conditioned over a 1 h band; kept to compare)
+};
+
 struct LocalAngleOptions {
-  double wall_surface = 0.0;         ///< z_w, height of the wall surface (model.md §8), fluid above it
-  int sectors = 16;                  ///< N, even, >= 4 (front phi = 0 and rear phi = 180 are sector centres)
-  int rays_per_sector = 3;           ///< rays spread over each sector
-  int harmonics = 7;                 ///< M, azimuthal orders kept in the profiles; < 0: each sector's rays alone
-  int lattice_order = 4;             ///< orders that are multiples of it are dropped (the fcc lattice's); 0: none
-  double shape_hi = 0.0;             ///< top of the mean profile's band (h); 0: the drop's top - h/2, >= band_hi
-  double band_lo = 0.5;              ///< band of the profile fit above the wall surface (h)
-  double band_hi = 1.5;              ///< (h)
-  double band_shift = 0.25;          ///< s of the band uncertainty (h); 0: the main band only
-  double grid = 0.1;                 ///< g, grid spacing (h)
-  bool deviation_curvature = false;  ///< the sector's deviation from the mean profile: a + b z (+ gamma c(z))
+  double wall_surface = 0.0;  ///< z_w, height of the wall surface (model.md §8), fluid above it
+  int sectors = 16;           ///< N, even, >= 4 (front phi = 0 and rear phi = 180 are sector centres)
+  int rays_per_sector = 3;    ///< rays spread over each sector
+  int harmonics = 7;          ///< M, azimuthal orders kept in the profiles; < 0: each sector's rays alone
+  int lattice_order = 4;      ///< orders that are multiples of it are dropped (the fcc lattice's); 0: none
+  double shape_hi = 0.0;      ///< top of the mean profile's band (h); 0: band_hi + h/2 (at most the drop's top)
+  double band_lo = 0.3;       ///< band of the profile fit above the wall surface (h)
+  double band_hi = 1.3;       ///< (h)
+  double band_shift = 0.25;   ///< s of the band uncertainty (h); 0: the main band only
+  double grid = 0.1;          ///< g, grid spacing (h)
+  bool mirror = true;         ///< n(x) also sums the fluid's mirror images in the wall plane (no wall deficit)
+  Deviation deviation = Deviation::scaled;
   bool refine =
       false;  ///< crossings refined by bisection on the exact kernel sum (slower; the grid is within 0.1 degrees)
   double iso_fraction = 0.5;      ///< f, iso-level as a fraction of n_bulk
