@@ -82,21 +82,37 @@ inline void set_densities(ParticleSet& p) {
 /// above the wall surface z = 0) where z > 0 and inside(x), over i, j in [-n, n] and k in [-4, n] cube
 /// cells; a 4-layer solid below (z in (-1.1, 0)) out to `plate_radius` from the z axis; densities by
 /// set_densities. The lattice's steps are the roughness of a simulated drop's surface.
-inline ParticleSet lattice_drop(const std::function<bool(const Vec3&)>& inside, int n, double plate_radius) {
-  constexpr double kA = kFluidLattice;
+///  - `shift`: the fluid's lattice moved by shift's x and y (the drop's shape stays), a new lattice fill
+///    of the same shape;
+///  - `refine` > 1: the fluid on a lattice `refine` times finer (the same shape as a near-continuum, for
+///    measures that take the particles' mass: each stands for 1/refine^3 of a fluid particle); its
+///    densities are then the bulk value 39.2 (the number density 39.2 refine^3 times that mass), not summed.
+inline ParticleSet lattice_drop(const std::function<bool(const Vec3&)>& inside, int n, double plate_radius,
+                                const Vec3& shift = Vec3::Zero(), int refine = 1) {
   ParticleSet p;
   const Vec3 basis[4] = {Vec3(0, 0, 0), Vec3(0.5, 0.5, 0), Vec3(0.5, 0, 0.5), Vec3(0, 0.5, 0.5)};
+  const double a = kFluidLattice / refine;
+  const int nf = n * refine;
+  for (int i = -nf; i <= nf; ++i)
+    for (int j = -nf; j <= nf; ++j)
+      for (int k = 0; k <= nf; ++k)
+        for (const auto& b : basis) {
+          const Vec3 x = a * (Vec3(i, j, k) + b) + Vec3(shift[0], shift[1], 0.25 * a);
+          if (x[2] > 0 && inside(x)) p.add(Kind::fluid, x);
+        }
   for (int i = -n; i <= n; ++i)
     for (int j = -n; j <= n; ++j)
-      for (int k = -4; k <= n; ++k)
+      for (int k = -4; k < 0; ++k)
         for (const auto& b : basis) {
-          const Vec3 x = kA * (Vec3(i, j, k) + b) + Vec3(0, 0, 0.25 * kA);
-          if (x[2] > 0 && inside(x))
-            p.add(Kind::fluid, x);
-          else if (x[2] < 0 && x[2] > -1.1 && std::hypot(x[0], x[1]) < plate_radius)
-            p.add(Kind::solid, x);
+          const Vec3 x = kFluidLattice * (Vec3(i, j, k) + b) + Vec3(0, 0, 0.25 * kFluidLattice);
+          if (x[2] < 0 && x[2] > -1.1 && std::hypot(x[0], x[1]) < plate_radius) p.add(Kind::solid, x);
         }
-  set_densities(p);
+  if (refine == 1) {
+    set_densities(p);
+  } else {
+    p.resize_fields();
+    for (auto& r : p.rho) r = 39.2;
+  }
   return p;
 }
 

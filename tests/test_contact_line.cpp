@@ -1,21 +1,24 @@
-// Local contact angles (core/contact_line.hpp) on synthetic drops of known local angle, filled on the
-// fluid's fcc lattice (n = 39.2 / h^3) with its roughness: spherical caps, a sheared cap, an ellipsoidal
-// cap and a cap whose angle varies linearly with azimuth. Beside each, the half-dome sphere fit
-// (core/drop_shape.hpp, DropPart::front/rear), which reads about half of a lean.
+// Local contact angles (core/contact_line.hpp) on synthetic drops of known local angle: spherical caps,
+// a sheared cap, an ellipsoidal cap and a cap whose angle varies linearly with azimuth. Beside them, the
+// half-dome sphere fit (core/drop_shape.hpp, DropPart::front/rear), which reads about half of a lean.
 //
-// The tolerance, 3 degrees, is the target. It is NOT yet derived: the error budget measured while
-// building this (lattice caps, band [0.5, 1.5] h) is dominated by the lattice's roughness, which a tangent
-// extrapolated 0.5 h to the wall magnifies. The azimuthal mean of the iso-surface's radius on a lattice cap
-// departs from the exact sphere (less the smoothing's inward shift 2 sigma_1^2 / R) by a profile that
-// varies by 0.015-0.06 h over 1 h of height (R = 3-4 h; more on R = 2 h), and a 3-parameter circle's
-// tangent at the wall moves by about 2 degrees per 0.005 h of such a variation. What holds today:
-//  - spherical caps of 60, 90 and 120 degrees (R = 3-4 h): every sector within 1.5 degrees (tested);
-//  - the sheared cap's front and rear within 0.5 degrees (tested), where the half-dome fit reads 0.41 of
-//    the lean; its other sectors are off by up to 4.8 degrees (the sheared lattice has no 4-fold symmetry
-//    left for the azimuthal filter to remove);
-//  - the ellipsoidal cap (errors up to about 8 degrees) and the linear cap (front 101 against 110) are
-//    not recovered within 3 degrees: their tests are written and disabled (run them with
-//    --run_test=ellipsoidal_cap_angle_per_azimuth, --run_test=linear_distribution_of_the_angle).
+// Two fills of each shape, because a lattice fill has two errors that are not the measure's:
+//  - a near-continuum fill (the fluid lattice 3 times finer, 27 times the particles): what is left is the
+//    method's own error (the band's extrapolation, the mean profile's circle, the deviation's model);
+//  - the fluid's own lattice (n = 39.2 / h^3), K fills shifted in x and y by random fractions of the
+//    lattice constant: the shape's surface falls between the lattice's layers at a different place in
+//    each fill (commensurability), which moves the smoothed surface by up to half a layer spacing
+//    (0.117 h) over patches parallel to a lattice plane. One fill is then off by 5-10 degrees in its
+//    worst sector (measured: printed below); the mean over fills, as over a simulation's frames, is the
+//    method's error plus a statistical one.
+// The tolerance, 3 degrees, is the target for the method's error: on the fine fill every sector
+// within 3; on the lattice fills every sector's mean within 3 + 3 SE (SE = the sector's standard deviation
+// over the K fills / sqrt K, the statistical error of that mean; the fills are deterministic, so the
+// check is too). Checkers are tested to fail: 5 degrees more than the truth, the ellipsoid's mean angle
+// everywhere, and the measure as it was before 2026-12-24 (Deviation::line, no mirror images, band
+// [0.5, 1.5] h) on the fine ellipsoid and linear cap, which it misreads by 10 and 6 degrees.
+//
+// Instrumented builds (PFSPH_INSTRUMENTED: coverage, sanitizers) fill fewer shapes and offsets.
 #define BOOST_TEST_MODULE contact_line
 #include <boost/test/unit_test.hpp>
 
@@ -23,6 +26,9 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <random>
+#include <string>
+#include <vector>
 
 #include "core/contact_line.hpp"
 #include "core/drop_shape.hpp"
@@ -117,13 +123,72 @@ struct LinearCap {
   }
 };
 
-ParticleSet sheared_cap(double lean_deg, double R) {
-  ParticleSet p = test::lattice_cap(90.0, R);
-  const double s = std::tan(rad(lean_deg));
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.is_fluid(i)) p.x[i][0] += s * p.x[i][2];
-  test::set_densities(p);
-  return p;
+/// A shape of known local angle, and the lattice cells (n) and plate radius that hold it.
+struct Shape {
+  std::string name;
+  std::function<bool(const Vec3&)> inside;
+  std::function<double(double)> truth;  ///< theta(phi), degrees
+  int n = 0;
+  double plate = 0.0;
+};
+
+[[maybe_unused]] Shape spherical_cap(double th, double Rc) {
+  const double zc = -Rc * std::cos(rad(th));
+  return {"cap " + std::to_string(static_cast<int>(th)),
+          [=](const Vec3& x) { return (x - Vec3(0, 0, zc)).norm() < Rc; }, [=](double) { return th; },
+          static_cast<int>(std::ceil((Rc + 1.0) / test::kFluidLattice)) + 1, Rc + 1.5};
+}
+
+/// A hemisphere of R = 3 h sheared by 20 degrees (110 at the front, 70 at the rear), filled on the lattice
+/// (the lattice itself is not sheared, as in a simulated drop).
+constexpr double kLean = 20.0;
+Shape sheared_cap() {
+  const double s = std::tan(rad(kLean));
+  return {"sheared cap", [=](const Vec3& x) { return Vec3(x[0] - s * x[2], x[1], x[2]).norm() < 3.0; },
+          [](double phi) { return sheared_theta(kLean, phi); }, 9, 4.5};
+}
+
+/// Semi-axes 4 and 2.5 h along x and y, 3.5 h in z, centre 1.5 h below the wall: contact line of semi-axes
+/// 3.61 and 2.26 h, top 2 h above the wall, theta from 61.6 degrees at phi = 0 to 71.3 at 90.
+constexpr Ellipsoid kEllipsoid{4.0, 2.5, 3.5, -1.5};
+Shape ellipsoidal_cap() {
+  return {"ellipsoidal cap", [](const Vec3& x) { return kEllipsoid.inside(x); },
+          [](double phi) { return kEllipsoid.theta(phi); }, 11, 5.5};
+}
+
+/// Contact radius 3 h, theta from 110 degrees at the front linearly down to 70 at the rear.
+constexpr LinearCap kLinear{3.0, 90.0, 20.0};
+[[maybe_unused]] Shape linear_cap() {
+  return {"linear cap", [](const Vec3& x) { return kLinear.inside(x); }, [](double phi) { return kLinear.theta(phi); },
+          12, 5.0};
+}
+
+/// Every shape, or in instrumented builds (-O0) the ellipsoidal cap, the hardest for the measure.
+std::vector<Shape> shapes() {
+#ifdef PFSPH_INSTRUMENTED
+  return {ellipsoidal_cap()};
+#else
+  return {spherical_cap(60.0, 4.0),  spherical_cap(90.0, 3.0),
+          spherical_cap(120.0, 3.0), sheared_cap(),
+          ellipsoidal_cap(),         linear_cap()};
+#endif
+}
+
+constexpr int kFine = 3;  ///< the near-continuum fill: the fluid lattice 3 times finer
+
+/// The local angles of a shape filled on the lattice, shifted by `shift` (x, y) or `refine` times finer.
+LocalAngles measure(const Shape& s, const LocalAngleOptions& o, const Vec3& shift = Vec3::Zero(), int refine = 1) {
+  const auto p = test::lattice_drop(s.inside, s.n, s.plate, shift, refine);
+  return local_contact_angles(p, open_box(), 1.0 / (refine * refine * refine), o);
+}
+
+/// The offsets of the lattice fills: K shifts uniform in [0, a)^2, a seeded generator (deterministic).
+std::vector<Vec3> lattice_shifts(int K) {
+  std::mt19937_64 rng(20261224);
+  std::uniform_real_distribution<double> u(0.0, test::kFluidLattice);
+  std::vector<Vec3> out;
+  for (int k = 0; k < K; ++k) out.emplace_back(u(rng), u(rng), 0.0);
+  return out;
 }
 }  // namespace
 
@@ -147,38 +212,100 @@ BOOST_AUTO_TEST_CASE(profile_fit_is_exact_on_circles_and_lines) {
   BOOST_CHECK_THROW(fit_profile(std::vector<Eigen::Vector2d>(5, Eigen::Vector2d(1, 1))), std::invalid_argument);
 }
 
-BOOST_AUTO_TEST_CASE(spherical_caps_have_their_cap_angle_everywhere) {
-  const auto box = open_box();
-  for (auto [th, Rc] : {std::pair{60.0, 4.0}, {90.0, 3.0}, {120.0, 3.0}}) {
-    const auto p = test::lattice_cap(th, Rc);
+BOOST_AUTO_TEST_CASE(method_error_on_near_continuum_fills) {
+  // every shape on the fine fill: every sector within 3 degrees (file comment)
+  for (const auto& s : shapes()) {
     const auto t0 = std::chrono::steady_clock::now();
-    const auto a = local_contact_angles(p, box, 1.0, lattice_options());
-    BOOST_TEST_MESSAGE("cap " << th << " (R " << Rc << ", " << a.fluid << " fluid particles): " << seconds_since(t0)
-                              << " s");
-    const std::string name = "cap " + std::to_string(static_cast<int>(th));
-    BOOST_TEST(angles_agree(
-        name.c_str(), a, [&](double) { return th; }, kTolerance));
-    BOOST_TEST(
-        !angles_agree((name + " against 5 degrees more").c_str(), a, [&](double) { return th + 5.0; }, kTolerance));
-    BOOST_TEST(std::abs(a.sectors.front().radius - Rc * std::sin(rad(th))) < 0.15);  // the contact line
+    const auto a = measure(s, lattice_options(), Vec3::Zero(), kFine);
+    BOOST_TEST_MESSAGE(s.name << " (fine fill, " << a.fluid << " particles): " << seconds_since(t0) << " s");
+    BOOST_TEST(angles_agree(s.name.c_str(), a, s.truth, kTolerance), s.name);
+    BOOST_TEST(!angles_agree((s.name + " against 5 degrees more").c_str(), a,
+                             [&](double phi) { return s.truth(phi) + 5.0; }, kTolerance),
+               s.name);
+    if (s.name.starts_with("cap")) {  // the contact line: Rc sin theta
+      const double th = s.truth(0.0), Rc = s.name == "cap 60" ? 4.0 : 3.0;
+      BOOST_TEST(std::abs(a.sectors.front().radius - Rc * std::sin(rad(th))) < 0.05, s.name);
+    }
+  }
+  // the ellipsoid's angles vary: its mean angle everywhere is a wrong answer
+  const auto e = measure(ellipsoidal_cap(), lattice_options(), Vec3::Zero(), kFine);
+  BOOST_TEST(e.theta_max - e.theta_min > 0.5 * (kEllipsoid.theta(kPi / 2) - kEllipsoid.theta(0.0)));
+  BOOST_TEST(!angles_agree(
+      "ellipsoid against its mean", e,
+      [&](double) { return 0.5 * (kEllipsoid.theta(0.0) + kEllipsoid.theta(kPi / 2)); }, kTolerance));
+  // the measure before 2026-12-24 misreads the ellipsoid and the linear cap (10 and 8 degrees)
+  LocalAngleOptions old = lattice_options();
+  old.deviation = Deviation::line;
+  old.mirror = false;
+  old.band_lo = 0.5;
+  old.band_hi = 1.5;
+  old.shape_hi = 1.5;  // the drop's top (2 h) less h/2, the old default
+  BOOST_TEST(!angles_agree("ellipsoid, the old measure", measure(ellipsoidal_cap(), old, Vec3::Zero(), kFine),
+                           ellipsoidal_cap().truth, kTolerance));
+#ifndef PFSPH_INSTRUMENTED
+  const LocalAngles l = measure(linear_cap(), lattice_options(), Vec3::Zero(), kFine);
+  old.shape_hi = l.top - 0.5;
+  BOOST_TEST(!angles_agree("linear cap, the old measure", measure(linear_cap(), old, Vec3::Zero(), kFine),
+                           linear_cap().truth, kTolerance));
+#endif
+}
+
+BOOST_AUTO_TEST_CASE(lattice_fills_mean_over_offsets) {
+  // K fills on the fluid's own lattice at random shifts: each sector's mean error within 3 + 3 SE
+#ifdef PFSPH_INSTRUMENTED
+  const int K = 4;
+#else
+  const int K = 16;
+#endif
+  const auto shifts = lattice_shifts(K);
+  const LocalAngleOptions o = lattice_options();
+  for (const auto& s : shapes()) {
+    std::vector<std::vector<double>> err(static_cast<std::size_t>(o.sectors));
+    double worst_fill = 0.0;
+    for (const auto& d : shifts) {
+      const auto a = measure(s, o, d);
+      for (int k = 0; k < o.sectors; ++k) {
+        const auto& sec = a.sectors[static_cast<std::size_t>(k)];
+        const double e = sec.theta - s.truth(rad(sec.phi));
+        err[static_cast<std::size_t>(k)].push_back(e);
+        worst_fill = std::max(worst_fill, std::abs(e));
+      }
+    }
+    double worst_mean = 0.0, worst_se = 0.0;
+    bool ok = true;
+    for (int k = 0; k < o.sectors; ++k) {
+      const auto& e = err[static_cast<std::size_t>(k)];
+      double m = 0.0, v = 0.0;
+      for (double x : e) m += x / K;
+      for (double x : e) v += (x - m) * (x - m) / (K - 1);
+      const double se = std::sqrt(v / K);
+      ok = ok && std::abs(m) < kTolerance + 3.0 * se;
+      if (std::abs(m) > worst_mean) {
+        worst_mean = std::abs(m);
+        worst_se = se;
+      }
+      BOOST_TEST_MESSAGE(s.name << ": phi " << 360.0 * k / o.sectors << " mean error " << m << " SE " << se << " (" << K
+                                << " fills)");
+    }
+    BOOST_TEST_MESSAGE(s.name << ": worst sector mean " << worst_mean << " (SE " << worst_se << "), worst single fill "
+                              << worst_fill);
+    BOOST_TEST(ok, s.name);
+    BOOST_TEST(worst_fill > worst_mean);  // one fill is worse than the mean of K: the lattice's error is real
   }
 }
 
 BOOST_AUTO_TEST_CASE(sheared_cap_front_and_rear_where_the_half_dome_reads_half) {
-  // a hemisphere of R = 3 h sheared by 20 degrees: 110 degrees at the front, 70 at the rear
+  // the fine fill of the sheared hemisphere: 110 degrees at the front, 70 at the rear
   const auto box = open_box();
-  const double lean = 20.0;
-  const auto p = sheared_cap(lean, 3.0);
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto a = local_contact_angles(p, box, 1.0, lattice_options());
-  BOOST_TEST_MESSAGE("sheared cap (" << a.fluid << " fluid particles): " << seconds_since(t0) << " s");
-  const auto truth = [&](double phi) { return sheared_theta(lean, phi); };
-  angles_agree("sheared", a, truth, kTolerance);  // every sector, printed (file comment: up to 4.8 degrees off)
-  BOOST_TEST(std::abs(a.theta_front - truth(0.0)) < kTolerance);
-  BOOST_TEST(std::abs(a.theta_rear - truth(kPi)) < kTolerance);
+  const Shape sh = sheared_cap();
+  const auto a = measure(sh, lattice_options(), Vec3::Zero(), kFine);
+  BOOST_TEST(std::abs(a.theta_front - sh.truth(0.0)) < kTolerance);
+  BOOST_TEST(std::abs(a.theta_rear - sh.truth(kPi)) < kTolerance);
   BOOST_TEST(std::abs(a.phi_max - 0.0) < 1e-9);
   BOOST_TEST(std::abs(a.phi_min - 180.0) < 1e-9);
-  // the half-dome sphere fits read about half of the lean (core/drop_shape.hpp)
+  // the half-dome sphere fits read about half of the lean (core/drop_shape.hpp), on the lattice fill (they
+  // pick surface particles by their summed densities)
+  const auto p = test::lattice_drop(sh.inside, sh.n, sh.plate);
   ContactAngleOptions co;
   co.rho_bulk = 39.2;
   co.part = DropPart::front;
@@ -186,48 +313,18 @@ BOOST_AUTO_TEST_CASE(sheared_cap_front_and_rear_where_the_half_dome_reads_half) 
   co.part = DropPart::rear;
   const double hr = sessile_drop_shape(p, box, 1.0, co).theta_fit;
   BOOST_TEST_MESSAGE("half-dome fits: front " << hf << ", rear " << hr << "; local: front " << a.theta_front
-                                              << ", rear " << a.theta_rear << " (true " << 90 + lean << ", "
-                                              << 90 - lean << ")");
-  const double half_lean = 0.5 * ((hf - 90.0) + (90.0 - hr)) / lean;  // the share of the lean it reads
+                                              << ", rear " << a.theta_rear << " (true " << 90 + kLean << ", "
+                                              << 90 - kLean << ")");
+  const double half_lean = 0.5 * ((hf - 90.0) + (90.0 - hr)) / kLean;  // the share of the lean it reads
   BOOST_TEST_MESSAGE("the half-dome fit reads " << half_lean << " of the lean; the local angles "
-                                                << 0.5 * (a.theta_front - a.theta_rear) / lean);
+                                                << 0.5 * (a.theta_front - a.theta_rear) / kLean);
   BOOST_TEST(half_lean > 0.25);
   BOOST_TEST(half_lean < 0.75);
-  BOOST_TEST(std::abs(0.5 * (a.theta_front - a.theta_rear) / lean - 1.0) < kTolerance / lean);
+  BOOST_TEST(std::abs(0.5 * (a.theta_front - a.theta_rear) / kLean - 1.0) < kTolerance / kLean);
   // the check fails on a wrong answer: the unsheared cap's 90 degrees, and half the lean (the half-dome's reading)
   BOOST_TEST(!(std::abs(a.theta_front - 90.0) < kTolerance));
-  BOOST_TEST(!(std::abs(a.theta_front - sheared_theta(0.5 * lean, 0.0)) < kTolerance));
-  BOOST_TEST(!(std::abs(a.theta_rear - sheared_theta(0.5 * lean, kPi)) < kTolerance));
-}
-
-// disabled: not within 3 degrees yet (file comment); kept to measure the next method against
-BOOST_AUTO_TEST_CASE(ellipsoidal_cap_angle_per_azimuth, *boost::unit_test::disabled()) {
-  // semi-axes 4 and 2.5 h along x and y, 3.5 h in z, centre 1.5 h below the wall: contact line of semi-axes
-  // 3.61 and 2.26 h, theta from 61.6 degrees at phi = 0 to 71.3 at 90
-  const auto box = open_box();
-  const Ellipsoid e{4.0, 2.5, 3.5, -1.5};
-  const auto p = test::lattice_drop([&](const Vec3& x) { return e.inside(x); }, 11, 5.5);
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto a = local_contact_angles(p, box, 1.0, lattice_options());
-  BOOST_TEST_MESSAGE("ellipsoidal cap (" << a.fluid << " fluid particles): " << seconds_since(t0) << " s");
-  BOOST_TEST(angles_agree(
-      "ellipsoid", a, [&](double phi) { return e.theta(phi); }, kTolerance));
-  BOOST_TEST(a.theta_max - a.theta_min > 0.5 * (e.theta(kPi / 2) - e.theta(0.0)));
-  BOOST_TEST(!angles_agree(
-      "ellipsoid against its mean", a, [&](double) { return 0.5 * (e.theta(0.0) + e.theta(kPi / 2)); }, kTolerance));
-}
-
-// disabled: not within 3 degrees yet (file comment)
-BOOST_AUTO_TEST_CASE(linear_distribution_of_the_angle, *boost::unit_test::disabled()) {
-  // contact radius 3 h, theta from 110 degrees at the front linearly down to 70 at the rear
-  const auto box = open_box();
-  const LinearCap c{3.0, 90.0, 20.0};
-  const auto p = test::lattice_drop([&](const Vec3& x) { return c.inside(x); }, 12, 5.0);
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto a = local_contact_angles(p, box, 1.0, lattice_options());
-  BOOST_TEST_MESSAGE("linear cap (" << a.fluid << " fluid particles): " << seconds_since(t0) << " s");
-  BOOST_TEST(angles_agree(
-      "linear", a, [&](double phi) { return c.theta(phi); }, kTolerance));
+  BOOST_TEST(!(std::abs(a.theta_front - sheared_theta(0.5 * kLean, 0.0)) < kTolerance));
+  BOOST_TEST(!(std::abs(a.theta_rear - sheared_theta(0.5 * kLean, kPi)) < kTolerance));
 }
 
 BOOST_AUTO_TEST_CASE(errors_say_what_is_wrong) {
