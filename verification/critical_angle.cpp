@@ -77,9 +77,11 @@ Protocol protocol(bool quick) {
   // g = 8e-4 (4.9x): Bo' up to 1.4-4.3 at 45 degrees over R = 2-3.5 h, the fit's range, at a cost
   // this machine allows (the paper's radii up to 5.85 h would be ~10x the particles).
   if (quick) return {{3.0}, {0.5}, {}, 0.5, 3e-6, 45.0, 2500, kCriticalAngleGravity};
-  Protocol full{{2.0, 2.5, 3.0, 3.5}, {0.5, 0.7}, {2.5}, 0.5, 3e-6, 60.0, 2500, kCriticalAngleGravity};
-  full.weak = {{2.5, 0.25},
-               {3.5, 0.25}};  // about 109 degrees (between 0.2 and 0.35 in data/contact-angle-calibration.csv)
+  // the paper's noise (Fig. 10) on two drops, at Bo' about 1.0 and 1.5 (the T* = 0 drops of 2.5 and 3.5 h)
+  Protocol full{{2.0, 2.5, 3.0, 3.5}, {0.5, 0.7}, {2.5, 3.5}, 0.5, 3e-6, 60.0, 2500, kCriticalAngleGravity};
+  // about 109 degrees (between 0.2 and 0.35 in data/contact-angle-calibration.csv); R = 2 h for Bo' below
+  // the 0.48 of R = 2.5 h (eq. 10's range starts at 0.3)
+  full.weak = {{2.0, 0.25}, {2.5, 0.25}, {3.5, 0.25}};
   full.liquid_radii = {3.0};
   full.liquid_ratios = {0.5, 0.7};
   full.walls = {Wall{0.1, 1.0}, Wall{0.3, 1.0}, Wall{0.0, 1.5}};
