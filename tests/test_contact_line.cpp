@@ -25,6 +25,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <numbers>
 #include <random>
 #include <string>
@@ -213,7 +214,9 @@ BOOST_AUTO_TEST_CASE(profile_fit_is_exact_on_circles_and_lines) {
 }
 
 BOOST_AUTO_TEST_CASE(method_error_on_near_continuum_fills) {
-  // every shape on the fine fill: every sector within 3 degrees (file comment)
+  // every shape on the fine fill: every sector within 3 degrees (file comment); the ellipsoid's and the
+  // linear cap's measures kept for the checks below
+  std::map<std::string, LocalAngles> measured;
   for (const auto& s : shapes()) {
     const auto t0 = std::chrono::steady_clock::now();
     const auto a = measure(s, lattice_options(), Vec3::Zero(), kFine);
@@ -226,28 +229,27 @@ BOOST_AUTO_TEST_CASE(method_error_on_near_continuum_fills) {
       const double th = s.truth(0.0), Rc = s.name == "cap 60" ? 4.0 : 3.0;
       BOOST_TEST(std::abs(a.sectors.front().radius - Rc * std::sin(rad(th))) < 0.05, s.name);
     }
+    measured[s.name] = a;
   }
   // the ellipsoid's angles vary: its mean angle everywhere is a wrong answer
-  const auto e = measure(ellipsoidal_cap(), lattice_options(), Vec3::Zero(), kFine);
+  const auto& e = measured.at("ellipsoidal cap");
   BOOST_TEST(e.theta_max - e.theta_min > 0.5 * (kEllipsoid.theta(kPi / 2) - kEllipsoid.theta(0.0)));
   BOOST_TEST(!angles_agree(
       "ellipsoid against its mean", e,
       [&](double) { return 0.5 * (kEllipsoid.theta(0.0) + kEllipsoid.theta(kPi / 2)); }, kTolerance));
-  // the measure before 2026-12-24 misreads the ellipsoid and the linear cap (10 and 8 degrees)
+  // the measure before 2026-12-24 misreads the ellipsoid and the linear cap (10 and 6 degrees)
   LocalAngleOptions old = lattice_options();
   old.deviation = Deviation::line;
   old.mirror = false;
   old.band_lo = 0.5;
   old.band_hi = 1.5;
-  old.shape_hi = 1.5;  // the drop's top (2 h) less h/2, the old default
-  BOOST_TEST(!angles_agree("ellipsoid, the old measure", measure(ellipsoidal_cap(), old, Vec3::Zero(), kFine),
-                           ellipsoidal_cap().truth, kTolerance));
-#ifndef PFSPH_INSTRUMENTED
-  const LocalAngles l = measure(linear_cap(), lattice_options(), Vec3::Zero(), kFine);
-  old.shape_hi = l.top - 0.5;
-  BOOST_TEST(!angles_agree("linear cap, the old measure", measure(linear_cap(), old, Vec3::Zero(), kFine),
-                           linear_cap().truth, kTolerance));
-#endif
+  for (const auto& s : shapes()) {
+    if (s.name != "ellipsoidal cap" && s.name != "linear cap") continue;
+    old.shape_hi = measured.at(s.name).top - 0.5;  // the old default: the drop's top less h/2
+    BOOST_TEST(!angles_agree((s.name + ", the old measure").c_str(), measure(s, old, Vec3::Zero(), kFine), s.truth,
+                             kTolerance),
+               s.name);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(lattice_fills_mean_over_offsets) {
