@@ -373,7 +373,7 @@ int run_contact_angles(const AnglesCommand& a) {
   }
   o << "\naccuracy on lattice caps (core/contact_line.hpp, defaults): the method's own error within 3 deg in every "
        "sector on near-continuum fills of spherical (60-120 deg), sheared, ellipsoidal and linear theta(phi) caps; "
-       "one fill on the fluid's lattice is off by up to 5-10 deg in its worst sector (where its surface falls between "
+       "one fill on the fluid's lattice is off by up to 5-11 deg in its worst sector (where its surface falls between "
        "lattice layers), the mean over 16 fills within 3.1 deg: average over frames; a half-dome fit reads about half "
        "of a contact-line lean\n";
   std::cout << o.str();

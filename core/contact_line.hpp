@@ -45,12 +45,12 @@
 //    at R = 3 h, the same at every height, which leaves the angle alone. (drop_shape's 0.9 n_bulk picks
 //    surface particles, a layer inside the interface.)
 //  - mirror images and band from 0.3 h: without the images, n falls short near the wall by the kernel's
-//    mass below the wall plane, which moved the iso-surface inward by 0.017 h at 0.5 h and 0.011 h at
-//    0.7 h on a near-continuum ellipsoidal cap (measured), a slope the extrapolation turned into degrees;
-//    the band had to start at 0.5 h. With them, n is exact at a contact angle of 90 degrees and, at other
+//    mass below the wall plane (14 % of W's mass lies beyond 0.25 h on one side, 1.3 % beyond 0.5 h), which
+//    moves the iso-surface inward by a height-dependent amount the extrapolation turns into degrees; the
+//    band had to start at 0.5 h. With them, n is exact at a contact angle of 90 degrees and, at other
 //    angles, the wedge between the interface and its image rounds the iso-surface within about
-//    sigma_1 / |cos theta| of the wall: with the band from 0.2 h the 120-degree cap reads 2.3 degrees low,
-//    from 0.25 h 1.4, from 0.3 h 0.6 (fine fills; the band 1 h wide).
+//    sigma_1 / |cos theta| of the wall: with the band [0.2, 1.2] h the fine 120-degree cap reads 2.3 degrees
+//    low, with [0.3, 1.3] h 0.6 (tested).
 //  - band up to 1.3 h, shape band to 1.8 h: a band of 1 h holds 11 levels and about 4 of the lattice's
 //    0.234 h layers. The shape band tied to the band (not to the drop's top, as before 2026-12-24) keeps
 //    the mean circle local: a cap whose angle varies around the drop has a mean profile that is no circle
@@ -58,7 +58,7 @@
 //  - scaled deviation: on an ellipsoidal cap every sector's profile is the mean profile scaled,
 //    r(phi, z) = rho(phi) S(z); a line a + b z misses the curvature of (rho - mean) S(z) and read its
 //    sides 10 degrees off; a + b z + gamma c(z) is ill-conditioned over a 1 h band (c nearly straight
-//    there: 17-25 degrees off on single lattice fills). gamma c + b z is neither: gamma is fixed by the
+//    there, so single lattice fills read far worse). gamma c + b z is neither: gamma is fixed by the
 //    radius at the wall, b by the lean (a sheared cap is c(z) + s z cos phi to first order).
 //  - grid 0.1 h: the field rises through the interface over about 2 sigma_1 = 0.46 h, so the grid
 //    resolves it with about 5 nodes; the iso-surface is placed by interpolation, not snapped to nodes.
@@ -68,18 +68,18 @@
 //    caps of 60, 90, 120 degrees (R = 3-4 h) within 0.6, a hemisphere sheared by 20 degrees within 1.3
 //    (front 110.0, rear 71.1 for 110, 70; the half-dome fit reads 0.44 of the lean), an ellipsoidal cap
 //    (61.5-71.3 degrees, top 2 h) within 2.7, a cap with theta falling linearly from 110 to 70 within 2.7.
-//    Caps of R = 2-2.5 h (75-120 degrees) within 1.0 degree (measured once, not a test).
-//  - fills on the fluid's lattice: one fill is off by 5-10 degrees in its worst sector, wherever the
+//    The critical-angle case's small drops, caps of 90 degrees at R = 2 h and 120 at 2.5 h, within 1.05.
+//  - fills on the fluid's lattice: one fill is off by 5-11 degrees in its worst sector, wherever the
 //    surface runs parallel to a lattice plane and falls between two layers (the smoothed surface moves by
 //    up to half a layer spacing, 0.117 h); which sector depends on the lattice's offset. Over 16 random
-//    offsets each sector's mean is within 3.1 degrees (the ellipsoid's worst, SE 0.3; the others 2.2).
+//    offsets each sector's mean is within 3.1 degrees (the ellipsoid's worst, SE 0.3; the others 2.2;
+//    instrumented builds run 4 offsets of the ellipsoid, 3.7 with SE 0.26).
 //    So a single frame's local angle carries that scatter; a sweep averages frames (the critical-angle
 //    case takes the frames' standard error), and a lattice-like solid drop, whose frames do not
 //    decorrelate, keeps the error of its one fill.
 //  - the measure before 2026-12-24 (line, no mirror, band 0.5-1.5 h, shape band to the top less h/2)
-//    read the near-continuum ellipsoid 10 degrees and the linear cap 6 degrees off; its spherical-cap
-//    figures (1.5 degrees) held at the tests' one lattice offset; one fill at another offset read up to
-//    4-12 degrees off (32 offsets).
+//    read the near-continuum ellipsoid 10 degrees and the linear cap 6 degrees off (tested); its
+//    spherical-cap figures (1.5 degrees) held at the tests' one lattice offset, not at others.
 //
 // Errors are std::invalid_argument with what and where: fewer than 50 fluid particles, densities that
 // are not positive, a band above the drop's top (the iso-surface's height on the vertical through the

@@ -267,7 +267,7 @@ BOOST_AUTO_TEST_CASE(contact_angles_measures_the_drop_of_a_checkpoint) {
   // A 90-degree lattice cap of radius 3 h (tests/helpers.hpp, the cap of tests/test_contact_line.cpp) read
   // from CSV onto pfsph's plate, one step run: the checkpoint's drop is that cap. This fill (the lattice at
   // its unshifted offset) reads 89.56 degrees in every sector; 1.5 degrees is this fill's
-  // bound, not the measure's (a fill at another offset can be 5-10 degrees off, core/contact_line.hpp).
+  // bound, not the measure's (a fill at another offset can be 5-11 degrees off, core/contact_line.hpp).
   const fs::path d = fresh("angles");
   fs::create_directories(d);
   {

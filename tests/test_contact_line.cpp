@@ -8,7 +8,7 @@
 //  - the fluid's own lattice (n = 39.2 / h^3), K fills shifted in x and y by random fractions of the
 //    lattice constant: the shape's surface falls between the lattice's layers at a different place in
 //    each fill (commensurability), which moves the smoothed surface by up to half a layer spacing
-//    (0.117 h) over patches parallel to a lattice plane. One fill is then off by 5-10 degrees in its
+//    (0.117 h) over patches parallel to a lattice plane. One fill is then off by 5-11 degrees in its
 //    worst sector (measured: printed below); the mean over fills, as over a simulation's frames, is the
 //    method's error plus a statistical one.
 // The tolerance, 3 degrees, is the target for the method's error: on the fine fill every sector
@@ -28,6 +28,7 @@
 #include <map>
 #include <numbers>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -131,13 +132,19 @@ struct Shape {
   std::function<double(double)> truth;  ///< theta(phi), degrees
   int n = 0;
   double plate = 0.0;
+  double contact_radius = std::nan("");  ///< the contact line's radius where it is a circle (the spherical caps)
 };
 
 [[maybe_unused]] Shape spherical_cap(double th, double Rc) {
   const double zc = -Rc * std::cos(rad(th));
-  return {"cap " + std::to_string(static_cast<int>(th)),
-          [=](const Vec3& x) { return (x - Vec3(0, 0, zc)).norm() < Rc; }, [=](double) { return th; },
-          static_cast<int>(std::ceil((Rc + 1.0) / test::kFluidLattice)) + 1, Rc + 1.5};
+  std::ostringstream name;
+  name << "cap " << th << " (R " << Rc << " h)";
+  return {name.str(),
+          [=](const Vec3& x) { return (x - Vec3(0, 0, zc)).norm() < Rc; },
+          [=](double) { return th; },
+          static_cast<int>(std::ceil((Rc + 1.0) / test::kFluidLattice)) + 1,
+          Rc + 1.5,
+          Rc * std::sin(rad(th))};
 }
 
 /// A hemisphere of R = 3 h sheared by 20 degrees (110 at the front, 70 at the rear), filled on the lattice
@@ -169,9 +176,14 @@ std::vector<Shape> shapes() {
 #ifdef PFSPH_INSTRUMENTED
   return {ellipsoidal_cap()};
 #else
-  return {spherical_cap(60.0, 4.0),  spherical_cap(90.0, 3.0),
-          spherical_cap(120.0, 3.0), sheared_cap(),
-          ellipsoidal_cap(),         linear_cap()};
+  return {spherical_cap(60.0, 4.0),
+          spherical_cap(90.0, 3.0),
+          spherical_cap(120.0, 3.0),
+          spherical_cap(90.0, 2.0),
+          spherical_cap(120.0, 2.5),  // the critical-angle case's small drops
+          sheared_cap(),
+          ellipsoidal_cap(),
+          linear_cap()};
 #endif
 }
 
@@ -225,10 +237,8 @@ BOOST_AUTO_TEST_CASE(method_error_on_near_continuum_fills) {
     BOOST_TEST(!angles_agree((s.name + " against 5 degrees more").c_str(), a,
                              [&](double phi) { return s.truth(phi) + 5.0; }, kTolerance),
                s.name);
-    if (s.name.starts_with("cap")) {  // the contact line: Rc sin theta
-      const double th = s.truth(0.0), Rc = s.name == "cap 60" ? 4.0 : 3.0;
-      BOOST_TEST(std::abs(a.sectors.front().radius - Rc * std::sin(rad(th))) < 0.05, s.name);
-    }
+    if (std::isfinite(s.contact_radius))  // the contact line of a spherical cap: Rc sin theta
+      BOOST_TEST(std::abs(a.sectors.front().radius - s.contact_radius) < 0.05, s.name);
     measured[s.name] = a;
   }
   // the ellipsoid's angles vary: its mean angle everywhere is a wrong answer
@@ -250,6 +260,18 @@ BOOST_AUTO_TEST_CASE(method_error_on_near_continuum_fills) {
                              kTolerance),
                s.name);
   }
+#ifndef PFSPH_INSTRUMENTED
+  // the band's bottom (core/contact_line.hpp, "mirror images and band from 0.3 h"): lower, the wedge between
+  // the interface and its image rounds the iso-surface, and the 120-degree cap reads further off
+  const Shape c120 = spherical_cap(120.0, 3.0);
+  LocalAngleOptions low = lattice_options();
+  low.band_lo = 0.2;
+  low.band_hi = 1.2;
+  const double e_low = measure(c120, low, Vec3::Zero(), kFine).theta_front - 120.0;
+  const double e_default = measured.at(c120.name).theta_front - 120.0;
+  BOOST_TEST_MESSAGE("cap 120 (R 3 h), fine fill: band from 0.2 h " << e_low << " degrees, from 0.3 h " << e_default);
+  BOOST_TEST(std::abs(e_low) > std::abs(e_default) + 1.0);
+#endif
 }
 
 BOOST_AUTO_TEST_CASE(lattice_fills_mean_over_offsets) {
@@ -292,7 +314,9 @@ BOOST_AUTO_TEST_CASE(lattice_fills_mean_over_offsets) {
     BOOST_TEST_MESSAGE(s.name << ": worst sector mean " << worst_mean << " (SE " << worst_se << "), worst single fill "
                               << worst_fill);
     BOOST_TEST(ok, s.name);
-    BOOST_TEST(worst_fill > worst_mean);  // one fill is worse than the mean of K: the lattice's error is real
+    // one fill misses the 3 degrees (the file comment's lattice error): if the measure ever read single fills
+    // within the target, the comment's advice to average frames would be stale
+    BOOST_TEST(worst_fill > kTolerance, s.name);
   }
 }
 

@@ -429,7 +429,7 @@ CaseResult run_critical_angle(const Context& ctx) {
   r.notes.push_back(
       "Local angles (core/contact_line.hpp's defaults, the main band [0.3, 1.3] h only): the front (phi = 0, "
       "downhill) and rear sectors every 50 steps; within 3 degrees on near-continuum synthetic caps, one frame on a "
-      "lattice-like fluid up to 5-10 degrees off in its worst sector, the frames' standard error the uncertainty. "
+      "lattice-like fluid up to 5-11 degrees off in its worst sector, the frames' standard error the uncertainty. "
       "The walls' force (core/wall_force.hpp): the fluid-solid pair terms and the backstop summed over the drop "
       "every 50 steps, its downhill component split at 1 h from the contact line (the footprint's outline); the "
       "hold is its uphill total in units of the weight's downhill component M g sin(alpha), 1 for a drop at rest. "
