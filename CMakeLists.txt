@@ -167,26 +167,17 @@ target_compile_definitions(pfsph PRIVATE PFSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(pfsph PRIVATE pfsph_app pfsph_bench pfsph_verification pfsph_manufactured pfsph_hardcases pfsph_studies pfsph_sliding pfsph_warnings)
 
 # pfsph-lammps (lammps/, issue 20): the model as a LAMMPS pair style and integrator fix, in a driver linked
-# against Debian's liblammps. Built when the library, MPI and the LAMMPS source headers of the library's
-# exact version are present (scripts/install-deps installs all three; its VERSION file names the version).
+# against Debian's liblammps. An optional part: built when the library, MPI and the LAMMPS source headers
+# of the library's exact version are present (scripts/install-deps installs all three; its VERSION file
+# names the version). Missing or broken, it never fails the configure or the build of the rest: one
+# line on stderr (message NOTICE) says what is missing and how to get it (tests/test_optional_parts.sh).
 option(PFSPH_LAMMPS "Build pfsph-lammps when Debian's LAMMPS and its matching source headers are present" ON)
 set(PFSPH_LAMMPS_HEADERS /usr/local/src/pfsph-lammps CACHE PATH "LAMMPS src/ headers (scripts/install-deps)")
 set(PFSPH_HAVE_LAMMPS OFF)
+include(cmake/optional_lammps.cmake)
 if(PFSPH_LAMMPS)
-  find_package(MPI COMPONENTS CXX QUIET)
-  find_package(LAMMPS CONFIG QUIET)
-  execute_process(COMMAND dpkg-query -W -f=\${Version} liblammps-dev OUTPUT_VARIABLE _lammps_pkg ERROR_QUIET
-                  RESULT_VARIABLE _lammps_rc)
-  set(_lammps_hdr "")
-  if(EXISTS ${PFSPH_LAMMPS_HEADERS}/VERSION)
-    file(STRINGS ${PFSPH_LAMMPS_HEADERS}/VERSION _lammps_hdr LIMIT_COUNT 1)
-  endif()
-  if(NOT MPI_CXX_FOUND OR NOT LAMMPS_FOUND)
-    message(STATUS "pfsph-lammps: not built (no MPI or no LAMMPS library; scripts/install-deps installs them)")
-  elseif(NOT _lammps_pkg STREQUAL _lammps_hdr)
-    message(STATUS "pfsph-lammps: not built (liblammps-dev '${_lammps_pkg}', source headers '${_lammps_hdr}' in "
-                   "${PFSPH_LAMMPS_HEADERS}: scripts/install-deps fetches the matching ones)")
-  else()
+  pfsph_find_lammps(_lammps_usable _lammps_why)
+  if(_lammps_usable)
     set(PFSPH_HAVE_LAMMPS ON)
     add_library(pfsph_lammps STATIC lammps/setup.cpp lammps/pair_pfsph.cpp lammps/fix_pfsph_verlet.cpp)
     # The source headers first: Debian's /usr/include/lammps (the imported target's) lacks the bundled fmt.
@@ -194,7 +185,9 @@ if(PFSPH_LAMMPS)
     target_link_libraries(pfsph_lammps PUBLIC pfsph_runs LAMMPS::lammps MPI::MPI_CXX PRIVATE pfsph_warnings)
     add_executable(pfsph-lammps lammps/main.cpp)
     target_link_libraries(pfsph-lammps PRIVATE pfsph_lammps pfsph_warnings)
-    message(STATUS "pfsph-lammps: built against LAMMPS ${_lammps_pkg}")
+    message(STATUS "pfsph-lammps: built against LAMMPS ${_lammps_why}")
+  else()
+    message(NOTICE "pfsph-lammps: not built: ${_lammps_why}")
   endif()
 endif()
 

@@ -1,0 +1,76 @@
+# pfsph_find_lammps(USABLE WHY): whether pfsph-lammps can be built here, and a one-line reason.
+# USABLE is ON when MPI (C++), LAMMPS's CMake package (loadable: its imported files exist) and the
+# LAMMPS source headers of the installed liblammps-dev version are all present; then LAMMPS::lammps
+# and MPI::MPI_CXX are defined and WHY names the version. Otherwise WHY says what is missing, why, and
+# the command that brings it.
+#
+# The package config is loaded first in a child configure (cmake/probe-lammps): a config whose
+# imported targets name a missing file ends its configure with a FATAL_ERROR that find_package(QUIET)
+# does not catch (seen on a fresh Debian 12: liblammps-dev's LAMMPSConfig.cmake imports LAMMPS::lmp,
+# /usr/bin/lmp, which the `lammps` package ships). The child takes this configure's CMAKE_PREFIX_PATH
+# and LAMMPS_DIR, so it finds the config this configure would.
+function(pfsph_find_lammps usable why)
+  set(${usable} OFF PARENT_SCOPE)
+  set(_fix "scripts/install-deps installs it (Debian: liblammps-dev lammps libopenmpi-dev openmpi-bin)")
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(NOT MPI_CXX_FOUND)
+    set(${why} "no MPI C++ library found; ${_fix}" PARENT_SCOPE)
+    return()
+  endif()
+  set(_probe_dir ${CMAKE_BINARY_DIR}/probe-lammps)
+  file(REMOVE_RECURSE ${_probe_dir})
+  set(_args -S ${CMAKE_SOURCE_DIR}/cmake/probe-lammps -B ${_probe_dir} -G ${CMAKE_GENERATOR}
+            -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
+  if(CMAKE_PREFIX_PATH)
+    string(REPLACE ";" "\\;" _pp "${CMAKE_PREFIX_PATH}")
+    list(APPEND _args "-DCMAKE_PREFIX_PATH=${_pp}")
+  endif()
+  if(DEFINED LAMMPS_DIR AND NOT LAMMPS_DIR MATCHES "-NOTFOUND$")
+    list(APPEND _args "-DLAMMPS_DIR=${LAMMPS_DIR}")
+  endif()
+  execute_process(COMMAND ${CMAKE_COMMAND} ${_args} RESULT_VARIABLE _rc OUTPUT_VARIABLE _out ERROR_VARIABLE _err)
+  if(NOT _rc EQUAL 0)
+    string(REGEX REPLACE "[ \t\r\n]+" " " _flat "${_err}")
+    if(_flat MATCHES "PFSPH-PROBE: ([^.]*)")
+      set(${why} "${CMAKE_MATCH_1}; ${_fix}" PARENT_SCOPE)
+      return()
+    endif()
+    # CMake's own error: "CMake Error at FILE:LINE (message): TEXT Possible reasons include: ..."
+    set(_where "")
+    if(_flat MATCHES "CMake Error at ([^ ]+):[0-9]+ ")
+      set(_where " (${CMAKE_MATCH_1})")
+    endif()
+    string(FIND "${_flat}" "(message): " _at)
+    if(_at GREATER -1)
+      math(EXPR _at "${_at} + 11")
+      string(SUBSTRING "${_flat}" ${_at} -1 _cause)
+    else()
+      set(_cause "${_flat}")
+    endif()
+    foreach(_stop "Possible reasons" "Call Stack" " -- " "CMake Error")
+      string(FIND "${_cause}" "${_stop}" _end)
+      if(_end GREATER 0)
+        string(SUBSTRING "${_cause}" 0 ${_end} _cause)
+      endif()
+    endforeach()
+    string(STRIP "${_cause}" _cause)
+    set(${why} "LAMMPS's CMake package config is broken${_where}: ${_cause} On Debian the package `lammps` ships \
+/usr/bin/lmp, which liblammps-dev's config imports; ${_fix}" PARENT_SCOPE)
+    return()
+  endif()
+  string(REGEX MATCH "PFSPH-PROBE-OK ([^\n]*)" _ok "${_out}")
+  set(LAMMPS_DIR "${CMAKE_MATCH_1}" CACHE PATH "LAMMPS's CMake package config (found by cmake/probe-lammps)" FORCE)
+  find_package(LAMMPS CONFIG REQUIRED)
+  execute_process(COMMAND dpkg-query -W -f=\${Version} liblammps-dev OUTPUT_VARIABLE _pkg ERROR_QUIET)
+  set(_hdr "")
+  if(EXISTS ${PFSPH_LAMMPS_HEADERS}/VERSION)
+    file(STRINGS ${PFSPH_LAMMPS_HEADERS}/VERSION _hdr LIMIT_COUNT 1)
+  endif()
+  if(NOT _pkg STREQUAL _hdr)
+    set(${why} "liblammps-dev is '${_pkg}' but the LAMMPS source headers in ${PFSPH_LAMMPS_HEADERS} are '${_hdr}'; \
+scripts/install-deps fetches the matching ones" PARENT_SCOPE)
+    return()
+  endif()
+  set(${usable} ON PARENT_SCOPE)
+  set(${why} "${_pkg} (${LAMMPS_DIR})" PARENT_SCOPE)
+endfunction()
