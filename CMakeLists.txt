@@ -32,12 +32,21 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_library(pfsph_warnings INTERFACE)
 target_compile_options(pfsph_warnings INTERFACE -Wall -Wextra $<$<BOOL:${PFSPH_WERROR}>:-Werror>)
+# The instrumented builds' optimisation (issue 32: the test command within 30 minutes). gcc inserts the
+# gcov counters before it optimises or inlines (the profile pass runs first), so -O1 still counts every
+# line and branch of the source; the tests run several times faster than at -O0 -fno-inline. ASan's
+# documentation recommends -O1 for reasonable speed with exact reports (-fno-omit-frame-pointer kept).
+set(PFSPH_COVERAGE_FLAGS "-O1" CACHE STRING "Optimisation of the coverage build (gcov counts lines at any level)")
+set(PFSPH_SANITIZE_FLAGS "-O1" CACHE STRING "Optimisation of the sanitizer build")
+separate_arguments(_pfsph_cov_flags UNIX_COMMAND "${PFSPH_COVERAGE_FLAGS}")
+separate_arguments(_pfsph_san_flags UNIX_COMMAND "${PFSPH_SANITIZE_FLAGS}")
 if(PFSPH_COVERAGE)
-  target_compile_options(pfsph_warnings INTERFACE --coverage -O0 -fno-inline)
+  target_compile_options(pfsph_warnings INTERFACE --coverage ${_pfsph_cov_flags})
   target_link_options(pfsph_warnings INTERFACE --coverage)
 endif()
 if(PFSPH_SANITIZE)
-  target_compile_options(pfsph_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_compile_options(pfsph_warnings INTERFACE ${_pfsph_san_flags} -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                  -fno-sanitize-recover=undefined)
   target_link_options(pfsph_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
@@ -80,7 +89,8 @@ target_link_libraries(pfsph_reference PUBLIC pfsph_core PRIVATE pfsph_warnings)
 option(PFSPH_NATIVE "Build the optimised backend with -march=native" ON)
 set(PFSPH_NATIVE_FLAGS "-march=native -mprefer-vector-width=512" CACHE STRING
     "Flags of the optimised backend when PFSPH_NATIVE is on (512-bit vectors measured faster here)")
-add_library(pfsph_optimized STATIC optimized/pair_finder.cpp optimized/optimized_backend.cpp)
+add_library(pfsph_optimized STATIC optimized/pair_finder.cpp optimized/optimized_backend.cpp optimized/force_pass_part0.cpp
+                                   optimized/force_pass_part1.cpp optimized/force_pass_part2.cpp optimized/force_pass_part3.cpp)
 target_link_libraries(pfsph_optimized PUBLIC pfsph_core OpenMP::OpenMP_CXX PRIVATE pfsph_warnings)
 separate_arguments(PFSPH_NATIVE_LIST UNIX_COMMAND "${PFSPH_NATIVE_FLAGS}")
 target_compile_options(pfsph_optimized PRIVATE -fno-math-errno $<$<BOOL:${PFSPH_NATIVE}>:${PFSPH_NATIVE_LIST}>)

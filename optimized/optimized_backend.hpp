@@ -59,9 +59,16 @@ class OptimizedBackend final : public Backend {
     double ax, ay, az, epot, vxx, vyy, vzz;
   };
 
+  /// The force loops are compiled in this many translation units (optimized/force_pass.hpp).
+  static constexpr unsigned kForcePassParts = 4;
+
  private:
   template <std::uint8_t Mask, bool Diagnostics>
   void force_pass(const ForceInput& in);
+  using ForcePass = void (OptimizedBackend::*)(const ForceInput&);
+  /// Writes the address of each loop of part Part into table[2 * mask + diagnostics].
+  template <unsigned Part>
+  static void force_pass_part(ForcePass* table);
   void density_pass(const ForceInput& in);
   /// wall_pressure = summed: the walls' densities (fluid and solid neighbours, eq. 4) and pressures.
   void solid_density(const ForceInput& in);

@@ -157,3 +157,9 @@ set_tests_properties(test_plot_state PROPERTIES LABELS unit TIMEOUT 60)
 add_test(NAME layering COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_layering.py ${CMAKE_SOURCE_DIR})
 add_test(NAME test_layering COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_layering.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(layering test_layering PROPERTIES LABELS unit TIMEOUT 60)
+
+# An optional part missing or broken never fails the configure or the build of the rest (issue 32): a
+# broken LAMMPS package config in a temporary prefix, and none at all; pfsph builds beside them.
+add_test(NAME test_optional_parts COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_optional_parts.sh ${CMAKE_SOURCE_DIR}
+                                          ${CMAKE_BINARY_DIR}/optional-parts)
+set_tests_properties(test_optional_parts PROPERTIES LABELS setup TIMEOUT 900)

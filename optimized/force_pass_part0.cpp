@@ -1,0 +1,8 @@
+// Part 0 of the optimised backend's force loops (optimized/force_pass.hpp says why they are split).
+#include "optimized/force_pass.hpp"
+
+namespace pfsph {
+
+template void OptimizedBackend::force_pass_part<0>(ForcePass* table);
+
+}  // namespace pfsph
