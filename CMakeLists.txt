@@ -32,10 +32,11 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_library(pfsph_warnings INTERFACE)
 target_compile_options(pfsph_warnings INTERFACE -Wall -Wextra $<$<BOOL:${PFSPH_WERROR}>:-Werror>)
-# The instrumented builds' optimisation (issue 32: the test command within 30 minutes). gcc inserts the
-# gcov counters before it optimises or inlines (the profile pass runs first), so -O1 still counts every
-# line and branch of the source; the tests run several times faster than at -O0 -fno-inline. ASan's
-# documentation recommends -O1 for reasonable speed with exact reports (-fno-omit-frame-pointer kept).
+# The instrumented builds' optimisation (issue 32: the test command within 30 minutes). gcc places the
+# gcov counters early, on blocks that keep their source lines through later optimisation, so -O1 still
+# maps lines (docs/architecture.md gives the coverage measured at both levels); the tests run several
+# times faster than at -O0 -fno-inline. ASan's documentation recommends -O1 for reasonable speed with
+# exact reports (-fno-omit-frame-pointer kept).
 set(PFSPH_COVERAGE_FLAGS "-O1" CACHE STRING "Optimisation of the coverage build (gcov counts lines at any level)")
 set(PFSPH_SANITIZE_FLAGS "-O1" CACHE STRING "Optimisation of the sanitizer build")
 separate_arguments(_pfsph_cov_flags UNIX_COMMAND "${PFSPH_COVERAGE_FLAGS}")
