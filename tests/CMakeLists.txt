@@ -163,3 +163,17 @@ set_tests_properties(layering test_layering PROPERTIES LABELS unit TIMEOUT 60)
 add_test(NAME test_optional_parts COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_optional_parts.sh ${CMAKE_SOURCE_DIR}
                                           ${CMAKE_BINARY_DIR}/optional-parts)
 set_tests_properties(test_optional_parts PROPERTIES LABELS setup TIMEOUT 900)
+
+# Scheduling: `ctest -j` starts tests in descending COST, and a fresh clone has no cost data of its own
+# runs, so the tests that take minutes are given theirs (seconds measured in Release on 2 shared cores,
+# issue 32) to start first instead of ending the stage alone on one core.
+foreach(pair "test_optional_parts;400" "test_energy;300" "verify_critical-angle;230" "verify_backend-agreement;210"
+             "verify_thermostat_diffusion;150" "verify_contact-angle;90" "verify_young-laplace;80"
+             "manufactured_operators;75" "test_agreement;60" "test_agreement_2threads;55" "test_agreement_4threads;55"
+             "test_contact_line;50")
+  list(GET pair 0 t)
+  list(GET pair 1 c)
+  if(TEST ${t})
+    set_tests_properties(${t} PROPERTIES COST ${c})
+  endif()
+endforeach()
