@@ -98,7 +98,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DI
 file(READ ${CMAKE_SOURCE_DIR}/data/surface-tension-calibration.csv PFSPH_SIGMA_CALIBRATION_TEXT)
 configure_file(cmake/calibration.hpp.in ${CMAKE_BINARY_DIR}/generated/pfsph_calibration.hpp @ONLY)
 
-add_library(pfsph_io STATIC io/scene.cpp io/calibration.cpp io/scene_keys.cpp io/generators.cpp io/csv.cpp io/vtu.cpp io/atomic_file.cpp io/checkpoint.cpp
+add_library(pfsph_io STATIC io/scene.cpp io/calibration.cpp io/scene_keys.cpp io/generators.cpp io/csv.cpp io/vtu.cpp io/atomic_file.cpp io/input_file.cpp io/checkpoint.cpp
                             io/run_output.cpp io/run_folder.cpp io/scene_diff.cpp)
 add_dependencies(pfsph_io pfsph_version_header)
 target_include_directories(pfsph_io PUBLIC ${TOML11_INCLUDE_DIR} PRIVATE ${CMAKE_BINARY_DIR}/generated)

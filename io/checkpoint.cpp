@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "io/atomic_file.hpp"
+#include "io/input_file.hpp"
 
 namespace pfsph::io {
 
@@ -105,14 +106,13 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
 
 Checkpoint read_checkpoint(const std::filesystem::path& path) {
   const std::string name = path.string();
-  std::error_code ec;  // an ifstream opens a directory, and reading it fails without a word
-  if (std::filesystem::is_directory(path, ec))
-    throw std::runtime_error(name + ": is a directory, not a checkpoint file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(name + ": cannot open the checkpoint");
-  std::vector<char> buf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (buf.size() < sizeof kMagic + sizeof(std::uint32_t) + sizeof(std::uint64_t) ||
-      std::memcmp(buf.data(), kMagic, sizeof kMagic) != 0)
+  // kind, size and magic before the file is read whole (/dev/zero, a zero-filled file of gigabytes): a
+  // checkpoint is ~110 B per particle, a run of it needs ~2 kB per particle, so one beyond a quarter of
+  // the memory could not be run anyway
+  const std::string bytes = read_input_file(path, {"checkpoint file", memory_share(4, 1024 * kMiB),
+                                                   std::string(kMagic, sizeof kMagic), "not a pfsph checkpoint"});
+  const std::vector<char> buf(bytes.begin(), bytes.end());
+  if (buf.size() < sizeof kMagic + sizeof(std::uint32_t) + sizeof(std::uint64_t))
     throw std::runtime_error(name + ": not a pfsph checkpoint (bad magic or too short)");
   std::uint64_t stored = 0;
   std::memcpy(&stored, buf.data() + buf.size() - sizeof stored, sizeof stored);

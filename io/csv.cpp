@@ -1,5 +1,7 @@
 #include "io/csv.hpp"
 
+#include "io/input_file.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -87,12 +89,23 @@ std::vector<CsvParticle> parse_particles_csv(std::istream& in, const std::string
 }
 
 std::vector<CsvParticle> read_particles_csv(const std::filesystem::path& file) {
-  std::error_code ec;  // an ifstream opens a directory and reads it as an empty file
-  if (std::filesystem::is_directory(file, ec))
-    throw SceneError(file.string() + ": is a directory, not a particle CSV file");
-  std::ifstream in(file);
-  if (!in) throw SceneError(file.string() + ": cannot open the particle CSV file");
+  // a row is at least 6 bytes ("0,0,0\n") and costs 56 B as a CsvParticle, and more as a particle of the
+  // run: a file beyond 1/64 of the memory could not be run
+  std::string text;
+  try {
+    text = read_input_file(file, {"particle CSV file", memory_share(64, 256 * kMiB), ""});
+  } catch (const std::runtime_error& e) {
+    throw SceneError(e.what());
+  }
+  std::istringstream in(std::move(text));
   return parse_particles_csv(in, file.string());
+}
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string r = "\"";
+  for (const char c : text) r += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return r + "\"";
 }
 
 void write_particles_csv(std::ostream& out, const ParticleSet& p, const std::string& provenance) {

@@ -22,6 +22,10 @@ struct CsvParticle {
 std::vector<CsvParticle> read_particles_csv(const std::filesystem::path& file);
 std::vector<CsvParticle> parse_particles_csv(std::istream& in, const std::string& name);
 
+/// `text` as one CSV field (RFC 4180): as it is, or in double quotes (a quote doubled) when it holds a
+/// comma, a quote, a newline or a carriage return, so that a reader splits the row where it was written.
+std::string csv_field(const std::string& text);
+
 /// Writes id, kind, x, y, z, vx, vy, vz, ax, ay, az, rho, P (one row per particle, by id order),
 /// after '#' provenance lines.
 void write_particles_csv(std::ostream& out, const ParticleSet& p, const std::string& provenance);

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <sstream>
 #include <type_traits>
+#include <unordered_map>
 
 #include "io/csv.hpp"
 #include "io/film.hpp"
@@ -413,6 +414,31 @@ ParticleSet build_particles(Scene& s) {
 constexpr double kDefaultDensity = 39.2;  // model::ModelParams{}.n0 / mass: the measurements' density
 constexpr double kFixedBytes = 64.0 * 1024 * 1024;
 
+namespace {
+
+// CSV rows are where the file puts them, at any density: the number density a row sees on average, from a
+// count per cell of side h, sum_c n_c^2 / (N h^3) (each of a cell's n_c rows sees its n_c / h^3). The
+// neighbour lists grow with it; issue 33's 1e6 rows in an 8^3 h^3 box are at ~2000 per h^3, 50 times the
+// default density, which the estimate had assumed.
+double csv_density(const std::vector<CsvParticle>& rows, double h) {
+  if (rows.empty() || !(h > 0.0)) return 0.0;
+  std::unordered_map<std::uint64_t, std::uint64_t> cells;
+  cells.reserve(rows.size());
+  for (const auto& r : rows) {
+    std::uint64_t key = 0;
+    for (int d = 0; d < 3; ++d) {
+      const double c = std::clamp(std::floor(r.x[d] / h), -1048576.0, 1048575.0);  // 21 bits an axis
+      key = (key << 21) | (static_cast<std::uint64_t>(static_cast<std::int64_t>(c) + 1048576) & 0x1FFFFF);
+    }
+    ++cells[key];
+  }
+  double sum = 0.0;
+  for (const auto& [k, n] : cells) sum += static_cast<double>(n) * static_cast<double>(n);
+  return sum / (static_cast<double>(rows.size()) * h * h * h);
+}
+
+}  // namespace
+
 double memory_bytes(std::size_t particles, BackendKind backend, double density) {
   const double n = static_cast<double>(particles);
   const double lists = std::max(1.0, density / kDefaultDensity);
@@ -423,10 +449,12 @@ double memory_bytes(std::size_t particles, BackendKind backend, double density) 
 RunEstimate estimate_run(const Scene& s, BackendKind backend) {
   RunEstimate e;
   for (const std::size_t n : count_particles(s)) e.particles += n;
-  double density = kDefaultDensity;  // CSV rows: assumed at the default density
+  double density = kDefaultDensity;
   for (const auto& g : s.generators)
     if (g.type != "csv" && g.spacing > 0.0)
       density = std::max(density, static_cast<double>(basis(g.lattice).size()) / std::pow(g.spacing, 3));
+    else if (g.type == "csv")
+      density = std::max(density, csv_density(read_particles_csv(g.file), s.run.params.h));
   e.bytes = memory_bytes(e.particles, backend, density);
   return e;
 }

@@ -30,13 +30,30 @@ namespace fs = std::filesystem;
 std::string build_version() { return PFSPH_GIT_DESCRIBE; }
 std::string build_description() { return std::string(PFSPH_BUILD_TYPE) + ", " + PFSPH_COMPILER; }
 
+std::string one_line(const std::string& text) {
+  std::string r;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7F) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02X", u);
+      r += buf;
+    } else {
+      r += c;
+    }
+  }
+  return r;
+}
+
 std::string Provenance::text() const {
+  // the names and the command line a user typed, one line each (a newline in an argument would start a
+  // line of its own, outside the comment, in run.toml and series.csv)
   std::ostringstream s;
   s << "pfsph version: " << version << "\nbuild: " << build_type << "\nbackend: " << backend << "\nthreads: " << threads
-    << "\nscene: " << scene_file << "\nseed: " << seed << "\ncommand: " << command << "\nstarted (UTC): " << started
-    << "\n";
+    << "\nscene: " << one_line(scene_file) << "\nseed: " << seed << "\ncommand: " << one_line(command)
+    << "\nstarted (UTC): " << started << "\n";
   if (!run_id.empty()) s << "run id: " << run_id << "\n";
-  if (!restarted_from.empty()) s << "restarted from: " << restarted_from << "\n";
+  if (!restarted_from.empty()) s << "restarted from: " << one_line(restarted_from) << "\n";
   for (const auto& c : changes) s << "changed at this restart: " << c.text() << "\n";
   return s.str();
 }
@@ -141,7 +158,7 @@ std::string RunOutput::restart_record(const Simulation& sim) const {
   std::string r = "restart at step " + std::to_string(sim.step_index()) + " from " + prov_.restarted_from + " (" +
                   prov_.started + "): " + prov_.command;
   for (const auto& c : prov_.changes) r += "; changed " + c.text();
-  return r;
+  return one_line(r);
 }
 
 /// A restart: series.csv keeps the rows up to the checkpoint's step and continues after them, with a
@@ -215,7 +232,7 @@ void RunOutput::on_start(const Simulation& sim) {
   write_atomically(dir_ / "run.toml", [&](std::ostream& o) {
     o << commented(header());
     for (const auto& r : restarts) o << r << "\n";
-    for (const auto& w : scene_.warnings) o << "# warning: " << w << "\n";
+    for (const auto& w : scene_.warnings) o << "# warning: " << one_line(w) << "\n";
     o << resolved_toml(scene_);
   });
   if (scene_.output.vtu && !static_solids_.empty() && !fs::exists(dir_ / "frames" / "walls.vtu"))

@@ -28,6 +28,10 @@
 
 namespace pfsph::io {
 
+/// `text` on one line: control characters (a newline in a path or an argument) as \xNN. What pfsph writes
+/// into a comment line (provenance, restart records, warnings) passes through it.
+std::string one_line(const std::string& text);
+
 struct Provenance {
   std::string version;     ///< git describe of the source
   std::string build_type;  ///< CMake build type and compiler

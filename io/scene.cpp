@@ -1,5 +1,6 @@
 #include "io/scene.hpp"
 
+#include "io/input_file.hpp"
 #include "io/scene_table.hpp"
 #include "model/body_force.hpp"
 
@@ -76,23 +77,44 @@ std::string utf8_problem(const std::string& s) {
   return {};
 }
 
-/// `x` as a TOML basic string ("..." with \", \\ and control characters escaped): any UTF-8 text.
-std::string toml_basic_string(const std::string& x) {
-  std::string r = "\"";
-  for (const char c : x) {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      r += '\\';
-      r += c;
-    } else if (u < 0x20 || u == 0x7F) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04X", u);
-      r += buf;
-    } else {
-      r += c;
+/// Where arrays and inline tables of `s` nest deeper than kMaxTomlNesting ("line L, column C: ..."), or "".
+/// toml11 3.7.1 parses them by recursion, and a few thousand '[' or '{' overflow the stack (a segfault,
+/// found by hand in issue 33: 100,000 '[' after a key); so they are counted first, outside strings and
+/// comments.
+std::string nesting_problem(const std::string& s) {
+  std::size_t line = 1, col = 1, depth = 0;
+  for (std::size_t i = 0; i < s.size(); ++i, ++col) {
+    const char c = s[i];
+    if (c == '\n') {
+      ++line;
+      col = 0;
+    } else if (c == '#') {  // a comment: to the end of the line
+      while (i + 1 < s.size() && s[i + 1] != '\n') ++i;
+    } else if (c == '"' || c == '\'') {  // a string, basic or literal, on one line or on several
+      const std::size_t q = s.compare(i, 3, std::string(3, c)) == 0 ? 3 : 1;
+      std::size_t j = i + q;
+      for (; j < s.size(); ++j) {
+        if (c == '"' && s[j] == '\\') {  // an escape: the next character is the string's
+          ++j;
+          continue;
+        }
+        if (s[j] == '\n' && q == 1) break;  // unterminated on its line: toml11 refuses it
+        if (s[j] == '\n') ++line;
+        if (s.compare(j, q, std::string(q, c)) == 0) break;
+      }
+      i = j < s.size() && s[j] == '\n' ? j - 1 : j + q - 1;  // a newline is the loop's
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxTomlNesting) {
+        std::ostringstream m;
+        m << "line " << line << ", column " << col << ": arrays and inline tables nested deeper than "
+          << kMaxTomlNesting << " levels (a scene or sweep file needs at most 3)";
+        return m.str();
+      }
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
     }
   }
-  return r + "\"";
+  return {};
 }
 
 // --set overrides: "a.b.c=value". The value is read as TOML (numbers, booleans, arrays, quoted
@@ -105,7 +127,7 @@ void apply_override(Value& root, const std::string& spec) {
   if (eq == std::string::npos || eq == 0)
     throw SceneError("--set " + spec + ": expected key=value (for example physics.viscosity=0.03)");
   const std::string path = spec.substr(0, eq), text = spec.substr(eq + 1);
-  if (const auto bad = utf8_problem(spec); !bad.empty()) throw SceneError("--set " + path + ": " + bad);
+  if (const auto bad = toml_text_problem(spec); !bad.empty()) throw SceneError("--set " + path + ": " + bad);
   const std::string source = std::string(detail::set_source_prefix) + spec;
   auto parse_value = [&](const std::string& toml_text) {
     std::istringstream in("v = " + toml_text);
@@ -116,7 +138,7 @@ void apply_override(Value& root, const std::string& spec) {
     parsed = parse_value(text);
   } catch (const std::exception&) {
     try {
-      parsed = parse_value(toml_basic_string(text));  // a plain string, with its source
+      parsed = parse_value(toml_string(text));  // a plain string, with its source
     } catch (const std::exception&) {
       parsed = Value(text);
     }
@@ -376,7 +398,7 @@ Scene parse_root(Value& root, const std::string& file, const std::filesystem::pa
 Scene parse_scene(const std::string& text, const std::string& name, const std::vector<std::string>& overrides,
                   const std::filesystem::path& base_dir) {
   Value root;
-  if (const auto bad = utf8_problem(text); !bad.empty()) throw SceneError(name + ": not valid TOML: " + bad);
+  if (const auto bad = toml_text_problem(text); !bad.empty()) throw SceneError(name + ": not valid TOML: " + bad);
   try {
     std::istringstream in(text);
     root = toml::parse(in, name);
@@ -397,13 +419,18 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::v
 }
 
 Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
-  std::error_code ec;  // an ifstream opens a directory and reads it as an empty file
-  if (std::filesystem::is_directory(file, ec)) throw SceneError(file.string() + ": is a directory, not a scene file");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw SceneError(file.string() + ": cannot open the scene file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scene(text.str(), file.string(), overrides, file.parent_path());
+  std::string text;
+  try {
+    text = read_input_file(file, {"scene file", kMaxTextBytes, ""});
+  } catch (const std::runtime_error& e) {
+    throw SceneError(e.what());
+  }
+  return parse_scene(text, file.string(), overrides, file.parent_path());
+}
+
+std::string toml_text_problem(const std::string& text) {
+  if (auto bad = utf8_problem(text); !bad.empty()) return bad;
+  return nesting_problem(text);
 }
 
 // ---------------------------------------------------------------------------------------------

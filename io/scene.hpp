@@ -91,6 +91,19 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::v
 /// The resolved scene as TOML (every parameter with the value used), for provenance and `pfsph check`.
 std::string resolved_toml(const Scene& s);
 
+/// Most levels of arrays and inline tables a TOML text pfsph reads may nest (toml11 recurses on each).
+inline constexpr std::size_t kMaxTomlNesting = 64;
+
+/// Why `text` is not given to toml11 ("line L, column C: ..."): it is not UTF-8, or its arrays and inline
+/// tables nest deeper than kMaxTomlNesting; "" when it may be parsed. Every TOML text pfsph parses (scenes,
+/// --set values, sweep files, recorded resolved scenes) is checked by it first.
+std::string toml_text_problem(const std::string& text);
+
+/// `x` as a TOML basic string that reads back as `x`: quotes, \" and \\, \n and \t, other control
+/// characters (U+0000 to U+001F, U+007F) as \uXXXX (TOML 1.0). The one writer of strings into TOML: the
+/// resolved scene (run.toml, checkpoints, the exported scene.toml), the sweep's --set values, spec.toml.
+std::string toml_string(const std::string& x);
+
 /// Builds the particles; adds one WallRegion per plate to s.run.walls. Throws SceneError.
 ParticleSet build_particles(Scene& s);
 

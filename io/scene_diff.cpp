@@ -1,5 +1,7 @@
 #include "io/scene_diff.hpp"
 
+#include "io/scene.hpp"
+
 #include <toml.hpp>
 
 #include <algorithm>
@@ -53,6 +55,8 @@ void flatten(const Value& v, const std::string& prefix, std::vector<std::pair<st
 
 std::vector<std::pair<std::string, std::string>> flat(const std::string& text, const std::string& name) {
   Value root;
+  if (const auto bad = toml_text_problem(text); !bad.empty())
+    throw std::invalid_argument(name + " is not a readable resolved scene: " + bad);
   try {
     std::istringstream in(text);
     root = toml::parse(in, name);

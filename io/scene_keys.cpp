@@ -15,16 +15,31 @@
 
 namespace pfsph::io {
 
-namespace detail {
-
 std::string toml_string(const std::string& x) {
   std::string r = "\"";
-  for (char c : x) {
-    if (c == '"' || c == '\\') r += '\\';
-    r += c;
+  for (const char c : x) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      r += '\\';
+      r += c;
+    } else if (c == '\n') {
+      r += "\\n";
+    } else if (c == '\t') {
+      r += "\\t";
+    } else if (u < 0x20 || u == 0x7F) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04X", u);
+      r += buf;
+    } else {
+      r += c;
+    }
   }
   return r + "\"";
 }
+
+namespace detail {
+
+std::string toml_string(const std::string& x) { return io::toml_string(x); }
 
 std::string toml_vec3(const Vec3& v) {
   std::ostringstream t;

@@ -6,10 +6,14 @@
 #define BOOST_TEST_MODULE hostile
 #include <boost/test/unit_test.hpp>
 
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -18,8 +22,13 @@
 #include <sstream>
 #include <thread>
 
+#include <toml.hpp>
+
 #include "core/backend.hpp"
 #include "io/checkpoint.hpp"
+#include "io/csv.hpp"
+#include "io/scene.hpp"
+#include "io/scene_diff.hpp"
 #include "tests/helpers.hpp"
 
 using namespace pfsph;
@@ -524,4 +533,153 @@ BOOST_AUTO_TEST_CASE(an_interrupted_run_exits_130_with_its_checkpoint) {
   Sandbox s("sigint");
   BOOST_TEST(stop(s.start_long_run("a"), SIGINT) == 130);
   BOOST_TEST(io::read_checkpoint(s.work / "a/checkpoint.pfc").state.step > 0u);
+}
+
+// ---- issue 33: round two --------------------------------------------------------------------------------
+
+namespace {
+
+/// The description of a scene parsed from tiny.toml with `description = <toml>` added, or the refusal.
+std::string description_of(const std::string& toml_value, std::string* refusal) {
+  std::string text = slurp(test::source_path("tests/data/tiny.toml"));
+  text.replace(text.find("[scene]\n"), 8, "[scene]\ndescription = " + toml_value + "\n");
+  try {
+    return io::parse_scene(text, "strings.toml").description;
+  } catch (const std::exception& e) {
+    *refusal = e.what();
+    return "";
+  }
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(every_string_written_into_toml_reads_back_as_itself) {
+  // the property over the fuzz corpus (each file whole and each of its lines) and hostile strings: what
+  // io::toml_string writes parses to the same string, and survives the resolved scene (run.toml, the
+  // checkpoint, the exported scene.toml) read back; a string that is not UTF-8 is refused by the parser
+  std::vector<std::string> strings = {"",
+                                      "line one\nline two",
+                                      "\"",
+                                      "\\",
+                                      "\\n",
+                                      "tab\there",
+                                      "\r\n",
+                                      std::string(1, '\0'),
+                                      "\x01\x1f\x7f",
+                                      "'''",
+                                      "\"\"\"",
+                                      "#",
+                                      "a = 1",
+                                      "\xc3\xa9t\xc3\xa9",
+                                      "\xf0\x9f\x98\x80",
+                                      "]\n[physics]\nviscosity = 9"};
+  for (const auto& dir : fs::directory_iterator(test::source_path("fuzz/corpus")))
+    for (const auto& f : fs::directory_iterator(dir.path())) {
+      const std::string bytes = slurp(f.path());
+      strings.push_back(bytes.substr(0, 4096));
+      std::istringstream lines(bytes);
+      for (std::string l; std::getline(lines, l);) strings.push_back(l);
+    }
+  std::sort(strings.begin(), strings.end());
+  strings.erase(std::unique(strings.begin(), strings.end()), strings.end());
+  std::size_t read_back = 0, not_utf8 = 0, k = 0;
+  for (const auto& x : strings) {
+    // the parser toml11 on `v = STRING`, then every 20th (and every hostile one) through a whole scene: its
+    // description in the file, by --set, and in the resolved scene read back
+    const std::string text = "v = " + io::toml_string(x) + "\n";
+    if (!io::toml_text_problem(text).empty()) {
+      BOOST_TEST(io::toml_text_problem(text).find("UTF-8") != std::string::npos);
+      ++not_utf8;
+      continue;
+    }
+    ++read_back;
+    std::istringstream in(text);
+    BOOST_TEST(toml::find<std::string>(toml::parse(in, "v.toml"), "v") == x, "'" << x << "'");
+    if (k++ % 20 != 0 && x.size() > 40) continue;
+    std::string refusal;
+    BOOST_TEST(description_of(io::toml_string(x), &refusal) == x, refusal);
+    io::Scene s = io::parse_scene(slurp(test::source_path("tests/data/tiny.toml")), "tiny.toml",
+                                  {"scene.description=" + io::toml_string(x)});
+    BOOST_TEST(s.description == x);
+    BOOST_TEST(io::parse_scene(io::resolved_toml(s), "run.toml").description == x);
+  }
+  BOOST_TEST_MESSAGE(strings.size() << " strings: " << read_back << " read back, " << not_utf8 << " not UTF-8");
+  BOOST_TEST(read_back > 1000u);
+  // CSV fields: a comma, a quote or a newline is quoted
+  BOOST_TEST(io::csv_field("plain") == "plain");
+  BOOST_TEST(io::csv_field("a,b") == "\"a,b\"");
+  BOOST_TEST(io::csv_field("say \"x\"\nnext") == "\"say \"\"x\"\"\nnext\"");
+}
+
+BOOST_AUTO_TEST_CASE(a_description_with_a_newline_restarts_resumes_and_exports) {
+  // issue 33, 1: the newline was written unescaped into run.toml, the checkpoint and the exported scene.toml:
+  // the restart failed ("not a readable resolved scene"), pfsph-lammps refused its own export
+  Sandbox s("newline");
+  const std::string desc = " --set 'scene.description=\"line one\\nline \\\"two\\\" \\\\ \\u0007\"' ";
+  s.ok("run tiny.toml --quiet --set run.steps=10" + desc + "--output a");
+  const std::string series = slurp(s.work / "a/series.csv");
+  s.ok("run tiny.toml --quiet --set run.steps=20" + desc + "--output a --restart a/checkpoint.pfc");
+  BOOST_TEST(slurp(s.work / "a/series.csv").rfind(series, 0) == 0u);  // nothing written before is lost
+  const std::string want = "line one\nline \"two\" \\ \x07";
+  BOOST_TEST(io::parse_scene(io::resolved_part(slurp(s.work / "a/run.toml")), "run.toml").description == want);
+  BOOST_TEST(
+      io::parse_scene(io::resolved_part(io::read_checkpoint(s.work / "a/checkpoint.pfc").scene), "cp").description ==
+      want);
+  // a command line with a newline (a --set value that is no TOML: a plain string) stays in its comment line
+  s.ok("run tiny.toml --quiet --set run.steps=2 --set \"scene.description=a$(printf '\\nb')\" --output nl");
+  BOOST_TEST(io::parse_scene(slurp(s.work / "nl/run.toml"), "run.toml").description == "a\nb");
+  // the export: its scene.toml reads back
+  s.ok("export-lammps tiny.toml lmp" + desc);
+  BOOST_TEST(io::load_scene(s.work / "lmp/scene.toml").description == want);
+}
+
+BOOST_AUTO_TEST_CASE(devices_fifos_and_huge_files_are_refused_before_they_are_read) {
+  // issue 33, 3: --restart /dev/zero grew to 16.8 GB, check /dev/zero to 5.2 GB; a 3 GB zero-filled .pfc
+  // ended in std::bad_alloc: the magic number was checked after the whole file was read
+  Sandbox s("devices");
+  s.refused("run tiny.toml --quiet --output a --restart /dev/zero", 2,
+            {"/dev/zero: is a character device, not a regular file: not read as a checkpoint file"});
+  s.refused("check /dev/zero", 2, {"/dev/zero: is a character device", "scene file"});
+  BOOST_TEST(::mkfifo((s.work / "fifo.toml").c_str(), 0600) == 0);
+  s.refused("check fifo.toml", 2, {"fifo.toml: is a FIFO, not a regular file"});
+  {  // a sparse 3 GB file of zeros: refused on its first 8 bytes
+    std::ofstream(s.work / "zeros.pfc").close();
+    fs::resize_file(s.work / "zeros.pfc", 3ull << 30);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  s.refused("run tiny.toml --quiet --output a --restart zeros.pfc", 2,
+            {"zeros.pfc: not a pfsph checkpoint (bad magic or too short)"});
+  {  // a 100 MB scene file: beyond the 64 MiB a scene file may have
+    std::ofstream(s.work / "big.toml").close();
+    fs::resize_file(s.work / "big.toml", 100ull << 20);
+  }
+  s.refused("check big.toml", 2, {"big.toml: is 104857600 bytes, more than the 67108864 a scene file may have"});
+  s.refused("sweep big.toml --collect", 2, {"big.toml: is 104857600 bytes", "sweep file"});
+  s.refused("sweep /dev/zero --collect", 2, {"/dev/zero: is a character device", "sweep file"});
+  std::ofstream(s.work / "csv.toml") << slurp(s.work / "tiny.toml")
+                                     << "\n[[particles]]\ntype = \"csv\"\nfile = \"/dev/zero\"\n";
+  s.refused("check csv.toml", 2, {"/dev/zero: is a character device", "particle CSV file"});
+  BOOST_TEST(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 20.0);
+}
+
+BOOST_AUTO_TEST_CASE(dense_csv_rows_are_counted_at_their_own_density) {
+  // issue 33, 4: 1e6 CSV rows in an 8^3 h^3 box: check took 14.7 GB and over 60 s, the estimate assumed the
+  // default density. The rows are here in a 2^3 h^3 corner (125,000 per h^3): about 3 TB, refused on any machine
+  Sandbox s("densecsv");
+  {
+    std::ofstream f(s.work / "dense.csv");
+    f << "x,y,z\n";
+    for (int i = 0; i < 1000000; ++i)
+      f << 2.0 * ((i % 100) + 0.5) / 100.0 << ',' << 2.0 * (((i / 100) % 100) + 0.5) / 100.0 << ','
+        << 2.0 * ((i / 10000) + 0.5) / 100.0 << '\n';
+  }
+  std::ofstream(s.work / "dense.toml") << "[scene]\nname = \"dense\"\n[domain]\nlo = [0, 0, 0]\nhi = [8, 8, 8]\n"
+                                          "periodic = [true, true, true]\n[physics]\neffects = [\"pressure\"]\n"
+                                          "[run]\nsteps = 1\n[[particles]]\ntype = \"csv\"\nfile = \"dense.csv\"\n";
+  const auto t0 = std::chrono::steady_clock::now();
+  s.refused("check dense.toml", 2,
+            {"scene dense would make 1000000 particles needing about", "GiB", "more than this machine's"});
+  s.refused("run dense.toml --quiet --output a", 2, {"scene dense would make 1000000 particles"});
+  BOOST_TEST(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 30.0);
+  BOOST_TEST(!fs::exists(s.work / "a"));
 }
