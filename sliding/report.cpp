@@ -11,6 +11,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/calibration.hpp"
+#include "io/csv.hpp"
 #include "io/run_output.hpp"
 #include "sliding/dimensionless.hpp"
 #include "sliding/measure.hpp"
@@ -134,6 +135,7 @@ struct FitOut {
 
 SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string& command, const fs::path& plot_script,
                      std::ostream& log) {
+  check_run_folders(s, out);  // results of runs made by other settings are never collected
   SweepSummary sum;
   std::vector<Row> rows;
   for (const auto& r : s.runs) {
@@ -188,14 +190,14 @@ SweepSummary collect(const SweepSpec& s, const fs::path& out, const std::string&
     for (const char* c : kColumns) o << ',' << c;
     o << "\n" << std::setprecision(10);
     for (const auto& row : rows) {
-      o << row.spec->id << ',' << row.spec->group << ',' << to_string(row.status.state) << ','
-        << (row.done() ? row.excluded() : "");
+      o << io::csv_field(row.spec->id) << ',' << io::csv_field(row.spec->group) << ',' << to_string(row.status.state)
+        << ',' << (row.done() ? io::csv_field(row.excluded()) : "");
       for (const char* c : kColumns) {
         o << ',';
         if (!row.done() || !row.r.contains(c)) continue;
         const auto& v = row.r[c];
         if (v.is_string())
-          o << v.get<std::string>();
+          o << io::csv_field(v.get<std::string>());
         else if (v.is_boolean())
           o << (v.get<bool>() ? 1 : 0);
         else if (v.is_number())

@@ -21,9 +21,11 @@
 #include "io/atomic_file.hpp"
 #include "io/calibration.hpp"
 #include "io/film.hpp"
+#include "io/input_file.hpp"
 #include "io/run_folder.hpp"
 #include "io/run_output.hpp"
 #include "io/scene.hpp"
+#include "io/scene_diff.hpp"
 #include "runs/run.hpp"
 #include "sliding/dimensionless.hpp"
 #include "sliding/measure.hpp"
@@ -60,12 +62,7 @@ std::string value_text(const toml::value& v, const fs::path& file, const std::st
       s << (v.as_boolean() ? "true" : "false");
       break;
     case toml::value_t::string:
-      s << '"';
-      for (char c : v.as_string().str) {
-        if (c == '"' || c == '\\') s << '\\';
-        s << c;
-      }
-      s << '"';
+      s << io::toml_string(v.as_string().str);  // a newline or a control character reads back as itself
       break;
     default:
       bad(file, key, "axis values must be numbers, booleans or strings");
@@ -146,8 +143,10 @@ bool film_only(const io::Scene& sc) {
 
 }  // namespace
 
-SweepSpec parse_sweep(const std::string& text, const fs::path& file) {
+SweepSpec parse_sweep(const std::string& text, const fs::path& file, std::size_t max_runs) {
   toml::value root;
+  if (const auto bad = io::toml_text_problem(text); !bad.empty())
+    throw std::invalid_argument(file.string() + ": not a valid TOML sweep file: " + bad);
   try {
     std::istringstream in(text);
     root = toml::parse(in, file.string());
@@ -237,7 +236,13 @@ SweepSpec parse_sweep(const std::string& text, const fs::path& file) {
       const int ra = axis_rank(a.first), rb = axis_rank(b.first);
       return ra != rb ? ra < rb : a.first < b.first;
     });
-    // Cartesian product, the first axis slowest
+    // Cartesian product, the first axis slowest; its size bounded before a run's scene is read
+    double product = 1.0;
+    for (const auto& ax : axes) product *= static_cast<double>(ax.second.size());
+    if (static_cast<double>(s.runs.size()) + product > static_cast<double>(max_runs))
+      bad(file, "group " + name + ": axes",
+          "the sweep would expand to more than " + std::to_string(max_runs) + " runs (this group alone to " +
+              std::to_string(static_cast<unsigned long long>(product)) + "); split it into several sweep files");
     std::vector<std::size_t> idx(axes.size(), 0);
     while (true) {
       RunSpec r;
@@ -257,8 +262,8 @@ SweepSpec parse_sweep(const std::string& text, const fs::path& file) {
         r.labels.emplace_back(key, value_text(v, file, key));
       }
       if (!ids.insert(r.id).second) bad(file, "group " + name, "run id '" + r.id + "' appears twice");
-      try {  // every run's scene is validated before anything runs
-        io::load_scene(r.base, r.overrides);
+      try {  // every run's scene is validated before anything runs, and recorded in its folder (spec.toml)
+        r.resolved = io::resolved_toml(io::load_scene(r.base, r.overrides));
       } catch (const std::exception& e) {
         bad(file, "run " + r.id, e.what());
       }
@@ -283,11 +288,13 @@ SweepSpec parse_sweep(const std::string& text, const fs::path& file) {
 }
 
 SweepSpec load_sweep(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw std::invalid_argument("cannot read sweep file " + file.string());
-  std::ostringstream t;
-  t << in.rdbuf();
-  return parse_sweep(t.str(), file);
+  std::string text;
+  try {
+    text = io::read_input_file(file, {"sweep file", io::kMaxTextBytes, ""});
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(e.what());
+  }
+  return parse_sweep(text, file);
 }
 
 const char* to_string(RunStage s) {
@@ -748,20 +755,37 @@ void add_cost(const fs::path& dir, double seconds) {
   io::write_atomically(dir / "cost", [&](std::ostream& o) { o << std::setprecision(17) << total << "\n"; });
 }
 
-void check_spec(const fs::path& dir, const RunSpec& r) {
-  const std::string spec = spec_text(r);
-  if (!fs::exists(dir / "spec.txt")) {
-    io::write_atomically(dir / "spec.txt", [&](std::ostream& f) { f << spec; });
-    return;
+/// The refusal of check_run_folders for one run folder ("" when it holds this run or no spec yet).
+std::string spec_problem(const fs::path& dir, const RunSpec& r) {
+  if (!fs::exists(dir / "spec.txt")) return "";
+  const io::InputKind kind{"run spec", io::kMaxTextBytes, ""};
+  const std::string old = io::read_input_file(dir / "spec.txt", kind), spec = spec_text(r);
+  std::string differs;
+  if (fs::exists(dir / "spec.toml")) {  // the resolved scene: a change of the base scene's content is seen too
+    for (const auto& c : io::scene_changes(io::read_input_file(dir / "spec.toml", kind), r.resolved,
+                                           (dir / "spec.toml").string(), "the sweep file's run", true))
+      differs += (differs.empty() ? "" : ", ") + c.text();
   }
-  std::ifstream in(dir / "spec.txt");
-  std::ostringstream old;
-  old << in.rdbuf();
-  if (old.str() != spec)
-    throw std::invalid_argument("run " + r.id + " in " + dir.string() +
-                                " was started with other settings than the sweep file now gives; use another "
-                                "output folder or remove that run\n  before:\n" +
-                                old.str() + "  now:\n" + spec);
+  if (differs.empty() && old != spec) {
+    const auto lines = [](std::string t) {
+      for (auto p = t.find('\n'); p != std::string::npos && p + 1 < t.size(); p = t.find('\n', p))
+        t.replace(p, 1, "; ");
+      if (!t.empty() && t.back() == '\n') t.pop_back();
+      return t;
+    };
+    differs = "recorded " + lines(old) + ", now " + lines(spec);
+  }
+  if (differs.empty()) return "";
+  return "run " + r.id + " in " + dir.string() + " was made by other settings than the sweep file now gives (" +
+         io::one_line(differs) + "); use another --output, or remove that run's folder to run it again";
+}
+
+void check_spec(const fs::path& dir, const RunSpec& r) {
+  if (const std::string why = spec_problem(dir, r); !why.empty()) throw std::invalid_argument(why);
+  if (!fs::exists(dir / "spec.txt")) {
+    io::write_atomically(dir / "spec.toml", [&](std::ostream& f) { f << r.resolved; });
+    io::write_atomically(dir / "spec.txt", [&](std::ostream& f) { f << spec_text(r); });
+  }
 }
 
 }  // namespace
@@ -771,6 +795,8 @@ RunStage run_one(const SweepSpec& /*s*/, const RunSpec& r, const fs::path& out, 
   auto say = [&](const std::string& m) {
     if (o.log) o.log(r.id + ": " + m);
   };
+  // a done run counts only when the folder holds this run: its spec is compared first
+  if (const std::string why = spec_problem(dir, r); !why.empty()) throw std::invalid_argument(why);
   if (read_status(out, r).state == RunStage::done && !o.remeasure) return RunStage::done;
   fs::create_directories(dir);
   // two processes never work in one run folder, whatever starts them (flock: released on SIGKILL too)
@@ -810,7 +836,8 @@ RunStage run_one(const SweepSpec& /*s*/, const RunSpec& r, const fs::path& out, 
   }
   if (st.state == RunStage::failed) {  // a retry starts from scratch (the lock and the spec stay)
     for (const auto& e : fs::directory_iterator(dir))
-      if (e.path().filename() != "lock" && e.path().filename() != "spec.txt") fs::remove_all(e.path());
+      if (e.path().filename() != "lock" && e.path().filename() != "spec.txt" && e.path().filename() != "spec.toml")
+        fs::remove_all(e.path());
   }
   Timer timer;
   const std::string started = io::utc_now();
@@ -869,7 +896,13 @@ RunStage run_one(const SweepSpec& /*s*/, const RunSpec& r, const fs::path& out, 
   }
 }
 
+void check_run_folders(const SweepSpec& s, const fs::path& out) {
+  for (const auto& r : s.runs)
+    if (const std::string why = spec_problem(run_dir(out, r), r); !why.empty()) throw std::invalid_argument(why);
+}
+
 std::string manifest(const SweepSpec& s, const fs::path& out, const fs::path& program, int threads, bool retry_failed) {
+  check_run_folders(s, out);
   const auto q = [](const std::string& t) {
     std::string r = "'";
     for (char c : t) r += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -889,6 +922,7 @@ std::string manifest(const SweepSpec& s, const fs::path& out, const fs::path& pr
 }
 
 SweepSummary run_sweep(const SweepSpec& s, const fs::path& out, const RunOptions& o, std::ostream& log) {
+  check_run_folders(s, out);  // before any run: a changed sweep file never mixes old and new runs
   for (std::size_t k = 0; k < s.runs.size(); ++k) {
     if (read_status(out, s.runs[k]).state == RunStage::done && !o.remeasure) continue;
     if (o.log) o.log("run " + std::to_string(k + 1) + "/" + std::to_string(s.runs.size()) + ": " + s.runs[k].id);

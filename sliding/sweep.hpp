@@ -41,6 +41,7 @@ struct RunSpec {
   std::string base_name;       ///< as the sweep file writes it (relative to the sweep file)
   std::vector<std::string> overrides;                       ///< --set strings, in order
   std::vector<std::pair<std::string, std::string>> labels;  ///< axis key -> value text
+  std::string resolved;  ///< the run's resolved scene (io::resolved_toml of base + overrides): what its folder records
 };
 
 struct SweepSpec {
@@ -57,7 +58,17 @@ struct SweepSpec {
 /// Parses and expands a sweep file. Throws std::invalid_argument naming the file and the key for a
 /// malformed sweep (unknown key, empty axis, duplicate run id, a base scene that does not parse).
 SweepSpec load_sweep(const std::filesystem::path& file);
-SweepSpec parse_sweep(const std::string& text, const std::filesystem::path& file);
+
+/// Most runs a sweep file may expand to (the product of a group's axis lengths, summed over the groups),
+/// refused by name before any run's scene is read (parse_sweep's max_runs; the fuzz target passes fewer).
+inline constexpr std::size_t kMaxSweepRuns = 10000;
+
+/// Refuses (std::invalid_argument, one line naming the run, its folder and the keys that differ) a run
+/// folder under OUT/runs made by other settings than the sweep file now gives: its spec.txt (base and
+/// --set lines) or its spec.toml (the resolved scene, so a changed base scene is seen too). Folders
+/// without a spec are not checked. Called for every run before a sweep runs, collects or writes a manifest.
+void check_run_folders(const SweepSpec& s, const std::filesystem::path& out);
+SweepSpec parse_sweep(const std::string& text, const std::filesystem::path& file, std::size_t max_runs = kMaxSweepRuns);
 
 enum class RunStage { pending, running, interrupted, failed, done };
 const char* to_string(RunStage s);

@@ -633,6 +633,40 @@ BOOST_AUTO_TEST_CASE(a_description_with_a_newline_restarts_resumes_and_exports) 
   BOOST_TEST(io::load_scene(s.work / "lmp/scene.toml").description == want);
 }
 
+BOOST_AUTO_TEST_CASE(a_sweep_run_made_by_other_settings_is_refused_by_name) {
+  // issue 33, 2: a changed group `set` (or base scene) said "2 of 2 runs done" with the old results
+  Sandbox s("sweepspec");
+  fs::copy_file(test::source_path("tests/data/sweep-tiny.toml"), s.work / "base.toml");
+  const auto sweep =
+      [&](const std::string& set) {
+        std::ofstream(s.work / "sweep.toml")
+            << "[sweep]\nname = \"spec\"\n[[group]]\nname = \"dry\"\nbase = \"base.toml\"\n"
+               "set = [\"run.steps=40\""
+            << set << "]\n[group.axes]\nalpha = [45.0, 90.0]\n";
+      };
+  sweep("");
+  std::string out;
+  BOOST_TEST(s.run("sweep sweep.toml --output sw --threads 1", out) == 0, out);
+  BOOST_TEST_REQUIRE(out.find("2 of 2 runs done") != std::string::npos, out);
+  const std::string results = slurp(s.work / "sw/results.csv");
+  BOOST_TEST(fs::exists(s.work / "sw/runs/dry-a45/spec.toml"));  // the resolved scene, base content and all
+  sweep(", \"physics.viscosity=0.3\"");
+  for (const std::string cmd :
+       {"sweep sweep.toml --output sw --threads 1", "sweep sweep.toml --output sw --collect",
+        "sweep sweep.toml --output sw --manifest", "sweep sweep.toml --output sw --run dry-a90"})
+    s.refused(cmd, 2,
+              {"in sw/runs/dry-a", "was made by other settings than the sweep file now gives",
+               "physics.viscosity: 1 -> 0.3", "another --output"});
+  BOOST_TEST(slurp(s.work / "sw/results.csv") == results);
+  // a change of the base scene's content, the sweep file as it was
+  sweep("");
+  std::ofstream(s.work / "base.toml", std::ios::app) << "\n";
+  BOOST_TEST(s.run("sweep sweep.toml --output sw --collect", out) == 0, out);  // a comment: the same scene
+  const std::string base = slurp(s.work / "base.toml");
+  std::ofstream(s.work / "base.toml") << std::regex_replace(base, std::regex("s_ff = 0.18"), "s_ff = 0.2");
+  s.refused("sweep sweep.toml --output sw --collect", 2, {"was made by other settings", "physics.s_ff: 0.18 -> 0.2"});
+}
+
 BOOST_AUTO_TEST_CASE(devices_fifos_and_huge_files_are_refused_before_they_are_read) {
   // issue 33, 3: --restart /dev/zero grew to 16.8 GB, check /dev/zero to 5.2 GB; a 3 GB zero-filled .pfc
   // ended in std::bad_alloc: the magic number was checked after the whole file was read
@@ -682,4 +716,18 @@ BOOST_AUTO_TEST_CASE(dense_csv_rows_are_counted_at_their_own_density) {
   s.refused("run dense.toml --quiet --output a", 2, {"scene dense would make 1000000 particles"});
   BOOST_TEST(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 30.0);
   BOOST_TEST(!fs::exists(s.work / "a"));
+}
+
+BOOST_AUTO_TEST_CASE(a_sweep_of_too_many_runs_is_refused_before_its_scenes_are_read) {
+  Sandbox s("sweepsize");
+  fs::copy_file(test::source_path("tests/data/sweep-tiny.toml"), s.work / "base.toml");
+  std::string values;
+  for (int i = 0; i < 200; ++i) values += (i ? ", " : "") + std::to_string(10 + i % 80) + "." + std::to_string(i);
+  std::ofstream(s.work / "sweep.toml") << "[sweep]\nname = \"big\"\n[[group]]\nname = \"g\"\nbase = \"base.toml\"\n"
+                                          "[group.axes]\nalpha = ["
+                                       << values << "]\nviscosity = [" << values << "]\n";
+  const auto t0 = std::chrono::steady_clock::now();
+  s.refused("sweep sweep.toml --manifest --output sw", 2,
+            {"group g: axes", "more than 10000 runs (this group alone to 40000)"});
+  BOOST_TEST(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 10.0);
 }
