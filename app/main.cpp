@@ -420,6 +420,8 @@ int main(int argc, char** argv) {
       "check", "Validate a scene and print it resolved, with particle counts, effects and dt bounds");
   check->add_option("scene", scene_file, "Scene file (TOML)")->required();
   check->add_option("--set", sets, "Override a scene key: section.key=value (repeatable)");
+  check->add_option("--threads", threads, "Threads of the first force pass (default: OMP_NUM_THREADS, else every core)")
+      ->check(thread_count());
 
   std::string export_dir;
   auto* exporter = app.add_subcommand(
@@ -430,6 +432,14 @@ int main(int argc, char** argv) {
   exporter->add_option("scene", scene_file, "Scene file (TOML)")->required();
   exporter->add_option("dir", export_dir, "Folder to write (created)")->required();
   exporter->add_option("--set", sets, "Override a scene key: section.key=value (repeatable)");
+  bool export_force = false;
+  exporter->add_flag("--force", export_force,
+                     "Replace files in DIR that pfsph export-lammps did not write, or changed since, or another "
+                     "scene's export; other files stay");
+  exporter
+      ->add_option("--threads", threads,
+                   "Threads of pfsph's start-up checks (default: OMP_NUM_THREADS, else every core)")
+      ->check(thread_count());
 
   auto* keys = app.add_subcommand("keys", "Print the reference of every scene key (Markdown, docs/scene-keys.md)");
 
@@ -571,8 +581,9 @@ int main(int argc, char** argv) {
       if (sc->parsed()) return sc->run(argc, argv);
     if (angles->parsed()) return run_contact_angles(angles_o);
     if (exporter->parsed()) {
-      const auto steps = pfsph::runs::export_lammps(pfsph::io::load_scene(scene_file, sets), export_dir,
-                                                    [](const std::string& m) { std::cerr << m << std::endl; });
+      const auto steps = pfsph::runs::export_lammps(
+          pfsph::io::load_scene(scene_file, sets), export_dir,
+          [](const std::string& m) { std::cerr << m << std::endl; }, export_force, threads);
       std::cout << "wrote " << export_dir << "/{in.lammps,data.lammps,scene.toml}: run with pfsph-lammps -in in.lammps "
                 << "in that folder (" << steps << " steps)" << std::endl;
       return 0;

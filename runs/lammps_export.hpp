@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "core/run_config.hpp"
+#include "core/simulation.hpp"
 #include "io/scene.hpp"
 
 namespace pfsph::runs {
@@ -39,11 +40,26 @@ std::vector<std::string> lammps_export_problems(const RunConfig& run);
 void check_lammps_export(const RunConfig& run, const std::string& what);
 
 /// Writes DIR/scene.toml, DIR/data.lammps and DIR/in.lammps for the scene; each file atomically, DIR
-/// created. Returns the number of steps written into in.lammps: the scene's run.steps, or the steps after
+/// created, then DIR/export.toml (each file's digest and the resolved scene). The folder is treated as
+/// pfsph run treats its output folder: held by a lock (DIR/export.lock; a second export into it is
+/// refused), and files pfsph did not write there, files changed since it wrote them (a user's edited
+/// in.lammps) and another scene's export are refused unless `force`; other files are left alone.
+/// `threads`: the optimised backend's threads for pfsph's start-up checks (0: OMP_NUM_THREADS, else every
+/// core). Returns the number of steps written into in.lammps: the scene's run.steps, or the steps after
 /// which pfsph's Simulation::done_at stops a run of run.end_time (its summed clock). Throws
 /// (std::invalid_argument) before writing anything when the scene cannot be carried over or pfsph would
 /// refuse it. `log` receives the scene's warnings.
 std::uint64_t export_lammps(io::Scene scene, const std::filesystem::path& dir,
-                            const std::function<void(const std::string&)>& log = {});
+                            const std::function<void(const std::string&)>& log = {}, bool force = false,
+                            int threads = 0);
+
+/// Most steps an exported run may have: LAMMPS's run command takes at most 2^31 - 1.
+inline constexpr std::uint64_t kMaxLammpsSteps = 2147483647ull;
+
+/// The steps of the exported run: run.steps, or with run.end_time the steps after which `done_at`
+/// (Simulation::done_at, pfsph's stopping rule) stops a run on pfsph's summed clock at the fixed dt. Refused
+/// (std::invalid_argument naming the key) beyond kMaxLammpsSteps, from the closed form ceil(end_time / dt)
+/// before the clock is summed.
+std::uint64_t lammps_steps(const RunConfig& run, const std::function<bool(const RunState&)>& done_at);
 
 }  // namespace pfsph::runs

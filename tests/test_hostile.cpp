@@ -718,6 +718,69 @@ BOOST_AUTO_TEST_CASE(dense_csv_rows_are_counted_at_their_own_density) {
   BOOST_TEST(!fs::exists(s.work / "a"));
 }
 
+BOOST_AUTO_TEST_CASE(an_export_of_a_very_long_run_is_bounded) {
+  // issue 33, 5: export-lammps with run.end_time = 1e12 spun (steps counted one at a time; at 1e300 the
+  // summed clock stops advancing)
+  Sandbox s("endtime");
+  std::ofstream(s.work / "long.toml") << std::regex_replace(slurp(s.work / "tiny.toml"), std::regex("steps = 20"),
+                                                            "end_time = 1e12");
+  const auto t0 = std::chrono::steady_clock::now();
+  for (const std::string T : {"1e12", "1e300"})
+    s.refused("export-lammps long.toml lmp --set run.end_time=" + T, 2,
+              {"run.end_time = " + T.substr(0, 1) + "e+", "more than the 2147483647 a LAMMPS run command takes"});
+  BOOST_TEST(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 20.0);
+  BOOST_TEST(!fs::exists(s.work / "lmp/in.lammps"));
+  std::string out;
+  s.ok("export-lammps long.toml lmp --set run.end_time=1.0", &out);  // dt = 0.02 ... whatever tiny's is
+  BOOST_TEST(out.find(" steps)") != std::string::npos, out);
+  s.refused("export-lammps tiny.toml lmp2 --set run.steps=3000000000", 2, {"run.steps = 3000000000", "2147483647"});
+}
+
+BOOST_AUTO_TEST_CASE(an_export_folder_is_treated_as_a_run_folder) {
+  // issue 33, 7: an export into a folder with the user's own in.lammps overwrote it silently; two exports
+  // into one folder at once could leave a mixed set. The split-run defect (6) is tested against LAMMPS itself
+  // in test_lammps (a_run_split_in_two_and_a_restart_go_on_as_one_run, label lammps).
+  Sandbox s("exportdir");
+  fs::create_directories(s.work / "mine");
+  std::ofstream(s.work / "mine/in.lammps") << "# the user's own input\n";
+  s.refused("export-lammps tiny.toml mine", 2,
+            {"export folder mine holds files pfsph export-lammps did not write (in.lammps)", "--force"}, "mine");
+  BOOST_TEST(slurp(s.work / "mine/in.lammps") == "# the user's own input\n");
+  BOOST_TEST(!fs::exists(s.work / "mine/data.lammps"));
+  // an export, then the same export again (replaced without a word), then another scene's: refused
+  s.ok("export-lammps tiny.toml lmp");
+  const std::string data = slurp(s.work / "lmp/data.lammps");
+  std::ofstream(s.work / "lmp/notes.txt") << "the user's";
+  s.ok("export-lammps tiny.toml lmp");
+  BOOST_TEST(slurp(s.work / "lmp/data.lammps") == data);
+  s.refused("export-lammps tiny.toml lmp --set physics.viscosity=0.5", 2,
+            {"export folder lmp holds the export of another scene (physics.viscosity: 0.1 -> 0.5)", "--force"});
+  // a user's edit of an exported file is the user's work: refused, then replaced with --force
+  std::ofstream(s.work / "lmp/in.lammps", std::ios::app) << "run 20\n";
+  s.refused("export-lammps tiny.toml lmp", 2, {"files changed since pfsph export-lammps wrote them (in.lammps)"});
+  s.ok("export-lammps tiny.toml lmp --set physics.viscosity=0.5 --force");
+  BOOST_TEST(slurp(s.work / "lmp/notes.txt") == "the user's");  // not pfsph's: left alone
+  BOOST_TEST(slurp(s.work / "lmp/scene.toml").find("viscosity = 0.5") != std::string::npos);
+  // a folder held by another export (its lock): refused
+  const int fd = ::open((s.work / "lmp/export.lock").c_str(), O_RDWR);
+  BOOST_TEST_REQUIRE(fd >= 0);
+  BOOST_TEST_REQUIRE(::flock(fd, LOCK_EX | LOCK_NB) == 0);
+  s.refused("export-lammps tiny.toml lmp --force", 2, {"export folder lmp is in use by another pfsph export-lammps"});
+  ::close(fd);
+}
+
+BOOST_AUTO_TEST_CASE(every_command_that_reads_omp_num_threads_takes_threads) {
+  Sandbox s("threads2");
+  for (const std::string cmd : {"check tiny.toml", "export-lammps tiny.toml lmp"}) {
+    s.refused(cmd + " --threads 0", 2, {"--threads"});
+    std::string out;
+    BOOST_TEST(test::run_command("cd " + s.work.string() + " && OMP_NUM_THREADS=100000 " + bin + " " + cmd, &out) == 2,
+               out);
+    BOOST_TEST(out.find("OMP_NUM_THREADS") != std::string::npos, out);
+    BOOST_TEST(s.run(cmd + " --threads 1", out) == 0, out);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(a_sweep_of_too_many_runs_is_refused_before_its_scenes_are_read) {
   Sandbox s("sweepsize");
   fs::copy_file(test::source_path("tests/data/sweep-tiny.toml"), s.work / "base.toml");
