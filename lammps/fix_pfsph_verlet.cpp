@@ -3,9 +3,13 @@
 #include <atom.h>
 #include <error.h>
 #include <force.h>
+#include <memory.h>
 #include <update.h>
 
+#include <mpi.h>
+
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -21,6 +25,84 @@ using namespace LAMMPS_NS;
 FixPfsphVerlet::FixPfsphVerlet(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
   if (narg != 3) error->all(FLERR, "fix pfsph/verlet takes no arguments: fix ID all pfsph/verlet");
   time_integrate = 1;
+  restart_peratom = 1;
+  maxexchange = kKept;
+  FixPfsphVerlet::grow_arrays(atom->nmax);
+  atom->add_callback(LAMMPS_NS::Atom::GROW);
+  atom->add_callback(LAMMPS_NS::Atom::RESTART);
+}
+
+FixPfsphVerlet::~FixPfsphVerlet() {
+  atom->delete_callback(id, LAMMPS_NS::Atom::GROW);
+  atom->delete_callback(id, LAMMPS_NS::Atom::RESTART);
+  memory->destroy(kept_);
+}
+
+void FixPfsphVerlet::grow_arrays(int nmax) {
+  memory->grow(kept_, nmax, kKept, "pfsph/verlet:kept");
+  for (int i = std::min(kept_nmax_, nmax); i < nmax; ++i) set_arrays(i);
+  kept_nmax_ = nmax;
+}
+
+void FixPfsphVerlet::set_arrays(int i) {
+  for (int k = 0; k < kKept; ++k) kept_[i][k] = k == 3 ? -1.0 : 0.0;  // no step: no kept force
+}
+
+void FixPfsphVerlet::copy_arrays(int i, int j, int /*delflag*/) {
+  for (int k = 0; k < kKept; ++k) kept_[j][k] = kept_[i][k];
+}
+
+int FixPfsphVerlet::pack_exchange(int i, double* buf) {
+  for (int k = 0; k < kKept; ++k) buf[k] = kept_[i][k];
+  return kKept;
+}
+
+int FixPfsphVerlet::unpack_exchange(int nlocal, double* buf) {
+  for (int k = 0; k < kKept; ++k) kept_[nlocal][k] = buf[k];
+  return kKept;
+}
+
+int FixPfsphVerlet::pack_restart(int i, double* buf) {
+  buf[0] = kKept + 1;  // LAMMPS's layout: each fix's count first (other fixes skip by it)
+  for (int k = 0; k < kKept; ++k) buf[k + 1] = kept_[i][k];
+  return kKept + 1;
+}
+
+void FixPfsphVerlet::unpack_restart(int nlocal, int nth) {
+  double** extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; ++i) m += static_cast<int>(extra[nlocal][m]);
+  ++m;
+  for (int k = 0; k < kKept; ++k) kept_[nlocal][k] = extra[nlocal][m++];
+}
+
+int FixPfsphVerlet::size_restart(int /*i*/) { return kKept + 1; }
+int FixPfsphVerlet::maxsize_restart() { return kKept + 1; }
+double FixPfsphVerlet::memory_usage() { return static_cast<double>(atom->nmax) * kKept * sizeof(double); }
+
+void FixPfsphVerlet::setup(int /*vflag*/) {
+  // LAMMPS's set-up force pass read v, not v~: the forces the last step computed are put back
+  double** f = atom->f;
+  const auto step = static_cast<double>(update->ntimestep);
+  int missing = 0;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    if (kept_[i][3] == step)
+      for (int d = 0; d < 3; ++d) f[i][d] = kept_[i][d];
+    else
+      ++missing;
+  }
+  int any = 0;
+  MPI_Allreduce(&missing, &any, 1, MPI_INT, MPI_SUM, world);
+  // at step 0 no step came before: LAMMPS's pass is pfsph's initial one (v~ = v)
+  if (any > 0 && update->ntimestep != 0) {
+    std::ostringstream m;
+    m << "fix pfsph/verlet: " << any << " atoms have no force of step " << update->ntimestep
+      << " kept by this fix (the step number was reset, atoms were added, or the restart file was written "
+         "without fix pfsph/verlet): their forces are recomputed from the full-step velocity, and the run departs "
+         "from pfsph's";
+    error->warning(FLERR, m.str());
+  }
 }
 
 int FixPfsphVerlet::setmask() {
@@ -75,6 +157,13 @@ void FixPfsphVerlet::final_integrate() {
     Vec3 vi(v[i][0], v[i][1], v[i][2]);
     verlet_kick(vi, Vec3(f[i][0] / m, f[i][1] / m, f[i][2] / m), dt_);
     for (int d = 0; d < 3; ++d) v[i][d] = vi[d];
+  }
+  // this step's forces (computed from v~), kept for the set-up pass of a following run
+  const auto step = static_cast<double>(update->ntimestep);
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    for (int d = 0; d < 3; ++d) kept_[i][d] = f[i][d];
+    kept_[i][3] = step;
   }
 }
 

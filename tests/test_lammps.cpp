@@ -77,13 +77,13 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
-/// Runs pfsph-lammps on `ranks` MPI ranks in `dir`; returns its final dump.
-std::vector<Atom> run_lammps(const fs::path& dir, int ranks) {
+/// Runs pfsph-lammps on `ranks` MPI ranks in `dir` on `input`; returns its final dump (none: an empty list).
+std::vector<Atom> run_lammps(const fs::path& dir, int ranks, const std::string& input = "in.lammps") {
   const std::string cmd = "cd '" + dir.string() +
                           "' && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1 mpirun "
                           "--oversubscribe -np " +
-                          std::to_string(ranks) + " '" + lammps_bin +
-                          "' -in in.lammps -log log.lammps -screen none > lammps.out 2>&1";
+                          std::to_string(ranks) + " '" + lammps_bin + "' -in " + input +
+                          " -log log.lammps -screen none > lammps.out 2>&1";
   const int rc = std::system(cmd.c_str());
   if (rc != 0) {
     std::ifstream out(dir / "lammps.out");
@@ -91,6 +91,7 @@ std::vector<Atom> run_lammps(const fs::path& dir, int ranks) {
     s << out.rdbuf();
     BOOST_FAIL("pfsph-lammps failed (" << rc << "): " << s.str());
   }
+  if (!fs::exists(dir / "final.dump")) return {};
   return read_dump(dir / "final.dump");
 }
 
@@ -241,6 +242,54 @@ BOOST_AUTO_TEST_CASE(drop_on_plate_200_steps_on_1_and_2_ranks) {
   const auto start = pfsph_after(s0, BackendKind::optimized, 0);
   moved = position_error(start->particles(), s.run.box, one);
   BOOST_TEST(moved > 1e-3);
+}
+
+std::string slurp(const fs::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::string replaced(std::string text, const std::string& what, const std::string& with) {
+  const auto at = text.find(what);
+  BOOST_REQUIRE_MESSAGE(at != std::string::npos, "no '" << what << "' in the input");
+  return text.replace(at, what.size(), with);
+}
+
+BOOST_AUTO_TEST_CASE(a_run_split_in_two_and_a_restart_go_on_as_one_run) {
+  // issue 33: LAMMPS begins every run command (and a run after read_restart) with a force pass of its own,
+  // which read the full-step velocity where pfsph's force of that step read v~: `run 20` + `run 20` drifted
+  // by 5.8e-7 h from pfsph (one run 40: 1.8e-15). The fix keeps each step's forces and puts them back. The
+  // moving plate and the noise are in the comparison (the noise is keyed by the step).
+  const io::Scene s = scene(
+      "demo.toml", {"settle.steps=0", "run.steps=40", "particles.0.velocity=[0.02,0,0]",
+                    "physics.effects=[\"pressure\",\"viscosity\",\"cohesion\",\"adhesion\",\"gravity\",\"noise\"]",
+                    "physics.kT=1e-4"});
+  const auto sim = pfsph_after(s, BackendKind::optimized, 40);
+  const fs::path dir = fresh_dir("split");
+  runs::export_lammps(s, dir);
+  const std::string input = slurp(dir / "in.lammps");
+  std::ofstream(dir / "split.lammps") << replaced(input, "\nrun 40\n", "\nrun 20\nrun 20\n");
+  const auto split = run_lammps(dir, 1, "split.lammps");
+  // the first half writes a restart file; a second process reads it and runs the rest
+  const auto cut = input.find("\nrun 40\n");
+  std::ofstream(dir / "first.lammps") << input.substr(0, cut) << "\nrun 20\nwrite_restart half.restart\n";
+  std::string second = replaced(input, "read_data data.lammps", "read_restart half.restart");
+  second = replaced(second, "atom_style atomic\n", "");
+  second = replaced(
+      second.substr(0, second.find("boundary ")) + second.substr(second.find('\n', second.find("boundary ")) + 1),
+      "\nrun 40\n", "\nrun 20\n");
+  std::ofstream(dir / "second.lammps") << second;
+  fs::remove(dir / "final.dump");
+  BOOST_TEST(run_lammps(dir, 1, "first.lammps").empty());
+  const auto restarted = run_lammps(dir, 2, "second.lammps");
+  const double e_split = position_error(sim->particles(), s.run.box, split);
+  const double e_restart = position_error(sim->particles(), s.run.box, restarted);
+  BOOST_TEST_MESSAGE("40 steps: max |dx| pfsph - LAMMPS run 20 + run 20 = "
+                     << e_split << " h, run 20 + restart + run 20 = " << e_restart << " h");
+  BOOST_TEST(e_split < 1e-9);
+  BOOST_TEST(e_restart < 1e-9);
+  BOOST_TEST(slurp(dir / "log.lammps").find("have no force of step") == std::string::npos);
+  fs::remove_all(dir);
 }
 
 BOOST_AUTO_TEST_CASE(noise_kinetic_temperature) {
