@@ -148,12 +148,19 @@ target_link_libraries(pfsph_studies PUBLIC pfsph_manufactured pfsph_verification
 add_library(pfsph_sliding STATIC sliding/measure.cpp sliding/dimensionless.cpp sliding/sweep.cpp sliding/report.cpp)
 target_link_libraries(pfsph_sliding PUBLIC pfsph_runs nlohmann_json::nlohmann_json PRIVATE pfsph_warnings)
 
-# fuzz/: the entry points of the fuzz targets (scene parser, its --set path, CSV reader, checkpoint reader), shared by the
-# libFuzzer executables (PFSPH_FUZZ, clang) and the corpus regression test (tests/test_fuzz_corpus.cpp).
+# lammps/setup.cpp: what pfsph-lammps reads from its scene.toml, without LAMMPS (always built: the fuzz target
+# lammps_input drives it; pfsph-lammps links it).
+add_library(pfsph_lammps_setup STATIC lammps/setup.cpp)
+target_link_libraries(pfsph_lammps_setup PUBLIC pfsph_runs PRIVATE pfsph_warnings)
+
+# fuzz/: the entry points of the fuzz targets (scene parser, its --set path, CSV reader, checkpoint reader, sweep
+# file, LAMMPS export, pfsph-lammps's scene), shared by the libFuzzer executables (PFSPH_FUZZ, clang) and the corpus
+# regression test (tests/test_fuzz_corpus.cpp).
 add_library(pfsph_fuzz_targets STATIC fuzz/targets.cpp)
-target_link_libraries(pfsph_fuzz_targets PUBLIC pfsph_io PRIVATE pfsph_warnings)
+target_compile_definitions(pfsph_fuzz_targets PRIVATE PFSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(pfsph_fuzz_targets PUBLIC pfsph_io pfsph_runs pfsph_sliding pfsph_lammps_setup PRIVATE pfsph_warnings)
 if(PFSPH_FUZZ)
-  foreach(t scene scene_set restart csv checkpoint)
+  foreach(t scene scene_set restart csv checkpoint sweep lammps_export lammps_input)
     add_executable(fuzz_${t} fuzz/fuzz_main.cpp)
     target_compile_definitions(fuzz_${t} PRIVATE PFSPH_FUZZ_TARGET=${t})
     target_link_libraries(fuzz_${t} PRIVATE pfsph_fuzz_targets pfsph_warnings)
@@ -179,10 +186,10 @@ if(PFSPH_LAMMPS)
   pfsph_find_lammps(_lammps_usable _lammps_why)
   if(_lammps_usable)
     set(PFSPH_HAVE_LAMMPS ON)
-    add_library(pfsph_lammps STATIC lammps/setup.cpp lammps/pair_pfsph.cpp lammps/fix_pfsph_verlet.cpp)
+    add_library(pfsph_lammps STATIC lammps/pair_pfsph.cpp lammps/fix_pfsph_verlet.cpp)
     # The source headers first: Debian's /usr/include/lammps (the imported target's) lacks the bundled fmt.
     target_include_directories(pfsph_lammps SYSTEM BEFORE PUBLIC ${PFSPH_LAMMPS_HEADERS}/src)
-    target_link_libraries(pfsph_lammps PUBLIC pfsph_runs LAMMPS::lammps MPI::MPI_CXX PRIVATE pfsph_warnings)
+    target_link_libraries(pfsph_lammps PUBLIC pfsph_lammps_setup pfsph_runs LAMMPS::lammps MPI::MPI_CXX PRIVATE pfsph_warnings)
     add_executable(pfsph-lammps lammps/main.cpp)
     target_link_libraries(pfsph-lammps PRIVATE pfsph_lammps pfsph_warnings)
     message(STATUS "pfsph-lammps: built against LAMMPS ${_lammps_why}")

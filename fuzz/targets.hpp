@@ -1,5 +1,6 @@
 // Entry points of the fuzz targets (fuzz/README.md): the scene parser (its text and its --set path), the CSV
-// particle reader and the checkpoint reader, each fed arbitrary bytes. Every input must either be accepted or be
+// particle reader, the checkpoint reader, the sweep file, the LAMMPS export and pfsph-lammps's scene, each fed
+// arbitrary bytes. Every input must either be accepted or be
 // refused with a std::exception carrying a message; anything else (a crash, a hang, a sanitizer report, an exception
 // without a message) is a bug. The same functions drive libFuzzer (fuzz/fuzz_main.cpp, clang) and the
 // regression test over the kept corpus and crashers (tests/test_fuzz_corpus.cpp, any compiler).
@@ -38,5 +39,19 @@ Outcome restart(const std::uint8_t* data, std::size_t size);
 Outcome csv(const std::uint8_t* data, std::size_t size);
 /// io::read_checkpoint on the bytes written to a temporary file.
 Outcome checkpoint(const std::uint8_t* data, std::size_t size);
+/// sliding::parse_sweep on the bytes as a sweep file in sweeps/ of the source tree (so `base =
+/// "base/....toml"` names a shipped base scene), expanding at most 24 runs (each reads its base scene). On an accepted
+/// sweep it checks that every run's resolved scene reads back as itself (what a run folder's spec.toml and the restart
+/// compare) and that the run ids are distinct.
+Outcome sweep(const std::uint8_t* data, std::size_t size);
+/// runs::export_lammps into a fresh temporary folder, of the built-in LAMMPS-ready scene (a small drop on
+/// a plate) with the bytes' --set lines, or of the scene after `---` (at most 6,000 particles, no CSV file).
+/// On an accepted export it checks that the written scene.toml reads back as the resolved scene, that
+/// in.lammps runs the returned number of steps, and that a second export into the folder is accepted
+/// (the same export) and leaves the files as they were.
+Outcome lammps_export(const std::uint8_t* data, std::size_t size);
+/// What pfsph-lammps reads itself: its scene.toml (lammps::make_setup on the bytes as scene text: the
+/// scene parser, then the checks of what LAMMPS cannot run as pfsph does).
+Outcome lammps_input(const std::uint8_t* data, std::size_t size);
 
 }  // namespace pfsph::fuzz

@@ -7,9 +7,10 @@
 
 namespace pfsph::lammps {
 
-PairSetup make_setup(const std::string& scene_file) {
-  const io::Scene scene = io::load_scene(scene_file);
-  runs::check_lammps_export(scene.run, "scene " + scene_file);
+PairSetup make_setup(const std::string& scene_file) { return make_setup(io::load_scene(scene_file), scene_file); }
+
+PairSetup make_setup(const io::Scene& scene, const std::string& what) {
+  runs::check_lammps_export(scene.run, "scene " + what);
   const RunConfig& run = scene.run;
   return PairSetup{run, run_kernel(run), run_eos(run), model::gravity_vector(run.params.g, run.params.alpha_deg)};
 }

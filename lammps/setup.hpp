@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/run_config.hpp"
+#include "io/scene.hpp"
 #include "model/eos.hpp"
 #include "model/kernel.hpp"
 #include "model/vec.hpp"
@@ -23,5 +24,7 @@ struct PairSetup {
 /// Reads the scene file (io::load_scene) and refuses what LAMMPS cannot run as pfsph does
 /// (runs::lammps_export_problems); throws std::exception naming the problem.
 PairSetup make_setup(const std::string& scene_file);
+/// The same for a scene already read (`what` names it in a refusal).
+PairSetup make_setup(const io::Scene& scene, const std::string& what);
 
 }  // namespace pfsph::lammps

@@ -39,6 +39,7 @@ pfsph_test(test_wall_force LABEL unit SOURCES test_wall_force.cpp)
 pfsph_test(test_io LABEL unit SOURCES test_io.cpp)
 pfsph_test(test_cli LABEL cli SOURCES test_cli.cpp)
 pfsph_test(test_hostile LABEL cli SOURCES test_hostile.cpp)
+target_link_libraries(test_hostile PRIVATE pfsph_lammps_setup)  # pfsph-lammps's scene reader
 pfsph_test(test_walls LABEL physics SOURCES test_walls.cpp)
 
 # pfsph against pfsph-lammps (issue 20): one state, 200 steps on 1 and 2 MPI ranks, noise; Release only

@@ -33,7 +33,10 @@ const std::map<std::string, std::function<Outcome(const std::uint8_t*, std::size
     {"scene_set", pfsph::fuzz::scene_set},
     {"restart", pfsph::fuzz::restart},
     {"csv", pfsph::fuzz::csv},
-    {"checkpoint", pfsph::fuzz::checkpoint}};
+    {"checkpoint", pfsph::fuzz::checkpoint},
+    {"sweep", pfsph::fuzz::sweep},
+    {"lammps_export", pfsph::fuzz::lammps_export},
+    {"lammps_input", pfsph::fuzz::lammps_input}};
 
 }  // namespace
 
@@ -80,6 +83,29 @@ BOOST_AUTO_TEST_CASE(targets_accept_good_input_and_refuse_bad_input_with_a_messa
     BOOST_TEST(r.accepted, e.path().filename() << ": " << r.message);
     BOOST_TEST(r.bug == "", e.path().filename());
   }
+}
+
+BOOST_AUTO_TEST_CASE(the_sweep_and_lammps_targets_accept_their_seeds_and_refuse_by_name) {
+  const auto seed = [](const std::string& f) { return bytes(pfsph::test::source_path("fuzz/corpus/" + f)); };
+  for (const char* f : {"sweep/seed-quick.toml", "sweep/seed-strings.toml"}) {
+    const Outcome o = feed(pfsph::fuzz::sweep, seed(f));
+    BOOST_TEST(o.accepted, f << ": " << o.message);
+    BOOST_TEST(o.bug == "", f);
+  }
+  const Outcome many = feed(pfsph::fuzz::sweep, seed("sweep/seed-many.toml"));
+  BOOST_TEST(many.message.find("more than 24 runs") != std::string::npos, many.message);
+  for (const char* f : {"lammps_export/seed-base", "lammps_export/seed-strings", "lammps_export/seed-morris"}) {
+    const Outcome o = feed(pfsph::fuzz::lammps_export, seed(f));
+    BOOST_TEST(o.accepted, f << ": " << o.message);
+    BOOST_TEST(o.bug == "", f);
+  }
+  const Outcome end = feed(pfsph::fuzz::lammps_export, seed("lammps_export/seed-end-time"));
+  BOOST_TEST(end.message.find("2147483647") != std::string::npos, end.message);
+  const Outcome settle = feed(pfsph::fuzz::lammps_export, seed("lammps_export/seed-settle"));
+  BOOST_TEST(settle.message.find("settle.steps = 4") != std::string::npos, settle.message);
+  BOOST_TEST(feed(pfsph::fuzz::lammps_input, seed("lammps_input/seed-drop.toml")).accepted);
+  const Outcome in = feed(pfsph::fuzz::lammps_input, seed("lammps_input/seed-refused.toml"));
+  BOOST_TEST(in.message.find("integrator.lambda = 0.6") != std::string::npos, in.message);
 }
 
 BOOST_AUTO_TEST_CASE(every_kept_input_is_accepted_or_refused_with_a_message) {

@@ -29,6 +29,7 @@
 #include "io/csv.hpp"
 #include "io/scene.hpp"
 #include "io/scene_diff.hpp"
+#include "lammps/setup.hpp"
 #include "tests/helpers.hpp"
 
 using namespace pfsph;
@@ -628,9 +629,10 @@ BOOST_AUTO_TEST_CASE(a_description_with_a_newline_restarts_resumes_and_exports) 
   // a command line with a newline (a --set value that is no TOML: a plain string) stays in its comment line
   s.ok("run tiny.toml --quiet --set run.steps=2 --set \"scene.description=a$(printf '\\nb')\" --output nl");
   BOOST_TEST(io::parse_scene(slurp(s.work / "nl/run.toml"), "run.toml").description == "a\nb");
-  // the export: its scene.toml reads back
+  // the export: pfsph-lammps's reader (lammps::make_setup) takes its own scene.toml
   s.ok("export-lammps tiny.toml lmp" + desc);
   BOOST_TEST(io::load_scene(s.work / "lmp/scene.toml").description == want);
+  BOOST_CHECK_NO_THROW(lammps::make_setup((s.work / "lmp/scene.toml").string()));
 }
 
 BOOST_AUTO_TEST_CASE(a_sweep_run_made_by_other_settings_is_refused_by_name) {

@@ -34,7 +34,7 @@ LAYERS = {
     "studies": 60,  # what uses the suites, and the other front ends of the library
     "sliding": 60,
     "lammps": 60,
-    "fuzz": 60,
+    "fuzz": 70,  # the fuzz targets: the readers of io/ and of the front ends (sliding/, lammps/)
     "app": 90,  # the program
     "tests": 100,  # the tests may include everything
 }
