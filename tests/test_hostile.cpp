@@ -44,13 +44,23 @@ std::string slurp(const fs::path& p) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-/// Every file under `root` (relative path -> content); directories as "<dir>".
+/// Every file under `root` (relative path -> content); directories as "<dir>", a FIFO or device as
+/// "<special>" (reading a FIFO would block), a file over 1 MiB by its size and modification time (the
+/// huge files of the size checks are not read into the test).
 std::map<std::string, std::string> snapshot(const fs::path& root) {
   std::map<std::string, std::string> out;
   if (!fs::exists(root)) return out;
   for (const auto& e : fs::recursive_directory_iterator(root)) {
     const std::string rel = fs::relative(e.path(), root).string();
-    out[rel] = e.is_directory() ? "<dir>" : slurp(e.path());
+    if (e.is_directory())
+      out[rel] = "<dir>";
+    else if (!e.is_regular_file())
+      out[rel] = "<special>";
+    else if (e.file_size() > (1u << 20))
+      out[rel] = "<" + std::to_string(e.file_size()) + " bytes, modified " +
+                 std::to_string(fs::last_write_time(e.path()).time_since_epoch().count()) + ">";
+    else
+      out[rel] = slurp(e.path());
   }
   return out;
 }
