@@ -55,9 +55,8 @@ std::string read_input_file(const std::filesystem::path& file, const InputKind& 
     throw std::runtime_error(name + ": is " + std::to_string(size) + " bytes, more than the " +
                              std::to_string(kind.max_bytes) + " a " + kind.what +
                              " may have (docs/input-bounds.md); refused before reading it");
-  std::string buf(static_cast<std::size_t>(size), '\0');
-  std::size_t done = 0;
-  const auto read_some = [&](std::size_t upto) {
+  const auto read_into = [&](std::string& buf, std::size_t from, std::size_t upto) {  // bytes read
+    std::size_t done = from;
     while (done < upto) {
       const ssize_t n = ::read(fd, buf.data() + done, upto - done);
       if (n < 0 && errno == EINTR) continue;
@@ -65,13 +64,18 @@ std::string read_input_file(const std::filesystem::path& file, const InputKind& 
       if (n == 0) break;
       done += static_cast<std::size_t>(n);
     }
+    return done;
   };
-  // the magic number first: a large file of another kind is refused before the rest is read
-  read_some(std::min<std::size_t>(kind.magic.size(), buf.size()));
-  if (!kind.magic.empty() && (done < kind.magic.size() || buf.compare(0, kind.magic.size(), kind.magic) != 0))
+  // the magic number first, into a buffer of its own size: a large file of another kind is refused
+  // before the rest is read or any memory of its size is taken
+  std::string head(std::min<std::uint64_t>(kind.magic.size(), size), '\0');
+  const std::size_t got = read_into(head, 0, head.size());
+  if (!kind.magic.empty() && (got < kind.magic.size() || head.compare(0, kind.magic.size(), kind.magic) != 0))
     throw std::runtime_error(name + ": " + (kind.not_this.empty() ? "not a " + kind.what : kind.not_this) +
                              " (bad magic or too short)");
-  read_some(buf.size());
+  std::string buf(static_cast<std::size_t>(size), '\0');
+  buf.replace(0, got, head, 0, got);
+  const std::size_t done = read_into(buf, got, buf.size());
   buf.resize(done);  // a file that shrank while it was read
   return buf;
 }
