@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "io/calibration.hpp"
+#include "io/run_output.hpp"
 #include "io/scene_table.hpp"
 
 namespace pfsph::io {
@@ -929,18 +930,11 @@ bool scene_name_char(char c) {
 }
 
 std::string scene_name_problem(const std::string& name) {
-  std::string shown = "\"";  // the name on one line: control characters as \xNN
-  for (const char c : name) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u == 0x7F) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02X", u);
-      shown += buf;
-    } else {
-      shown += c;
-    }
-  }
-  shown += "\"";
+  // the name on one line, control characters as \xNN (io::one_line); appended, not "\"" + ... + "\"",
+  // which gcc 12 reports as an overlapping memcpy (-Wrestrict, a false positive in char_traits.h)
+  std::string shown(1, '"');
+  shown += one_line(name);
+  shown += '"';
   const std::string allowed =
       "a scene name names the run's folder (output/<name>): use letters, digits and . _ + - only, not starting "
       "with . or -";
