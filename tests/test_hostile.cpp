@@ -806,3 +806,23 @@ BOOST_AUTO_TEST_CASE(a_sweep_of_too_many_runs_is_refused_before_its_scenes_are_r
             {"group g: axes", "more than 10000 runs (this group alone to 40000)"});
   BOOST_TEST(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 10.0);
 }
+
+BOOST_AUTO_TEST_CASE(toml_nested_beyond_64_levels_is_refused_before_it_is_parsed) {
+  // toml11 parses arrays and inline tables by recursion: 100,000 '[' after a key segfaulted `pfsph check`
+  // on f9aadb6. Every TOML text pfsph parses is counted first (io::toml_text_problem); 64 levels still parse.
+  Sandbox s("nesting");
+  const std::string deep(100000, '[');
+  std::ofstream(s.work / "deep.toml") << "[scene]\nname = \"deep\"\n[physics]\nalpha = " << deep << "\n";
+  s.refused("check deep.toml", 2, {"deep.toml", "line 4, column 73", "nested deeper than 64 levels"});
+  s.refused("run deep.toml --quiet --output a", 2, {"nested deeper than 64 levels"});
+  s.refused("run tiny.toml --quiet --output a --set 'physics.alpha=" + std::string(10000, '{') + "'", 2,
+            {"--set physics.alpha", "nested deeper than 64 levels"});
+  std::ofstream(s.work / "sweep.toml") << "[sweep]\nname = \"deep\"\nx = " << deep << "\n";
+  s.refused("sweep sweep.toml --manifest --output sw", 2, {"sweep.toml", "nested deeper than 64 levels"});
+  // at the bound: 64 levels reach the scene reader, which names the key it does not know
+  const std::string edge = std::string(64, '[') + std::string(64, ']');
+  std::string out;
+  BOOST_TEST(s.run("check tiny.toml --set 'physics.foo=" + edge + "'", out) == 2, out);
+  BOOST_TEST(out.find("nested deeper") == std::string::npos, out);
+  BOOST_TEST(out.find("physics.foo") != std::string::npos, out);
+}
