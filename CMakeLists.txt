@@ -48,7 +48,7 @@ endif()
 if(PFSPH_SANITIZE)
   # -Wno-maybe-uninitialized: at -O1 with ASan, gcc 12 reports libstdc++'s own std::regex state move
   # (bits/regex_automaton.h, included by io/run_folder.cpp) as maybe uninitialised, a false positive of
-  # the instrumented flow analysis that -Werror turned into a failed build; the Release build (-O2,
+  # the instrumented flow analysis that -Werror turned into a failed build; the Release build (-O3,
   # -Werror) keeps the warning for the project's code.
   target_compile_options(pfsph_warnings INTERFACE ${_pfsph_san_flags} -fsanitize=address,undefined -fno-omit-frame-pointer
                                                   -fno-sanitize-recover=undefined -Wno-maybe-uninitialized)
